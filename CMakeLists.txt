@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.16)
+project(libzome VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(ZOME_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(ZOME_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ZOME_BUILD_GUI "Build Zome Studio and the Qt plugins (needs Qt5, GLEW)" ON)
+
+add_compile_options(-Wall -Wextra)
+if(ZOME_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenMesh REQUIRED)   # no version file in Debian's package
+find_package(CGAL REQUIRED)
+find_package(OpenMP)
+
+# Where the shared real-world test surfaces live (outside the repository).
+set(ZOME_SHARED_MESHES "${CMAKE_CURRENT_SOURCE_DIR}/../shared/meshes" CACHE PATH "Folder of shared test surfaces")
+
+add_subdirectory(libzome)
+add_subdirectory(apps/zome)
+
+if(ZOME_BUILD_GUI)
+  find_package(Qt5 COMPONENTS Widgets OpenGL QUIET)
+  if(Qt5_FOUND)
+    foreach(plugin Plugin-ZomeRationalize Plugin-ZomeSymmetry Plugin-ZomeExport)
+      if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${plugin}/CMakeLists.txt")
+        add_subdirectory(${plugin})
+      endif()
+    endforeach()
+  endif()
+endif()
+
+if(ZOME_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt")
+  add_subdirectory(bench)
+endif()

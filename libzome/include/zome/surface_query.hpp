@@ -1,0 +1,27 @@
+#pragma once
+/// @file surface_query.hpp
+/// What the growing engine asks of the freeform surface S: the closest-point projection π with the
+/// normal and the arrival-time field G there. An interface, so that the engine can be tested on
+/// analytic surfaces and the CGAL-backed Surface stays in its own translation units.
+#include <Eigen/Core>
+
+namespace zome {
+
+/// π(x) and what lives there. All positions in WORLD coordinates.
+struct SurfacePoint {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< π(x), the closest point of S
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); ///< unit normal of S at π(x) (interpolated)
+  double field = 0.0;     ///< G(π(x)): harmonic arrival time, 0 at the start, 1 on ∂S
+  double distance = 0.0;  ///< |x − π(x)|
+  bool onBoundary = false;///< π(x) lies on ∂S: x is beside or past the rim, not over S
+  int face = -1;          ///< face of S holding π(x) (-1 for analytic surfaces)
+};
+
+class SurfaceQuery {
+public:
+  virtual ~SurfaceQuery() = default;
+  /// Closest point of S to x. Must be safe to call from several threads at once.
+  virtual SurfacePoint project(const Eigen::Vector3d& x) const = 0;
+};
+
+}  // namespace zome
