@@ -18,7 +18,7 @@ zome_stage_library(zome_core core)
 target_link_libraries(zome_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 zome_stage_library(zome_mesh mesh)
-target_link_libraries(zome_mesh PUBLIC zome_core PRIVATE OpenMeshCore OpenMeshTools CGAL::CGAL)
+target_link_libraries(zome_mesh PUBLIC zome_core OpenMeshCore OpenMeshTools PRIVATE CGAL::CGAL)
 target_compile_definitions(zome_mesh PRIVATE _USE_MATH_DEFINES)
 
 zome_stage_library(zome_io io)

@@ -1,0 +1,33 @@
+#pragma once
+/// @file cost.hpp
+/// Approximation energy of one panel w.r.t. S (paper §3.3):
+///   Cost(p) = (1 − α)·E_close + α·E_orient over regular samples x_i of p,
+///   E_close = Σ |π(x_i) − x_i|² / (N c²)  with c = b0 (world length),
+///   E_orient = Σ |n_π(x_i) − n|² / (4N)  with n the panel's unit normal (its CCW winding),
+/// and the pointy-angle penalty f(A) of §3.3.1 (1 on [90°, 270°], growing outside, f(55°) ≈ 1.2).
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "zome/surface_query.hpp"
+
+namespace zome {
+
+struct CostOptions {
+  double alpha = 2.0 / 3.0;  ///< weight of orientation vs closeness, in [0, 1]; default 2/3 (paper)
+  int samplesPerEdge = 3;    ///< sample density: samples on a regular grid with this many steps per edge (>= 1)
+  void validate() const;     ///< throws OptionsError naming the field
+};
+
+/// Cost of a planar convex panel given by its world-space corners (CCW seen from its normal side).
+/// @param b0World world length of a b0 strut (the normalisation c).
+double panelCost(const SurfaceQuery& surface, const std::vector<Eigen::Vector3d>& corners, double b0World,
+                 const CostOptions& options = {});
+
+/// The regular sample points of a panel (the same ones panelCost uses).
+std::vector<Eigen::Vector3d> panelSamples(const std::vector<Eigen::Vector3d>& corners, int samplesPerEdge);
+
+/// Pointy-angle penalty f(A), A in degrees in [0, 360]: 1 on [90, 270], smooth and increasing outside.
+double anglePenalty(double angleDeg);
+
+}  // namespace zome

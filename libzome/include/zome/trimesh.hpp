@@ -1,0 +1,17 @@
+#pragma once
+/// @file trimesh.hpp
+/// The one triangle-mesh type of libzome: OpenMesh's array-kernel TriMesh with double points.
+/// CGAL's OpenMesh graph traits let Polygon Mesh Processing run on it directly (no conversions).
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+
+namespace zome {
+
+struct TriMeshTraits : public OpenMesh::DefaultTraitsDouble {
+  VertexAttributes(OpenMesh::Attributes::Status | OpenMesh::Attributes::Normal);
+  FaceAttributes(OpenMesh::Attributes::Status | OpenMesh::Attributes::Normal);
+  EdgeAttributes(OpenMesh::Attributes::Status);
+  HalfedgeAttributes(OpenMesh::Attributes::Status | OpenMesh::Attributes::PrevHalfedge);
+};
+using TriMesh = OpenMesh::TriMesh_ArrayKernelT<TriMeshTraits>;
+
+}  // namespace zome
