@@ -5,7 +5,7 @@ cd "$(dirname "$0")/.."
 kind="${1:-release}"
 case "$kind" in
   release) dir=build/release; flags=(-DCMAKE_BUILD_TYPE=Release) ;;
-  asan)    dir=build/asan;    flags=(-DCMAKE_BUILD_TYPE=Debug -DZOME_SANITIZE=ON) ;;
+  asan)    dir=build/asan;    flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DZOME_SANITIZE=ON) ;;  # optimised: the end-to-end tests must stay fast
   *) echo "build.sh: unknown build kind '$kind' (release or asan)" >&2; exit 2 ;;
 esac
 generator=()
