@@ -1,0 +1,103 @@
+#pragma once
+/// @file panels.hpp
+/// The panel set P of [Zimmer et al. 2014] and the per-strut look-up table Panels(s).
+///
+/// P = the Zome triangles plus the planar, strictly convex Zome quads:
+///  - a triangle is three struts forming a closed loop (non-parallel edges);
+///  - a quad is four struts forming a closed loop that is planar (exactly), strictly convex
+///    (every corner turns the same way, strictly: no reflex or straight corner, no adjacent
+///    parallel edges), hence simple.
+/// Panel classes: the cyclic sequence of edge kinds (colour, length) up to rotation and reversal.
+///  - Triangles: a triangle is determined up to congruence by its three edge lengths, and the 9
+///    strut kinds have 9 distinct lengths, so the class is the triangle's shape up to rigid
+///    motion (a planar mirror image is a 3D rotation). There are 29 classes, named T01..T29.
+///  - Quads: 118 classes, named Q001..Q118; 45 of them are parallelogram sequences (a b a b),
+///    each of which stands for several shapes (different angles). Placements are never merged
+///    by class.
+/// Classes are ordered: triangles first, then quads; within each, by canonical sequence.
+///
+/// The table is built once (PanelTable::instance(), well under a second), immutable and safe to
+/// share between threads.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "zome/gvec.hpp"
+#include "zome/lattice.hpp"
+
+namespace zome {
+
+constexpr int kNumTriangleClasses = 29;
+constexpr int kNumQuadClasses = 118;
+
+/// One panel class of P.
+struct PanelClass {
+  int index = -1;                    ///< position in PanelTable::classes()
+  int corners = 0;                   ///< 3 or 4
+  std::vector<StrutKind> edgeKinds;  ///< canonical cyclic sequence: the lexicographically smallest
+                                     ///< kind-index sequence over all rotations and reversals
+  bool parallelogram = false;        ///< quad with sequence (a b a b): opposite edges parallel
+  std::string name;                  ///< "T01".."T29", "Q001".."Q118"
+  int placements = 0;                ///< number of placements of this class in the whole table
+};
+
+/// One placement of a panel of P on a directed strut s (s starts at the origin).
+struct Placement {
+  int corners = 0;              ///< 3 or 4
+  std::array<GVec3, 4> offset;  ///< corner positions relative to s's start: offset[0] = 0,
+                                ///< offset[1] = strutVector(s); offset[3] unused for triangles
+  std::array<Strut, 4> edges;   ///< edges[i] goes from corner i to corner (i+1)%corners; edges[0] == s
+  int panelClass = -1;          ///< index into PanelTable::classes()
+  int plane = -1;               ///< PlaneSet index
+  GVec3 normal;                 ///< exact, cross(offset[1]-offset[0], offset[2]-offset[1]): the
+                                ///< normal of the counter-clockwise orientation
+};
+
+class PanelTable {
+public:
+  /// The process-wide table (built on first use, immutable, thread-safe).
+  static const PanelTable& instance();
+
+  /// Every placement with edge 0 == s: triangles first, then quads; each group in a fixed
+  /// order (by the id of edge 1, then edge 2).
+  const std::vector<Placement>& placements(Strut s) const { return table_[s.id()]; }
+  /// Number of leading triangle placements in placements(s).
+  int triangleCount(Strut s) const { return triangleCount_[s.id()]; }
+  /// 29 triangle classes first, then 118 quad classes.
+  const std::vector<PanelClass>& classes() const { return classes_; }
+  const PanelClass& panelClass(int i) const { return classes_[i]; }
+  int triangleCount() const { return numTriangles_; }  ///< number of triangle classes (29)
+  int quadCount() const { return numQuads_; }          ///< number of quad classes (118)
+  int parallelogramCount() const;                      ///< quad classes that are parallelograms (45)
+
+  /// Panel class of an exact polygon (3 or 4 corners in order, either orientation), or -1 if it
+  /// is not a panel of P (not all edges struts, not planar, not strictly convex, adjacent edges
+  /// parallel, ...).
+  int classify(const std::vector<GVec3>& corners) const;
+  /// Panel class of a cyclic edge-kind sequence (3 or 4 kinds, any rotation/direction), or -1.
+  int classOfKinds(const std::vector<StrutKind>& kinds) const;
+
+  /// Average number of triangle / quad placements per strut, over all 186 struts.
+  double averageTriangles() const;
+  double averageQuads() const;
+  /// Total placements in the table.
+  long totalTrianglePlacements() const { return totalTri_; }
+  long totalQuadPlacements() const { return totalQuad_; }
+  /// Seconds spent building the table (wall clock).
+  double buildSeconds() const { return buildSeconds_; }
+
+private:
+  PanelTable();
+  std::array<std::vector<Placement>, kNumStruts> table_;
+  std::array<int, kNumStruts> triangleCount_{};
+  std::vector<PanelClass> classes_;
+  std::vector<int> triClass_, quadClass_;  // canonical kind code -> class index or -1
+  int numTriangles_ = 0, numQuads_ = 0;
+  long totalTri_ = 0, totalQuad_ = 0;
+  double buildSeconds_ = 0;
+};
+
+/// Canonical cyclic sequence of kind indices: smallest over rotations and reversals.
+std::vector<int> canonicalKindSequence(const std::vector<int>& kinds);
+
+}  // namespace zome
