@@ -1,0 +1,86 @@
+#pragma once
+/// @file grow_options.hpp
+/// Parameters of the growing engine (GrowOptions), limits of one run (RunLimits) and the counters
+/// a run produces (GrowStats). One name and one default per parameter, shared by the CLI flags,
+/// the GUI toolbox and script slots. See docs/engine.md for the reasoning behind each default.
+#include <array>
+#include <atomic>
+#include <string>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "zome/events.hpp"
+
+namespace zome {
+
+struct GrowOptions {
+  /// World length of a b0 strut (centre to centre). Required (> 0); no default scale is guessed.
+  double b0World = 0.0;
+  /// World point where the first panel is placed (its corner 0 is the lattice origin). Default 0.
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();
+  /// Global node orientation (proper rotation, lattice → world). Default identity (vZome's).
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  /// Weight of orientation vs closeness energy in the panel cost, [0, 1]. Default 2/3 [Zimmer 2014].
+  double alpha = 2.0 / 3.0;
+  /// Cost sample density (regular grid steps per panel edge, >= 1). Default 3.
+  int costSamples = 3;
+  /// Maximal number of panels in one segment fill (recursion depth of OptFill), 1..8. Default 5.
+  int maxDepth = 5;
+  /// Candidate panels examined per fill before the search settles for the best fill found, >= 100.
+  /// Default 60000 (rarely reached; it bounds the worst case).
+  long fillBudget = 60000;
+  /// A panel whose normal is tilted more than this (degrees) against the surface normal at the
+  /// active node is not tried. (0, 180]. Default 75.
+  double maxTiltDeg = 75.0;
+  /// Boundary rule: a new node is admissible only if its distance to S is at most this (in b0). Default 0.75.
+  double maxNodeDistance = 0.75;
+  /// Boundary rule: a new node whose projection lies on ∂S (beside or past the rim) is admissible
+  /// only if it is within this distance of S (in b0), i.e. the model may overhang the rim by this
+  /// much. 0 forbids any node past the rim. Default 0.35.
+  double rimOverhang = 0.35;
+  /// Deadlock repairs allowed in one run, >= 0. Default 40.
+  int maxRepairs = 40;
+  /// Largest deletion radius multiplier (× the longest strut) at one place, >= 1. Default 3.
+  int maxRepairLevel = 3;
+  /// Times a front node may fail to be filled before it is finished for good, >= 1. Default 4.
+  int maxAttemptsPerNode = 4;
+  /// Safety bound on the model size, >= 1. Default 200000 panels.
+  int maxPanels = 200000;
+  /// OpenMP threads for candidate evaluation; 0 = the OpenMP default. The result never depends on it.
+  int threads = 0;
+  /// Minimal seconds between progress events. Default 0.25.
+  double progressInterval = 0.25;
+
+  /// Throws OptionsError naming the field, its value and the allowed range.
+  void validate() const;
+  nlohmann::json toJson() const;
+};
+
+/// When a run stops (each limit <= 0 / nullptr means "no limit").
+struct RunLimits {
+  double timeLimitSeconds = 0;               ///< wall clock limit of run()
+  long maxSteps = 0;                         ///< grow steps (segment fills attempted)
+  const std::atomic<bool>* cancel = nullptr; ///< set to true from anywhere (e.g. a SIGINT handler) to stop
+};
+
+/// Counters of a run (cumulative over step()/run() calls).
+struct GrowStats {
+  long steps = 0;                 ///< segments attempted
+  long fills = 0;                 ///< fills committed (the initial panel counts as one)
+  long candidates = 0;            ///< candidate panels examined
+  std::array<long, kNumPruneReasons> pruned{};  ///< candidates pruned per reason
+  long budgetExhausted = 0;       ///< fills whose search hit GrowOptions::fillBudget
+  int deadlocks = 0;              ///< segments without a valid fill away from the boundary
+  int repairs = 0;                ///< deletions performed (the "fixes" of the paper's Table 1)
+  int panelsRemoved = 0;          ///< panels deleted by repairs
+  int finishedBoundary = 0;       ///< front nodes finished by the boundary rule
+  int finishedGivenUp = 0;        ///< front nodes given up after retries / exhausted repairs
+  long costEvaluations = 0;       ///< panel costs computed (cache misses)
+  long projections = 0;           ///< node projections computed (cache misses)
+  double seconds = 0;             ///< wall clock spent in step()
+  std::string stopReason;         ///< "done", "time limit", "step limit", "cancelled" (empty while running)
+  nlohmann::json toJson() const;
+};
+
+}  // namespace zome

@@ -1,0 +1,104 @@
+#pragma once
+/// @file grower.hpp
+/// The harmonic advancing-front growing engine [Zimmer et al. 2014, §3]: an initial panel at the
+/// start point, then, in order of arrival time G(π(v)) of the front nodes, one optimal segment fill
+/// per step (§3.2: purely convex node → its convex segment; convex node with a concave neighbour →
+/// the most concave neighbour's concave segment; concave node → its concave segment, grown both
+/// ways while the angle sum stays below 360°). Segments without a valid fill are finished at the
+/// boundary of S, or repaired by deleting the panels around them (§3.6).
+///
+/// The grower only sees a SurfaceQuery (analytic surfaces in tests, zome::Surface in the pipeline).
+/// Every step leaves a valid model: step(), run() and cancellation never expose a half-made fill.
+/// The result is deterministic: the same surface and options give the same model, whatever the
+/// number of threads.
+#include <atomic>
+#include <memory>
+#include <vector>
+
+#include "zome/events.hpp"
+#include "zome/front.hpp"
+#include "zome/grow_options.hpp"
+#include "zome/model.hpp"
+#include "zome/surface_query.hpp"
+
+namespace zome {
+
+class SurfaceCache;
+
+/// One deadlock repair, as recorded for reports and the GUI.
+struct RepairRecord {
+  long step = 0;
+  Eigen::Vector3d where = Eigen::Vector3d::Zero();  ///< world centre
+  double radius = 0;                               ///< world radius
+  int level = 1;                                   ///< multiplier of the longest strut
+  int panelsRemoved = 0;
+};
+
+class Grower {
+public:
+  /// @throws OptionsError if `options` is invalid. The surface must outlive the grower.
+  Grower(const SurfaceQuery& surface, const GrowOptions& options, Observer* observer = nullptr);
+  ~Grower();
+  Grower(const Grower&) = delete;
+  Grower& operator=(const Grower&) = delete;
+
+  /// One step: the initial panel (first call), then one segment fill attempt (fill, finish at the
+  /// boundary, or repair). Returns false when there is nothing left to grow.
+  /// @throws InputError if no initial panel fits the surface at the start point.
+  bool step();
+  /// Steps until done or a limit is reached; GrowStats::stopReason tells which.
+  void run(const RunLimits& limits = {});
+  bool done() const { return done_; }
+
+  /// The current model (live nodes in creation order, i.e. arrival order; live panels in
+  /// creation order), with the lattice → world transform and the run's parameters in `extra`.
+  ZomeModel model() const;
+  const GrowStats& stats() const { return stats_; }
+  const GrowOptions& options() const { return options_; }
+  const Transform& transform() const { return transform_; }
+  const std::vector<RepairRecord>& repairs() const { return repairs_; }
+  /// The exact working state (for viewers and tests; read only).
+  const FrontMesh& state() const { return Z_; }
+  /// Front angle A(v) in degrees of front node v (see frontAngle).
+  double angle(int v);
+  /// The segment (node ids u0 … u(n+1)) that the rules of §3.2 choose for popped front node v, and its kind.
+  std::vector<int> segmentFor(int v, SegmentKind* kind = nullptr);
+
+private:
+  void placeInitialPanel();
+  void push(int v);
+  int pop();
+  void emitProgress(bool force);
+  void finishNodes(const std::vector<int>& nodes, bool boundary);
+  bool repair(const std::vector<int>& segment);
+
+  const SurfaceQuery& surface_;
+  GrowOptions options_;
+  Observer* observer_;
+  Transform transform_;
+  std::unique_ptr<SurfaceCache> cache_;
+  FrontMesh Z_;
+  GrowStats stats_;
+  std::vector<RepairRecord> repairs_;
+  struct Tag {
+    GVec3 where;
+    int level;
+  };
+  std::vector<Tag> tags_;
+  struct Entry {
+    double g;
+    int node;
+    long version;
+    bool operator>(const Entry& o) const { return g != o.g ? g > o.g : node > o.node; }
+  };
+  std::vector<Entry> heap_;
+  std::vector<long> version_;
+  std::vector<char> finished_;
+  std::vector<int> attempts_;
+  bool started_ = false;
+  bool done_ = false;
+  double lastProgress_ = -1;
+  double runStart_ = 0;
+};
+
+}  // namespace zome

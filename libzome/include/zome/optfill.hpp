@@ -1,0 +1,106 @@
+#pragma once
+/// @file optfill.hpp
+/// The optimal segment filling of [Zimmer et al. 2014, §3.2.1, Algorithm 1] on the exact state Z.
+///
+/// A segment is a run of front nodes u0 … u(n+1) (Z on the left of u0 → u1 → …); the inner nodes
+/// u1 … un must be covered. The fill is built left to right: each level attaches one panel of
+/// Panels(s) outside Z on the active strut s = (x → u), the front strut that points to the first
+/// uncovered inner node u; the panel contains the reversed strut (u → x). Its other corners are new
+/// nodes, except for a tail that runs back along the front (… u(k+2) → u(k+1) → u): that is the
+/// closure, and it covers u (and every inner node the tail passes). Any other coincidence with an
+/// existing node is a topology change and is pruned. See docs/engine.md for the pruning rules.
+///
+/// SurfaceCache holds the projections of nodes and the costs of placed panels (a panel's cost
+/// depends only on its anchor node, strut and placement), shared by all fills of a run.
+#include <array>
+#include <limits>
+#include <unordered_map>
+#include <vector>
+
+#include "zome/cost.hpp"
+#include "zome/events.hpp"
+#include "zome/front.hpp"
+#include "zome/grow_options.hpp"
+#include "zome/model.hpp"
+#include "zome/surface_query.hpp"
+
+namespace zome {
+
+/// Projections of lattice points and costs of placed panels, cached for the whole run.
+/// The prefetch* calls evaluate missing entries in parallel (OpenMP); lookups are sequential.
+class SurfaceCache {
+public:
+  SurfaceCache(const SurfaceQuery& surface, const Transform& transform, double b0World, const CostOptions& cost);
+
+  Eigen::Vector3d world(const GVec3& p) const { return transform_.apply(p); }
+  const Transform& transform() const { return transform_; }
+  double b0World() const { return b0World_; }
+  const SurfaceQuery& surface() const { return surface_; }
+
+  /// π of the world position of lattice point p.
+  const SurfacePoint& at(const GVec3& p);
+  void prefetch(const std::vector<GVec3>& points);
+
+  /// Cost of placement `placement` of strut `strut` anchored (corner 0) at lattice point `anchor`.
+  double cost(const GVec3& anchor, int strut, int placement);
+  struct CostRequest {
+    GVec3 anchor;
+    int strut = -1;
+    int placement = -1;
+  };
+  void prefetchCosts(const std::vector<CostRequest>& requests);
+
+  long projections() const { return projections_; }
+  long costEvaluations() const { return costEvaluations_; }
+
+private:
+  struct Key {
+    GVec3 anchor;
+    int code;
+    bool operator==(const Key& o) const { return code == o.code && anchor == o.anchor; }
+  };
+  struct KeyHash {
+    size_t operator()(const Key& k) const noexcept { return std::hash<GVec3>()(k.anchor) * 31 + (size_t)k.code; }
+  };
+  double computeCost(const GVec3& anchor, int strut, int placement) const;
+
+  const SurfaceQuery& surface_;
+  Transform transform_;
+  double b0World_;
+  CostOptions costOptions_;
+  std::unordered_map<GVec3, SurfacePoint> points_;
+  std::unordered_map<Key, double, KeyHash> costs_;
+  long projections_ = 0, costEvaluations_ = 0;
+};
+
+/// Front angle A(v) in degrees, [0, 360): the angle at v on the uncovered side between the front
+/// struts v→prev and v→next, measured counter-clockwise about the surface normal at π(v), in the
+/// tangent plane there. A > 180 means convex (the front bulges out).
+double frontAngle(const Eigen::Vector3d& prev, const Eigen::Vector3d& v, const Eigen::Vector3d& next,
+                  const Eigen::Vector3d& normal);
+
+/// One panel of a fill, as it will be committed.
+struct PlannedPanel {
+  std::vector<GVec3> corners;  ///< CCW; corners[0] is the active strut's end node (the anchor)
+  int panelClass = -1;
+  int strut = -1;              ///< Strut::id() of the active strut reversed (edge 0 of the placement)
+  int placement = -1;          ///< index into PanelTable::placements(strut)
+  double cost = 0;
+};
+
+struct FillResult {
+  bool found = false;
+  double cost = std::numeric_limits<double>::infinity();  ///< penalised: Σ cost · f(Amin) · f(Amax)
+  double rawCost = 0;                                     ///< Σ cost
+  std::vector<PlannedPanel> panels;
+  long candidates = 0;                                    ///< candidates examined
+  std::array<long, kNumPruneReasons> pruned{};
+  bool budgetExhausted = false;
+};
+
+/// Computes the optimal fill of `segment` (node ids u0 … u(n+1), n >= 1) of Z.
+/// @param observer receives candidateTried events when it wants them (may be nullptr).
+FillResult optFill(const FrontMesh& Z, const std::vector<int>& segment, SurfaceCache& cache,
+                   const GrowOptions& options, Observer* observer = nullptr, long step = 0);
+
+}  // namespace zome

@@ -1,0 +1,23 @@
+#pragma once
+/// @file repair.hpp
+/// Deadlock repair [Zimmer et al. 2014, §3.6]: delete the panels around a segment that cannot be
+/// filled so that the ordinary growth re-fills the gap. Deletion never breaks the disk: panels are
+/// peeled off the front one at a time, each only when its removal keeps Z a disk
+/// (FrontMesh::peelable), until no panel of the deletion set can be peeled any more.
+#include <vector>
+
+#include "zome/front.hpp"
+
+namespace zome {
+
+struct RemovedPanel {
+  int id = -1;
+  std::vector<GVec3> corners;
+};
+
+/// Removes (by peeling) the live panels having a corner within `radius` (lattice units) of one of
+/// `centres`, in ascending id order, repeated until nothing more can be peeled. Returns what was
+/// removed, in removal order. Z stays a disk with at least one panel.
+std::vector<RemovedPanel> peelAround(FrontMesh& Z, const std::vector<GVec3>& centres, double radius);
+
+}  // namespace zome

@@ -1,0 +1,448 @@
+#include "zome/grower.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "zome/error.hpp"
+#include "zome/optfill.hpp"
+#include "zome/panels.hpp"
+#include "zome/repair.hpp"
+
+namespace zome {
+
+namespace {
+double now() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+void setThreads(int threads) {
+#ifdef _OPENMP
+  if (threads > 0) omp_set_num_threads(threads);
+#else
+  (void)threads;
+#endif
+}
+}  // namespace
+
+Grower::Grower(const SurfaceQuery& surface, const GrowOptions& options, Observer* observer)
+    : surface_(surface), options_(options), observer_(observer) {
+  options_.validate();
+  transform_.scale = options_.b0World / Lattice::b0Length();
+  transform_.rotation = options_.rotation;
+  transform_.translation = options_.start;
+  CostOptions co;
+  co.alpha = options_.alpha;
+  co.samplesPerEdge = options_.costSamples;
+  cache_ = std::make_unique<SurfaceCache>(surface_, transform_, options_.b0World, co);
+}
+
+Grower::~Grower() = default;
+
+void Grower::push(int v) {
+  const size_t n = (size_t)Z_.nodeCount();
+  if (version_.size() < n) {
+    version_.resize(n, 0);
+    finished_.resize(n, 0);
+    attempts_.resize(n, 0);
+  }
+  if (!Z_.onFront(v) || finished_[v]) return;
+  ++version_[v];
+  heap_.push_back({cache_->at(Z_.position(v)).field, v, version_[v]});
+  std::push_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
+}
+
+int Grower::pop() {
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
+    const Entry e = heap_.back();
+    heap_.pop_back();
+    if (e.version != version_[e.node] || !Z_.onFront(e.node) || finished_[e.node]) continue;
+    return e.node;
+  }
+  return -1;
+}
+
+double Grower::angle(int v) {
+  const int p = Z_.frontPrev(v), n = Z_.frontNext(v);
+  ZOME_ASSERT(p >= 0 && n >= 0, "angle of a node that is not on the front");
+  return frontAngle(cache_->world(Z_.position(p)), cache_->world(Z_.position(v)), cache_->world(Z_.position(n)),
+                    cache_->at(Z_.position(v)).normal);
+}
+
+std::vector<int> Grower::segmentFor(int v, SegmentKind* kind) {
+  const int fs = Z_.frontSize();
+  auto isFinished = [&](int x) { return x < (int)finished_.size() && finished_[x]; };
+  auto concave = [&](int x) { return !isFinished(x) && angle(x) < 180.0; };
+  int centre = v;
+  const double av = angle(v);
+  if (av >= 180.0) {
+    const int p = Z_.frontPrev(v), n = Z_.frontNext(v);
+    const bool cp = concave(p), cn = fs > 3 && concave(n);
+    if (!cp && !cn) {
+      if (kind) *kind = SegmentKind::Convex;
+      return {p, v, n};
+    }
+    if (cp && cn) centre = angle(p) <= angle(n) ? p : n;
+    else centre = cp ? p : n;
+  }
+  if (kind) *kind = SegmentKind::Concave;
+  // Concave segment around `centre`: grow both ways over concave nodes while Σ A < 360°.
+  std::vector<int> inner{centre};
+  double sum = angle(centre);
+  int left = Z_.frontPrev(centre), right = Z_.frontNext(centre);
+  bool grew = true;
+  while (grew && (int)inner.size() + 2 < fs) {
+    grew = false;
+    if (concave(left) && sum + angle(left) < 360.0 && left != right) {
+      sum += angle(left);
+      inner.insert(inner.begin(), left);
+      left = Z_.frontPrev(left);
+      grew = true;
+    }
+    if ((int)inner.size() + 2 >= fs) break;
+    if (concave(right) && sum + angle(right) < 360.0 && left != right) {
+      sum += angle(right);
+      inner.push_back(right);
+      right = Z_.frontNext(right);
+      grew = true;
+    }
+  }
+  std::vector<int> seg{left};
+  seg.insert(seg.end(), inner.begin(), inner.end());
+  seg.push_back(right);
+  return seg;
+}
+
+void Grower::placeInitialPanel() {
+  const Lattice& L = Lattice::instance();
+  const PanelTable& T = PanelTable::instance();
+  const GVec3 origin{};
+  const SurfacePoint& sp0 = cache_->at(origin);
+  const double b0 = options_.b0World;
+  // Candidates: every placement of every strut with its start node at the start point. A panel is
+  // tried only if it is nearly tangent (the best fit always is), and satisfies the boundary rule.
+  for (double tilt : {30.0, options_.maxTiltDeg}) {
+    const double cosTilt = std::cos(tilt * M_PI / 180.0);
+    std::vector<SurfaceCache::CostRequest> req;
+    std::vector<GVec3> pts;
+    for (int s = 0; s < kNumStruts; ++s) {
+      const auto& places = T.placements(Strut::fromId(s));
+      for (int i = 0; i < (int)places.size(); ++i) {
+        const Eigen::Vector3d n = transform_.applyDirection(places[i].normal.toDouble()).normalized();
+        if (n.dot(sp0.normal) < cosTilt) continue;
+        req.push_back({origin, s, i});
+        for (int j = 1; j < places[i].corners; ++j) pts.push_back(places[i].offset[j]);
+      }
+    }
+    cache_->prefetch(pts);
+    std::vector<SurfaceCache::CostRequest> ok;
+    for (const auto& r : req) {
+      const Placement& pl = T.placements(Strut::fromId(r.strut))[r.placement];
+      bool admissible = true;
+      for (int j = 1; j < pl.corners && admissible; ++j) {
+        const SurfacePoint& sp = cache_->at(pl.offset[j]);
+        admissible = !sp.onBoundary && sp.distance <= options_.maxNodeDistance * b0;
+      }
+      if (admissible) ok.push_back(r);
+    }
+    cache_->prefetchCosts(ok);
+    double best = std::numeric_limits<double>::infinity();
+    const SurfaceCache::CostRequest* pick = nullptr;
+    for (const auto& r : ok) {
+      const double c = cache_->cost(origin, r.strut, r.placement);
+      if (c < best) {  // strict: ties keep the first (strut id, placement index) order
+        best = c;
+        pick = &r;
+      }
+    }
+    stats_.candidates += (long)req.size();
+    if (!pick) continue;
+    const Placement& pl = T.placements(Strut::fromId(pick->strut))[pick->placement];
+    std::vector<GVec3> corners(pl.offset.begin(), pl.offset.begin() + pl.corners);
+    std::vector<int> created;
+    const int id = Z_.addPanel(corners, pl.panelClass, &created);
+    ++stats_.fills;
+    for (int v : created) push(v);
+    if (observer_) {
+      FillEvent e;
+      e.step = stats_.steps;
+      e.panels = {id};
+      e.corners = {corners};
+      e.newNodes = created;
+      e.cost = best;
+      e.candidates = (long)req.size();
+      e.initial = true;
+      observer_->fillCommitted(e);
+    }
+    (void)L;
+    return;
+  }
+  throw InputError("no Zome panel fits the surface at the start point (" + std::to_string(options_.start.x()) + ", " +
+                   std::to_string(options_.start.y()) + ", " + std::to_string(options_.start.z()) +
+                   "); the scale may be too large for the surface, or the start lies on its rim");
+}
+
+void Grower::finishNodes(const std::vector<int>& nodes, bool boundary) {
+  for (int v : nodes) {
+    if (v < 0 || v >= (int)finished_.size() || finished_[v]) continue;
+    finished_[v] = 1;
+    ++attempts_[v];
+    if (boundary) ++stats_.finishedBoundary;
+    else ++stats_.finishedGivenUp;
+    if (observer_) {
+      FinishedEvent e;
+      e.step = stats_.steps;
+      e.node = v;
+      e.position = Z_.position(v);
+      e.boundary = boundary;
+      observer_->nodeFinished(e);
+    }
+  }
+}
+
+bool Grower::repair(const std::vector<int>& segment) {
+  if (stats_.repairs >= options_.maxRepairs) return false;
+  const double longest = Lattice::instance().longestStrut();
+  std::vector<GVec3> centres;
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (int v : segment) {
+    centres.push_back(Z_.position(v));
+    c += Z_.position(v).toDouble();
+  }
+  c /= (double)segment.size();
+  // Tagged places: a problem near an earlier repair gets a larger radius (1×, 2×, … longest strut).
+  int level = 1;
+  Tag* tag = nullptr;
+  for (Tag& t : tags_)
+    if ((t.where.toDouble() - c).norm() <= 2.0 * longest) {
+      tag = &t;
+      break;
+    }
+  if (tag) level = tag->level + 1;
+  if (level > options_.maxRepairLevel) return false;
+  if (tag) tag->level = level;
+  else tags_.push_back({Z_.position(segment[segment.size() / 2]), level});
+  const double radius = level * longest;
+  const std::vector<RemovedPanel> removed = peelAround(Z_, centres, radius);
+  if (removed.empty()) return false;
+  ++stats_.repairs;
+  stats_.panelsRemoved += (int)removed.size();
+  RepairRecord rec;
+  rec.step = stats_.steps;
+  rec.where = transform_.apply(c);
+  rec.radius = radius * transform_.scale;
+  rec.level = level;
+  rec.panelsRemoved = (int)removed.size();
+  repairs_.push_back(rec);
+  // Re-open the front around the hole.
+  for (const RemovedPanel& r : removed)
+    for (const GVec3& p : r.corners) {
+      const int v = Z_.findNode(p);
+      if (v >= 0 && Z_.onFront(v)) {
+        push(v);
+        if (v < (int)finished_.size()) finished_[v] = 0;
+        push(v);
+      }
+    }
+  for (int v : segment)
+    if (Z_.onFront(v)) {
+      finished_[v] = 0;
+      push(v);
+    }
+  if (observer_) {
+    RepairEvent e;
+    e.step = stats_.steps;
+    e.repair = stats_.repairs;
+    e.where = rec.where;
+    e.radius = rec.radius;
+    e.level = level;
+    for (const RemovedPanel& r : removed) {
+      e.removedPanels.push_back(r.id);
+      e.removedCorners.push_back(r.corners);
+    }
+    observer_->repaired(e);
+  }
+  return true;
+}
+
+void Grower::emitProgress(bool force) {
+  if (!observer_) return;
+  const double t = now();
+  if (!force && lastProgress_ >= 0 && t - lastProgress_ < options_.progressInterval) return;
+  lastProgress_ = t;
+  ProgressEvent e;
+  e.step = stats_.steps;
+  e.faces = Z_.livePanels();
+  e.frontSize = Z_.frontSize();
+  e.queueSize = (int)heap_.size();
+  e.fixes = stats_.repairs;
+  e.elapsed = stats_.seconds;
+  observer_->progress(e);
+}
+
+bool Grower::step() {
+  if (done_) return false;
+  const double t0 = now();
+  setThreads(options_.threads);
+  struct Timer {
+    GrowStats& s;
+    double t0;
+    SurfaceCache& c;
+    ~Timer() {
+      s.seconds += now() - t0;
+      s.projections = c.projections();
+      s.costEvaluations = c.costEvaluations();
+    }
+  } timer{stats_, t0, *cache_};
+  if (!started_) {
+    placeInitialPanel();
+    started_ = true;
+    emitProgress(false);
+    return true;
+  }
+  const int v = Z_.livePanels() >= options_.maxPanels ? -1 : pop();
+  if (v < 0) {
+    done_ = true;
+    return false;
+  }
+  SegmentKind kind;
+  const std::vector<int> seg = segmentFor(v, &kind);
+  const long step = stats_.steps++;
+  if (observer_) {
+    SegmentEvent e;
+    e.step = step;
+    e.poppedNode = v;
+    e.kind = kind;
+    e.nodes = seg;
+    for (int x : seg) {
+      e.positions.push_back(Z_.position(x));
+      e.angles.push_back(angle(x));
+    }
+    observer_->segmentChosen(e);
+  }
+  const FillResult r = optFill(Z_, seg, *cache_, options_, observer_, step);
+  stats_.candidates += r.candidates;
+  for (int i = 0; i < kNumPruneReasons; ++i) stats_.pruned[i] += r.pruned[i];
+  if (r.budgetExhausted) ++stats_.budgetExhausted;
+  const std::vector<int> inner(seg.begin() + 1, seg.end() - 1);
+  if (r.found) {
+    FillEvent e;
+    e.step = step;
+    e.cost = r.cost;
+    e.candidates = r.candidates;
+    e.coveredNodes = inner;
+    for (const PlannedPanel& p : r.panels) {
+      std::vector<int> created;
+      e.panels.push_back(Z_.addPanel(p.corners, p.panelClass, &created));
+      e.corners.push_back(p.corners);
+      e.newNodes.insert(e.newNodes.end(), created.begin(), created.end());
+    }
+    ++stats_.fills;
+    // The ends of the segment changed their front neighbourhood: let them try again.
+    for (int x : {seg.front(), seg.back()}) {
+      if (x < (int)finished_.size() && finished_[x] && attempts_[x] < options_.maxAttemptsPerNode) finished_[x] = 0;
+      push(x);
+    }
+    for (int x : e.newNodes) push(x);
+    if (observer_) observer_->fillCommitted(e);
+  } else if (r.pruned[(int)PruneReason::Boundary] > 0) {
+    finishNodes(inner, true);
+  } else {
+    ++stats_.deadlocks;
+    if (observer_) {
+      DeadlockEvent e;
+      e.step = step;
+      e.segment = seg;
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      for (int x : seg) c += Z_.position(x).toDouble();
+      e.where = transform_.apply(Eigen::Vector3d(c / (double)seg.size()));
+      e.pruned = r.pruned;
+      observer_->deadlock(e);
+    }
+    if (!repair(seg)) finishNodes(inner, false);
+  }
+  // A node that failed but was not finished (e.g. popped convex node whose neighbour's segment
+  // failed) must not spin: count the attempt.
+  if (!r.found && Z_.onFront(v) && !finished_[v]) {
+    if (++attempts_[v] >= options_.maxAttemptsPerNode) finishNodes({v}, false);
+    else push(v);
+  }
+  emitProgress(false);
+  return true;
+}
+
+void Grower::run(const RunLimits& limits) {
+  const double t0 = now();
+  stats_.stopReason.clear();
+  while (true) {
+    if ((limits.cancel && limits.cancel->load()) || (observer_ && observer_->cancelRequested())) {
+      stats_.stopReason = "cancelled";
+      break;
+    }
+    if (limits.timeLimitSeconds > 0 && now() - t0 >= limits.timeLimitSeconds) {
+      stats_.stopReason = "time limit";
+      break;
+    }
+    if (limits.maxSteps > 0 && stats_.steps >= limits.maxSteps) {
+      stats_.stopReason = "step limit";
+      break;
+    }
+    if (!step()) {
+      stats_.stopReason = "done";
+      break;
+    }
+  }
+  if (observer_) {
+    emitProgress(true);
+    ProgressEvent e;
+    e.step = stats_.steps;
+    e.faces = Z_.livePanels();
+    e.frontSize = Z_.frontSize();
+    e.fixes = stats_.repairs;
+    e.elapsed = stats_.seconds;
+    observer_->finished(e, stats_.stopReason);
+  }
+}
+
+ZomeModel Grower::model() const {
+  ZomeModel m;
+  m.transform = transform_;
+  std::vector<int> remap(Z_.nodeCount(), -1);
+  for (int v = 0; v < Z_.nodeCount(); ++v)
+    if (Z_.nodeAlive(v)) {
+      remap[v] = (int)m.nodes.size();
+      m.nodes.push_back(Z_.position(v));
+    }
+  nlohmann::json classes = nlohmann::json::array();
+  for (int p = 0; p < Z_.panelCount(); ++p) {
+    const FrontPanel& f = Z_.panel(p);
+    if (!f.alive) continue;
+    std::vector<int> face;
+    for (int i = 0; i < f.n; ++i) face.push_back(remap[f.v[i]]);
+    m.panels.push_back(face);
+    classes.push_back(f.panelClass);
+  }
+  nlohmann::json reps = nlohmann::json::array();
+  for (const RepairRecord& r : repairs_)
+    reps.push_back({{"step", r.step},
+                    {"where", {r.where.x(), r.where.y(), r.where.z()}},
+                    {"radius", r.radius},
+                    {"level", r.level},
+                    {"panelsRemoved", r.panelsRemoved}});
+  // No timings in the model: same input and options give a byte-identical file.
+  nlohmann::json stats = stats_.toJson();
+  stats.erase("seconds");
+  m.extra["engine"] = {{"parameters", options_.toJson()}, {"stats", stats}, {"repairs", reps},
+                       {"nodeOrder", "arrival"}};
+  m.extra["panel_classes"] = classes;
+  return m;
+}
+
+}  // namespace zome

@@ -1,0 +1,454 @@
+#include "zome/optfill.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "zome/error.hpp"
+#include "zome/geometry.hpp"
+#include "zome/intersect.hpp"
+#include "zome/panels.hpp"
+
+namespace zome {
+
+// ---------------------------------------------------------------------------------------------
+// SurfaceCache
+
+SurfaceCache::SurfaceCache(const SurfaceQuery& surface, const Transform& transform, double b0World,
+                           const CostOptions& cost)
+    : surface_(surface), transform_(transform), b0World_(b0World), costOptions_(cost) {}
+
+const SurfacePoint& SurfaceCache::at(const GVec3& p) {
+  auto it = points_.find(p);
+  if (it != points_.end()) return it->second;
+  ++projections_;
+  return points_.emplace(p, surface_.project(world(p))).first->second;
+}
+
+void SurfaceCache::prefetch(const std::vector<GVec3>& points) {
+  std::vector<GVec3> missing;
+  for (const GVec3& p : points)
+    if (!points_.count(p)) missing.push_back(p);
+  std::sort(missing.begin(), missing.end());
+  missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
+  if (missing.empty()) return;
+  std::vector<SurfacePoint> out(missing.size());
+  const long n = (long)missing.size();
+#pragma omp parallel for schedule(dynamic, 4) if (n > 8)
+  for (long i = 0; i < n; ++i) out[i] = surface_.project(world(missing[i]));
+  for (long i = 0; i < n; ++i) points_.emplace(missing[i], out[i]);
+  projections_ += n;
+}
+
+double SurfaceCache::computeCost(const GVec3& anchor, int strut, int placement) const {
+  const Placement& pl = PanelTable::instance().placements(Strut::fromId(strut))[placement];
+  std::vector<Eigen::Vector3d> corners;
+  for (int i = 0; i < pl.corners; ++i) corners.push_back(world(anchor + pl.offset[i]));
+  return panelCost(surface_, corners, b0World_, costOptions_);
+}
+
+double SurfaceCache::cost(const GVec3& anchor, int strut, int placement) {
+  const Key key{anchor, strut * 4096 + placement};
+  auto it = costs_.find(key);
+  if (it != costs_.end()) return it->second;
+  ++costEvaluations_;
+  const double c = computeCost(anchor, strut, placement);
+  costs_.emplace(key, c);
+  return c;
+}
+
+void SurfaceCache::prefetchCosts(const std::vector<CostRequest>& requests) {
+  std::vector<CostRequest> missing;
+  for (const CostRequest& r : requests)
+    if (!costs_.count(Key{r.anchor, r.strut * 4096 + r.placement})) missing.push_back(r);
+  if (missing.empty()) return;
+  std::vector<double> out(missing.size());
+  const long n = (long)missing.size();
+#pragma omp parallel for schedule(dynamic, 2) if (n > 4)
+  for (long i = 0; i < n; ++i) out[i] = computeCost(missing[i].anchor, missing[i].strut, missing[i].placement);
+  for (long i = 0; i < n; ++i) costs_.emplace(Key{missing[i].anchor, missing[i].strut * 4096 + missing[i].placement}, out[i]);
+  costEvaluations_ += n;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+double frontAngle(const Eigen::Vector3d& prev, const Eigen::Vector3d& v, const Eigen::Vector3d& next,
+                  const Eigen::Vector3d& normal) {
+  Eigen::Vector3d a = prev - v, b = next - v;
+  a -= normal * normal.dot(a);
+  b -= normal * normal.dot(b);
+  double deg = std::atan2(normal.dot(a.cross(b)), a.dot(b)) * 180.0 / M_PI;
+  if (deg < 0) deg += 360.0;
+  if (deg >= 360.0) deg -= 360.0;
+  return deg;
+}
+
+namespace {
+
+struct ChainNode {
+  GVec3 p;
+  int id = -1;         // Z node id, or -1 for a node created by this fill
+  bool inner = false;  // an original inner node of the segment, still to be covered
+};
+
+struct FillEdge {
+  GVec3 a, b;
+  int da, db;  // slot direction at a (towards b) and at b (towards a)
+};
+
+struct Candidate {
+  int index;
+  int m;
+  int b;  // length of the closure tail
+  std::array<GVec3, 4> q;
+  double cost = 0;
+};
+
+Eigen::AlignedBox3d boxOf(const std::vector<GVec3>& pts) {
+  Eigen::AlignedBox3d box;
+  for (const GVec3& p : pts) box.extend(p.toDouble());
+  return box;
+}
+
+// Conservative double prefilter for "p may lie on segment ab".
+bool nearSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double t = (p - a).dot(ab) / ab.squaredNorm();
+  if (t < -1e-9 || t > 1 + 1e-9) return false;
+  return (a + t * ab - p).squaredNorm() < 1e-8;
+}
+
+class Search {
+public:
+  Search(const FrontMesh& Z, const std::vector<int>& segment, SurfaceCache& cache, const GrowOptions& opt,
+         Observer* obs, long step)
+      : Z_(Z), cache_(cache), opt_(opt), obs_(obs), wantCandidates_(obs && obs->wantsCandidates()), step_(step) {
+    const Lattice& L = Lattice::instance();
+    ZOME_ASSERT(segment.size() >= 3, "a segment has at least one inner node");
+    std::vector<GVec3> segPos;
+    for (size_t i = 0; i < segment.size(); ++i) {
+      const int v = segment[i];
+      chain_.push_back({Z.position(v), v, i > 0 && i + 1 < segment.size()});
+      segPos.push_back(Z.position(v));
+    }
+    cache_.prefetch(segPos);
+    minG_ = std::numeric_limits<double>::infinity();
+    for (const GVec3& p : segPos) minG_ = std::min(minG_, cache_.at(p).field);
+    before_ = Z.position(Z.frontPrev(segment.front()));
+    after_ = Z.position(Z.frontNext(segment.back()));
+    cache_.prefetch({before_, after_});
+    cosTilt_ = std::cos(opt.maxTiltDeg * M_PI / 180.0);
+    // The neighbourhood a fill can reach: new nodes lie within a quad diagonal (< 2 longest struts)
+    // of a segment node.
+    Eigen::AlignedBox3d region = boxOf(segPos);
+    const double reach = 2.05 * L.longestStrut();
+    region = Eigen::AlignedBox3d(region.min().array() - reach, region.max().array() + reach);
+    for (int p : Z.panelsNear(region)) {
+      nbPanels_.push_back(Z.corners(p));
+      nbBoxes_.push_back(Z.panel(p).box);
+    }
+    for (int v : Z.nodesIn(region)) {
+      nbNodes_.push_back(Z.position(v));
+      nbNodesD_.push_back(Z.position(v).toDouble());
+    }
+    for (const auto& e : Z.strutsNear(region)) {
+      nbStruts_.push_back({Z.position(e.first), Z.position(e.second)});
+      nbStrutsD_.push_back({Z.position(e.first).toDouble(), Z.position(e.second).toDouble()});
+    }
+    hardLimit_ = 4 * opt.fillBudget;
+  }
+
+  FillResult run() {
+    recurse(0);
+    return std::move(result_);
+  }
+
+private:
+  void emit(int depth, int strut, int index, const Candidate& c, double cost, double fillCost, PruneReason r) {
+    if (r != PruneReason::None) ++result_.pruned[(int)r];
+    if (!wantCandidates_) return;
+    CandidateEvent e;
+    e.step = step_;
+    e.depth = depth;
+    e.strut = strut;
+    e.placement = index;
+    e.corners = c.m;
+    e.positions = c.q;
+    e.cost = cost;
+    e.fillCost = fillCost;
+    e.reason = r;
+    obs_->candidateTried(e);
+  }
+
+  bool isFillNode(const GVec3& p) const { return std::find(fresh_.begin(), fresh_.end(), p) != fresh_.end(); }
+
+  // Slot direction `d` of pre-existing node p (a Z node with id, or a node of this fill) in use?
+  bool slotUsed(const GVec3& p, int id, int d) const {
+    if (id >= 0 && Z_.slotNeighbour(id, d) >= 0) return true;
+    for (const FillEdge& e : fillEdges_)
+      if ((e.a == p && e.da == d) || (e.b == p && e.db == d)) return true;
+    return false;
+  }
+
+  bool edgeExists(const GVec3& a, int ida, const GVec3& b, int idb) const {
+    if (ida >= 0 && idb >= 0 && Z_.hasEdge(ida, idb)) return true;
+    for (const FillEdge& e : fillEdges_)
+      if ((e.a == a && e.b == b) || (e.a == b && e.b == a)) return true;
+    return false;
+  }
+
+  void complete() {
+    const double total0 = sum_;
+    // Front angles of the new front nodes (the chain), each in the tangent plane at its projection.
+    double amin = 360, amax = 0;
+    const int n = (int)chain_.size();
+    for (int i = 0; i < n; ++i) {
+      const GVec3& prev = i == 0 ? before_ : chain_[i - 1].p;
+      const GVec3& next = i == n - 1 ? after_ : chain_[i + 1].p;
+      const double a = frontAngle(cache_.world(prev), cache_.world(chain_[i].p), cache_.world(next),
+                                  cache_.at(chain_[i].p).normal);
+      amin = std::min(amin, a);
+      amax = std::max(amax, a);
+    }
+    const double total = total0 * anglePenalty(amin) * anglePenalty(amax);
+    if (!result_.found || total < result_.cost) {
+      result_.found = true;
+      result_.cost = total;
+      result_.rawCost = total0;
+      result_.panels = fill_;
+    }
+  }
+
+  void recurse(int depth) {
+    int k = -1;
+    for (int i = 0; i < (int)chain_.size(); ++i)
+      if (chain_[i].inner) {
+        k = i;
+        break;
+      }
+    if (k < 0) {
+      complete();
+      return;
+    }
+    if (depth >= opt_.maxDepth || stop_) return;
+    const Lattice& L = Lattice::instance();
+    const PanelTable& T = PanelTable::instance();
+    const ChainNode x = chain_[k - 1], u = chain_[k];
+    const auto s = L.strutFor(x.p - u.p);
+    ZOME_ASSERT(s.has_value(), "front edge is not a strut");
+    const int strut = s->id();
+    const std::vector<Placement>& places = T.placements(*s);
+
+    // Pass 1: topology (exact hash lookups only).
+    std::vector<Candidate> cands;
+    std::vector<GVec3> toProject;
+    for (int i = 0; i < (int)places.size(); ++i) {
+      const Placement& pl = places[i];
+      Candidate c;
+      c.index = i;
+      c.m = pl.corners;
+      for (int j = 0; j < c.m; ++j) c.q[j] = u.p + pl.offset[j];
+      int b = 0;
+      while (b + 1 <= c.m - 2 && k + b + 1 < (int)chain_.size() && chain_[k + b].inner &&
+             c.q[c.m - 1 - b] == chain_[k + b + 1].p)
+        ++b;
+      c.b = b;
+      ++result_.candidates;
+      bool ok = true;
+      for (int j = 2; j <= c.m - 1 - b && ok; ++j)
+        if (Z_.findNode(c.q[j]) >= 0 || isFillNode(c.q[j])) ok = false;
+      if (ok && c.m - 1 - b == 1) {  // a single new strut between two existing nodes
+        const ChainNode& end = chain_[k + b];
+        if (edgeExists(x.p, x.id, end.p, end.id)) ok = false;
+      }
+      if (!ok) {
+        emit(depth, strut, i, c, NAN, NAN, PruneReason::Topology);
+        continue;
+      }
+      for (int j = 2; j <= c.m - 1 - b; ++j) toProject.push_back(c.q[j]);
+      cands.push_back(c);
+    }
+    cache_.prefetch(toProject);
+
+    // Pass 2: arrival time, boundary rule, tilt.
+    const Eigen::Vector3d nu = cache_.at(u.p).normal;
+    const double b0 = cache_.b0World();
+    std::vector<Candidate> kept;
+    std::vector<SurfaceCache::CostRequest> requests;
+    for (const Candidate& c : cands) {
+      PruneReason r = PruneReason::None;
+      for (int j = 2; j <= c.m - 1 - c.b && r == PruneReason::None; ++j) {
+        const SurfacePoint& sp = cache_.at(c.q[j]);
+        const double limit = (sp.onBoundary ? opt_.rimOverhang : opt_.maxNodeDistance) * b0;
+        if (!(sp.distance <= limit)) r = PruneReason::Boundary;
+        else if (!(sp.field > minG_)) r = PruneReason::Arrival;
+      }
+      if (r == PruneReason::None) {
+        const Eigen::Vector3d n =
+            cache_.transform().applyDirection(places[c.index].normal.toDouble()).normalized();
+        if (n.dot(nu) < cosTilt_) r = PruneReason::Orientation;
+      }
+      if (r != PruneReason::None) {
+        emit(depth, strut, c.index, c, NAN, NAN, r);
+        continue;
+      }
+      kept.push_back(c);
+      requests.push_back({u.p, strut, c.index});
+    }
+    cache_.prefetchCosts(requests);
+    for (Candidate& c : kept) c.cost = cache_.cost(u.p, strut, c.index);
+    std::sort(kept.begin(), kept.end(), [](const Candidate& a, const Candidate& b) {
+      return a.cost != b.cost ? a.cost < b.cost : a.index < b.index;
+    });
+
+    // Pass 3: by increasing cost; bound, exact validity, recursion.
+    for (size_t ci = 0; ci < kept.size(); ++ci) {
+      const Candidate& c = kept[ci];
+      const Placement& pl = places[c.index];
+      if (stop_) {
+        for (size_t r = ci; r < kept.size(); ++r) ++result_.pruned[(int)PruneReason::Budget];
+        return;
+      }
+      ++expensive_;
+      if (expensive_ > hardLimit_ || (expensive_ > opt_.fillBudget && result_.found)) {
+        stop_ = true;
+        result_.budgetExhausted = true;
+        continue;
+      }
+      const double partial = sum_ + c.cost;
+      if (result_.found && partial >= result_.cost) {
+        emit(depth, strut, c.index, c, c.cost, partial, PruneReason::Cost);
+        for (size_t r = ci + 1; r < kept.size(); ++r) ++result_.pruned[(int)PruneReason::Cost];
+        return;  // sorted: every later candidate costs at least as much
+      }
+      const PruneReason r = validate(c, pl, k);
+      if (r != PruneReason::None) {
+        emit(depth, strut, c.index, c, c.cost, partial, r);
+        continue;
+      }
+      emit(depth, strut, c.index, c, c.cost, partial, PruneReason::None);
+      apply(c, pl, k, strut, depth);
+    }
+  }
+
+  PruneReason validate(const Candidate& c, const Placement& pl, int k) const {
+    const int m = c.m, b = c.b;
+    auto idOf = [&](int j) -> int {  // Z id of corner j if it is a chain node, -1 otherwise
+      if (j == 0) return chain_[k].id;
+      if (j == 1) return chain_[k - 1].id;
+      if (j >= m - b) return chain_[k + (m - j)].id;
+      return -1;
+    };
+    auto preExisting = [&](int j) { return j <= 1 || j >= m - b; };
+    // New struts: corner j → j+1 for j = 1 .. m-1-b (indices mod m).
+    for (int j = 1; j <= m - 1 - b; ++j) {
+      const int j1 = (j + 1) % m;
+      const int d = pl.edges[j].direction;
+      const int o = Lattice::instance().direction(d).opposite;
+      if (preExisting(j) && slotUsed(c.q[j], idOf(j), d)) return PruneReason::Slot;
+      if (preExisting(j1) && slotUsed(c.q[j1], idOf(j1), o)) return PruneReason::Slot;
+    }
+    // Struts through nodes and nodes inside struts.
+    for (int j = 1; j <= m - 1 - b; ++j) {
+      const GVec3& a = c.q[j];
+      const GVec3& e = c.q[(j + 1) % m];
+      const Eigen::Vector3d ad = a.toDouble(), ed = e.toDouble();
+      for (size_t i = 0; i < nbNodes_.size(); ++i)
+        if (nearSegment(nbNodesD_[i], ad, ed) && strictlyInsideSegment(nbNodes_[i], a, e)) return PruneReason::Strut;
+      for (const GVec3& f : fresh_)
+        if (strictlyInsideSegment(f, a, e)) return PruneReason::Strut;
+    }
+    for (int j = 2; j <= m - 1 - b; ++j) {
+      const Eigen::Vector3d qd = c.q[j].toDouble();
+      for (size_t i = 0; i < nbStruts_.size(); ++i)
+        if (nearSegment(qd, nbStrutsD_[i].first, nbStrutsD_[i].second) &&
+            strictlyInsideSegment(c.q[j], nbStruts_[i].first, nbStruts_[i].second))
+          return PruneReason::Strut;
+      for (const FillEdge& e : fillEdges_)
+        if (strictlyInsideSegment(c.q[j], e.a, e.b)) return PruneReason::Strut;
+    }
+    // Intersections with the neighbourhood and with the fill itself (exact).
+    const std::vector<GVec3> poly(c.q.begin(), c.q.begin() + m);
+    Eigen::AlignedBox3d box = boxOf(poly);
+    box = Eigen::AlignedBox3d(box.min().array() - 1e-6, box.max().array() + 1e-6);
+    for (size_t i = 0; i < nbPanels_.size(); ++i)
+      if (nbBoxes_[i].intersects(box) && panelsIntersect(poly, nbPanels_[i])) return PruneReason::Intersection;
+    for (size_t i = 0; i < fill_.size(); ++i)
+      if (fillBoxes_[i].intersects(box) && panelsIntersect(poly, fill_[i].corners)) return PruneReason::Intersection;
+    return PruneReason::None;
+  }
+
+  void apply(const Candidate& c, const Placement& pl, int k, int strut, int depth) {
+    const int m = c.m, b = c.b;
+    const std::vector<GVec3> poly(c.q.begin(), c.q.begin() + m);
+    // Save state.
+    const std::vector<ChainNode> savedChain = chain_;
+    const size_t freshSize = fresh_.size(), edgeSize = fillEdges_.size();
+    // New nodes, struts, chain.
+    std::vector<ChainNode> mid;
+    for (int j = 2; j <= m - 1 - b; ++j) {
+      fresh_.push_back(c.q[j]);
+      mid.push_back({c.q[j], -1, false});
+    }
+    for (int j = 1; j <= m - 1 - b; ++j) {
+      const int d = pl.edges[j].direction;
+      fillEdges_.push_back({c.q[j], c.q[(j + 1) % m], d, Lattice::instance().direction(d).opposite});
+    }
+    std::vector<ChainNode> next(chain_.begin(), chain_.begin() + k);
+    next.insert(next.end(), mid.begin(), mid.end());
+    next.insert(next.end(), chain_.begin() + k + b, chain_.end());
+    chain_ = std::move(next);
+    PlannedPanel pp;
+    pp.corners = poly;
+    pp.panelClass = pl.panelClass;
+    pp.strut = strut;
+    pp.placement = c.index;
+    pp.cost = c.cost;
+    fill_.push_back(pp);
+    Eigen::AlignedBox3d box = boxOf(poly);
+    fillBoxes_.push_back(Eigen::AlignedBox3d(box.min().array() - 1e-6, box.max().array() + 1e-6));
+    sum_ += c.cost;
+
+    recurse(depth + 1);
+
+    sum_ -= c.cost;
+    fill_.pop_back();
+    fillBoxes_.pop_back();
+    chain_ = savedChain;
+    fresh_.resize(freshSize);
+    fillEdges_.resize(edgeSize);
+  }
+
+  const FrontMesh& Z_;
+  SurfaceCache& cache_;
+  const GrowOptions& opt_;
+  Observer* obs_;
+  bool wantCandidates_;
+  long step_;
+  double minG_ = 0, cosTilt_ = 0;
+  GVec3 before_, after_;
+  std::vector<std::vector<GVec3>> nbPanels_;
+  std::vector<Eigen::AlignedBox3d> nbBoxes_;
+  std::vector<GVec3> nbNodes_;
+  std::vector<Eigen::Vector3d> nbNodesD_;
+  std::vector<std::pair<GVec3, GVec3>> nbStruts_;
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> nbStrutsD_;
+  std::vector<ChainNode> chain_;
+  std::vector<PlannedPanel> fill_;
+  std::vector<Eigen::AlignedBox3d> fillBoxes_;
+  std::vector<GVec3> fresh_;
+  std::vector<FillEdge> fillEdges_;
+  double sum_ = 0;
+  long expensive_ = 0, hardLimit_ = 0;
+  bool stop_ = false;
+  FillResult result_;
+};
+
+}  // namespace
+
+FillResult optFill(const FrontMesh& Z, const std::vector<int>& segment, SurfaceCache& cache,
+                   const GrowOptions& options, Observer* observer, long step) {
+  Search search(Z, segment, cache, options, observer, step);
+  return search.run();
+}
+
+}  // namespace zome
