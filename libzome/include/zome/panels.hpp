@@ -39,6 +39,8 @@ struct PanelClass {
   bool parallelogram = false;        ///< quad with sequence (a b a b): opposite edges parallel
   std::string name;                  ///< "T01".."T29", "Q001".."Q118"
   int placements = 0;                ///< number of placements of this class in the whole table
+  int shapes = 0;                    ///< distinct shapes (up to rigid motion and mirroring) among
+                                     ///< them: 1 for triangles, several for flexible quad sequences
 };
 
 /// One placement of a panel of P on a directed strut s (s starts at the origin).
@@ -69,6 +71,7 @@ public:
   int triangleCount() const { return numTriangles_; }  ///< number of triangle classes (29)
   int quadCount() const { return numQuads_; }          ///< number of quad classes (118)
   int parallelogramCount() const;                      ///< quad classes that are parallelograms (45)
+  int shapeCount() const;                              ///< distinct shapes over all classes
 
   /// Panel class of an exact polygon (3 or 4 corners in order, either orientation), or -1 if it
   /// is not a panel of P (not all edges struts, not planar, not strictly convex, adjacent edges

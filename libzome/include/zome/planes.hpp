@@ -26,8 +26,9 @@ constexpr int kNumPlanes = 121;
 struct Plane {
   int index = -1;               ///< 0..120, ordered by type, then by canonical normal
   int type = 0;                 ///< 1..6, see the file comment
-  GVec3 normal;                 ///< exact, primitive (smallest coefficients) with canonical sign:
-                                ///< the first non-zero coordinate is positive
+  GVec3 normal;                 ///< exact and reduced: integer content and powers of φ divided
+                                ///< out (smallest coefficients), first non-zero coordinate
+                                ///< positive; e.g. (1,0,0) for the plane x = 0
   std::vector<int> directions;  ///< the slot indices lying in the plane (both signs), ascending
   int blueAxes = 0, yellowAxes = 0, redAxes = 0;  ///< in-plane axes per colour
   int normalDirection = -1;     ///< a slot parallel to the normal (types 1-3; pointing like
@@ -49,6 +50,9 @@ public:
   int planeOfVectors(const GVec3& u, const GVec3& v) const;
   /// Number of planes of type 1..6 (element i is type i+1): {15, 6, 10, 30, 30, 30}.
   std::array<int, kNumPlaneTypes> countsPerType() const;
+  /// Turn from slot d0 to slot d1 about the normal of their plane planeOf(d0, d1):
+  /// sign of (v0 × v1) · normal, i.e. +1 counter-clockwise, -1 clockwise, 0 if parallel. Exact.
+  int turn(int d0, int d1) const { return turn_[d0][d1]; }
   /// True if slot d lies in plane p.
   bool contains(int p, int d) const { return inPlane_[p][d]; }
 
@@ -56,6 +60,7 @@ private:
   PlaneSet();
   std::vector<Plane> planes_;
   std::array<std::array<int, kNumDirections>, kNumDirections> pairPlane_{};
+  std::array<std::array<int8_t, kNumDirections>, kNumDirections> turn_{};
   std::vector<std::array<bool, kNumDirections>> inPlane_;
 };
 

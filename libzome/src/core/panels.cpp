@@ -14,15 +14,46 @@ namespace {
 // Strictly positive turn at a corner: (a × b) · n > 0.
 bool leftTurn(const GVec3& a, const GVec3& b, const GVec3& n) { return dot(cross(a, b), n).sign() > 0; }
 
-// Base-9 code of a canonical kind sequence (3 or 4 digits), used as a dense array index.
-int kindCode(const std::vector<int>& seq) {
-  int c = 0;
-  for (int k : seq) c = c * kNumStrutKinds + k;
-  return c;
+// Base-9 code of the canonical form of a cyclic kind sequence k[0..n): the smallest code over
+// all rotations and reversals (a dense array index; same order as the sequences).
+int canonicalKindCode(const int* k, int n) {
+  int best = -1;
+  for (int dir = 0; dir < 2; ++dir)
+    for (int r = 0; r < n; ++r) {
+      int c = 0;
+      for (int i = 0; i < n; ++i) c = c * kNumStrutKinds + (dir == 0 ? k[(r + i) % n] : k[(r + n - i) % n]);
+      if (best < 0 || c < best) best = c;
+    }
+  return best;
 }
 
 constexpr int kTriCodes = kNumStrutKinds * kNumStrutKinds * kNumStrutKinds;
 constexpr int kQuadCodes = kTriCodes * kNumStrutKinds;
+
+// Congruence key of a convex quad: (kinds, |d02|², |d13|²) minimised over rotations/reversals.
+std::array<int64_t, 8> quadShapeKey(const Placement& p, const Lattice& L) {
+  std::array<int, 4> k;
+  for (int i = 0; i < 4; ++i) k[i] = L.kind(p.edges[i]).index();
+  const Golden d[2] = {norm2(p.offset[2] - p.offset[0]), norm2(p.offset[3] - p.offset[1])};
+  std::array<int64_t, 8> best{};
+  bool first = true;
+  for (int dir = 0; dir < 2; ++dir)
+    for (int r = 0; r < 4; ++r) {
+      std::array<int64_t, 8> cand;
+      // New corner j is old corner r+j (or r-j when reversed): new edge i is old edge r+i (or
+      // r-i-1); in both cases the new diagonal 0-2 is old diagonal r%2, and 1-3 is (r+1)%2.
+      for (int i = 0; i < 4; ++i) cand[i] = dir == 0 ? k[(r + i) % 4] : k[(r + 7 - i) % 4];
+      const Golden& a = d[r % 2];
+      const Golden& b = d[(r + 1) % 2];
+      cand[4] = a.a;
+      cand[5] = a.b;
+      cand[6] = b.a;
+      cand[7] = b.b;
+      if (first || cand < best) best = cand;
+      first = false;
+    }
+  return best;
+}
 
 StrutKind kindFromIndex(int i) { return {(Color)(i / kNumLengths), i % kNumLengths}; }
 
@@ -73,17 +104,16 @@ PanelTable::PanelTable() {
         out.push_back(p);
       }
 
-      // Quads: the third edge lies in the plane of s and t (planarity), turns left at corner 2.
+      // Quads: the third edge lies in the plane of s and t (planarity). Strict convexity: every
+      // corner turns the same way as corner 1 about the plane normal (parallel edges turn 0).
+      const int sigma = P.turn(s.direction, t.direction);
       for (int du : P.plane(plane).directions) {
+        if (P.turn(t.direction, du) != sigma) continue;
         for (int lu = 0; lu < kNumLengths; ++lu) {
           const Strut u{du, lu};
-          const GVec3& vu = L.strutVector(u);
-          if (!leftTurn(vt, vu, n)) continue;
-          const GVec3 c3 = c2 + vu;
+          const GVec3 c3 = c2 + L.strutVector(u);
           auto c = L.strutFor(-c3);
-          if (!c) continue;
-          const GVec3& vc = L.strutVector(*c);
-          if (!leftTurn(vu, vc, n) || !leftTurn(vc, v, n)) continue;
+          if (!c || P.turn(du, c->direction) != sigma || P.turn(c->direction, s.direction) != sigma) continue;
           Placement p;
           p.corners = 4;
           p.offset = {GVec3{}, v, c2, c3};
@@ -96,58 +126,66 @@ PanelTable::PanelTable() {
     }
   }
 
-  // Pass 2: the classes are the distinct canonical kind sequences, sorted.
-  auto keyOf = [&L](const Placement& p) {
-    std::vector<int> k(p.corners);
+  // Pass 2: the classes are the distinct canonical kind sequences, in ascending order (for
+  // sequences of one length, the base-9 code orders like the sequence).
+  auto codeOf = [&L](const Placement& p) {
+    std::array<int, 4> k{};
     for (int i = 0; i < p.corners; ++i) k[i] = L.kind(p.edges[i]).index();
-    return canonicalKindSequence(k);
+    return canonicalKindCode(k.data(), p.corners);
   };
-  std::set<std::vector<int>> triKeys, quadKeys;
+  std::vector<char> usedTri(kTriCodes, 0), usedQuad(kQuadCodes, 0);
   for (int sid = 0; sid < kNumStruts; ++sid) {
-    for (const Placement& p : table_[sid]) triKeys.insert(keyOf(p));
-    for (const Placement& p : quads[sid]) quadKeys.insert(keyOf(p));
+    for (const Placement& p : table_[sid]) usedTri[codeOf(p)] = 1;
+    for (const Placement& p : quads[sid]) usedQuad[codeOf(p)] = 1;
   }
-  std::vector<int> triClass(kTriCodes, -1), quadClass(kQuadCodes, -1);
-  auto addClass = [this](const std::vector<int>& key) {
+  triClass_.assign(kTriCodes, -1);
+  quadClass_.assign(kQuadCodes, -1);
+  auto addClass = [this](int code, int corners) {
     PanelClass c;
     c.index = (int)classes_.size();
-    c.corners = (int)key.size();
+    c.corners = corners;
+    std::vector<int> key(corners);
+    for (int i = corners - 1; i >= 0; --i, code /= kNumStrutKinds) key[i] = code % kNumStrutKinds;
     for (int k : key) c.edgeKinds.push_back(kindFromIndex(k));
-    c.parallelogram = key.size() == 4 && key[0] == key[2] && key[1] == key[3];
+    c.parallelogram = corners == 4 && key[0] == key[2] && key[1] == key[3];
     char buf[16];
-    if (c.corners == 3)
+    if (corners == 3)
       std::snprintf(buf, sizeof buf, "T%02d", c.index + 1);
     else
       std::snprintf(buf, sizeof buf, "Q%03d", c.index - numTriangles_ + 1);
     c.name = buf;
     classes_.push_back(std::move(c));
   };
-  for (const auto& key : triKeys) {
-    triClass[kindCode(key)] = (int)classes_.size();
-    addClass(key);
-  }
+  for (int code = 0; code < kTriCodes; ++code)
+    if (usedTri[code]) {
+      triClass_[code] = (int)classes_.size();
+      addClass(code, 3);
+    }
   numTriangles_ = (int)classes_.size();
-  for (const auto& key : quadKeys) {
-    quadClass[kindCode(key)] = (int)classes_.size();
-    addClass(key);
-  }
+  for (int code = 0; code < kQuadCodes; ++code)
+    if (usedQuad[code]) {
+      quadClass_[code] = (int)classes_.size();
+      addClass(code, 4);
+    }
   numQuads_ = (int)classes_.size() - numTriangles_;
-  triClass_ = std::move(triClass);
-  quadClass_ = std::move(quadClass);
 
+  // Shapes: a triangle is fixed by its edge lengths; a convex quad by its edge lengths and its two
+  // squared diagonals (exact), canonical over the 8 relabelings of the loop.
+  std::vector<std::set<std::array<int64_t, 8>>> shapes(classes_.size());
   for (int sid = 0; sid < kNumStruts; ++sid) {
     std::vector<Placement>& out = table_[sid];
     triangleCount_[sid] = (int)out.size();
     totalTri_ += (long)out.size();
     totalQuad_ += (long)quads[sid].size();
+    out.reserve(out.size() + quads[sid].size());
     out.insert(out.end(), quads[sid].begin(), quads[sid].end());
-    out.shrink_to_fit();
     for (Placement& p : out) {
-      const auto key = keyOf(p);
-      p.panelClass = (p.corners == 3 ? triClass_ : quadClass_)[kindCode(key)];
+      p.panelClass = (p.corners == 3 ? triClass_ : quadClass_)[codeOf(p)];
       ++classes_[p.panelClass].placements;
+      if (p.corners == 4) shapes[p.panelClass].insert(quadShapeKey(p, L));
     }
   }
+  for (PanelClass& c : classes_) c.shapes = c.corners == 3 ? 1 : (int)shapes[c.index].size();
   buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -160,6 +198,12 @@ int PanelTable::parallelogramCount() const {
   return (int)std::count_if(classes_.begin(), classes_.end(), [](const PanelClass& c) { return c.parallelogram; });
 }
 
+int PanelTable::shapeCount() const {
+  int n = 0;
+  for (const PanelClass& c : classes_) n += c.shapes;
+  return n;
+}
+
 int PanelTable::classOfKinds(const std::vector<StrutKind>& kinds) const {
   if (kinds.size() != 3 && kinds.size() != 4) return -1;
   std::vector<int> k;
@@ -168,7 +212,7 @@ int PanelTable::classOfKinds(const std::vector<StrutKind>& kinds) const {
     if (i < 0 || i >= kNumStrutKinds) return -1;
     k.push_back(i);
   }
-  const int code = kindCode(canonicalKindSequence(k));
+  const int code = canonicalKindCode(k.data(), (int)k.size());
   return (kinds.size() == 3 ? triClass_ : quadClass_)[code];
 }
 

@@ -8,10 +8,14 @@ namespace zome {
 
 namespace {
 
-int64_t size(const GVec3& v) {
-  int64_t s = 0;
-  for (int64_t c : v.coefficients()) s += std::llabs(c);
-  return s;
+// Size of a representative: total |coefficient|, ties broken towards fewer φ terms.
+std::pair<int64_t, int64_t> size(const GVec3& v) {
+  int64_t s = 0, b = 0;
+  for (int i = 0; i < 3; ++i) {
+    s += std::llabs(v[i].a) + std::llabs(v[i].b);
+    b += std::llabs(v[i].b);
+  }
+  return {s, b};
 }
 
 GVec3 timesPhi(const GVec3& v) { return Golden::phi() * v; }
@@ -130,6 +134,10 @@ PlaneSet::PlaneSet() {
     for (int d1 = 0; d1 < kNumDirections; ++d1) {
       const bool par = parallel(L.direction(d0).vector0, L.direction(d1).vector0);
       ZOME_ASSERT(par == (pairPlane_[d0][d1] < 0), "every non-parallel pair of slots spans one plane");
+      if (!par) {
+        const GVec3 n = cross(L.direction(d0).vector0, L.direction(d1).vector0);
+        turn_[d0][d1] = (int8_t)dot(n, planes_[pairPlane_[d0][d1]].normal).sign();
+      }
     }
 }
 
