@@ -20,14 +20,24 @@ struct CostOptions {
 };
 
 /// Cost of a planar convex panel given by its world-space corners (CCW seen from its normal side).
+/// The panel normal n is Newell's normal of the corner loop; one surface.project() per sample.
 /// @param b0World world length of a b0 strut (the normalisation c).
+/// @throws InputError for a degenerate panel or a corner count other than 3 or 4,
+///         OptionsError for b0World <= 0 or invalid options.
 double panelCost(const SurfaceQuery& surface, const std::vector<Eigen::Vector3d>& corners, double b0World,
                  const CostOptions& options = {});
 
-/// The regular sample points of a panel (the same ones panelCost uses).
+/// The regular sample points of a panel (the same ones panelCost uses), k = samplesPerEdge:
+/// a triangle gives the barycentric grid (i/k, j/k, 1 − i/k − j/k), i + j <= k, i.e. (k+1)(k+2)/2
+/// points; a quad the bilinear grid of its corners, s, t in {0, 1/k, ..., 1}, i.e. (k+1)² points.
+/// Both contain the corners and k − 1 points per edge and do not depend on which corner is listed
+/// first or on the direction of the listing.
+/// @throws InputError unless there are 3 or 4 corners; OptionsError if samplesPerEdge < 1.
 std::vector<Eigen::Vector3d> panelSamples(const std::vector<Eigen::Vector3d>& corners, int samplesPerEdge);
 
-/// Pointy-angle penalty f(A), A in degrees in [0, 360]: 1 on [90, 270], smooth and increasing outside.
+/// Pointy-angle penalty f(A), A in degrees in [0, 360] (clamped): 1 on [90, 270], else
+/// 1 + ((90 − A')/w)² with A' = min(A, 360 − A) and w = 35/√0.2 ≈ 78.26°, so f(55°) = f(305°) = 1.2,
+/// f(0°) ≈ 2.32; C¹ at 90° and 270°. @throws NumericError for a non-finite angle.
 double anglePenalty(double angleDeg);
 
 }  // namespace zome
