@@ -77,36 +77,42 @@ PanelTable::PanelTable() {
   const Lattice& L = Lattice::instance();
   const PlaneSet& P = PlaneSet::instance();
 
-  // Pass 1: enumerate every placement on every strut (class still unknown).
-  std::array<std::vector<Placement>, kNumStruts> quads;
+  // Pass 1: enumerate every placement on every strut (class still unknown): triangles first,
+  // then quads, each in (edge 1, edge 2) order. A scratch buffer keeps one exact-size allocation
+  // per strut.
+  std::vector<Placement> scratch;
+  scratch.reserve(1024);
   for (int sid = 0; sid < kNumStruts; ++sid) {
     const Strut s = Strut::fromId(sid);
     const GVec3& v = L.strutVector(s);
-    std::vector<Placement>& out = table_[sid];
-    std::vector<Placement>& outQ = quads[sid];
+    scratch.clear();
+    // Triangles: the closing edge from corner 2 back to the start. A non-degenerate triangle
+    // turns the same way at all three corners, so it is strictly convex.
     for (int tid = 0; tid < kNumStruts; ++tid) {
       const Strut t = Strut::fromId(tid);
       const int plane = P.planeOf(s.direction, t.direction);
       if (plane < 0) continue;  // adjacent edges must not be parallel
       const GVec3& vt = L.strutVector(t);
       const GVec3 c2 = v + vt;
-      const GVec3 n = cross(v, vt);
-
-      // Triangle: the closing edge from corner 2 back to the start. A non-degenerate triangle
-      // turns the same way at all three corners, so it is strictly convex.
       if (auto c = L.strutFor(-c2)) {
-        Placement p;
+        Placement& p = scratch.emplace_back();
         p.corners = 3;
         p.offset = {GVec3{}, v, c2, GVec3{}};
         p.edges = {s, t, *c, Strut{}};
         p.plane = plane;
-        p.normal = n;
-        out.push_back(p);
+        p.normal = cross(v, vt);
       }
-
-      // Quads: the third edge lies in the plane of s and t (planarity). Strict convexity: every
-      // corner turns the same way as corner 1 about the plane normal (parallel edges turn 0).
+    }
+    triangleCount_[sid] = (int)scratch.size();
+    // Quads: the third edge lies in the plane of s and t (planarity). Strict convexity: every
+    // corner turns the same way as corner 1 about the plane normal (parallel edges turn 0).
+    for (int tid = 0; tid < kNumStruts; ++tid) {
+      const Strut t = Strut::fromId(tid);
+      const int plane = P.planeOf(s.direction, t.direction);
+      if (plane < 0) continue;
       const int sigma = P.turn(s.direction, t.direction);
+      const GVec3 c2 = v + L.strutVector(t);
+      const GVec3 n = cross(v, L.strutVector(t));
       for (int du : P.plane(plane).directions) {
         if (P.turn(t.direction, du) != sigma) continue;
         for (int lu = 0; lu < kNumLengths; ++lu) {
@@ -114,16 +120,16 @@ PanelTable::PanelTable() {
           const GVec3 c3 = c2 + L.strutVector(u);
           auto c = L.strutFor(-c3);
           if (!c || P.turn(du, c->direction) != sigma || P.turn(c->direction, s.direction) != sigma) continue;
-          Placement p;
+          Placement& p = scratch.emplace_back();
           p.corners = 4;
           p.offset = {GVec3{}, v, c2, c3};
           p.edges = {s, t, u, *c};
           p.plane = plane;
           p.normal = n;
-          outQ.push_back(p);
         }
       }
     }
+    table_[sid].assign(scratch.begin(), scratch.end());
   }
 
   // Pass 2: the classes are the distinct canonical kind sequences, in ascending order (for
@@ -134,10 +140,11 @@ PanelTable::PanelTable() {
     return canonicalKindCode(k.data(), p.corners);
   };
   std::vector<char> usedTri(kTriCodes, 0), usedQuad(kQuadCodes, 0);
-  for (int sid = 0; sid < kNumStruts; ++sid) {
-    for (const Placement& p : table_[sid]) usedTri[codeOf(p)] = 1;
-    for (const Placement& p : quads[sid]) usedQuad[codeOf(p)] = 1;
-  }
+  for (auto& list : table_)
+    for (Placement& p : list) {
+      p.panelClass = codeOf(p);  // the code for now; replaced by the class index below
+      (p.corners == 3 ? usedTri : usedQuad)[p.panelClass] = 1;
+    }
   triClass_.assign(kTriCodes, -1);
   quadClass_.assign(kQuadCodes, -1);
   auto addClass = [this](int code, int corners) {
@@ -173,14 +180,10 @@ PanelTable::PanelTable() {
   // squared diagonals (exact), canonical over the 8 relabelings of the loop.
   std::vector<std::set<std::array<int64_t, 8>>> shapes(classes_.size());
   for (int sid = 0; sid < kNumStruts; ++sid) {
-    std::vector<Placement>& out = table_[sid];
-    triangleCount_[sid] = (int)out.size();
-    totalTri_ += (long)out.size();
-    totalQuad_ += (long)quads[sid].size();
-    out.reserve(out.size() + quads[sid].size());
-    out.insert(out.end(), quads[sid].begin(), quads[sid].end());
-    for (Placement& p : out) {
-      p.panelClass = (p.corners == 3 ? triClass_ : quadClass_)[codeOf(p)];
+    totalTri_ += triangleCount_[sid];
+    totalQuad_ += (long)table_[sid].size() - triangleCount_[sid];
+    for (Placement& p : table_[sid]) {
+      p.panelClass = (p.corners == 3 ? triClass_ : quadClass_)[p.panelClass];
       ++classes_[p.panelClass].placements;
       if (p.corners == 4) shapes[p.panelClass].insert(quadShapeKey(p, L));
     }
