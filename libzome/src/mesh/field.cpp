@@ -13,10 +13,14 @@ namespace zome {
 
 namespace {
 
-// A vertex is on the boundary when a boundary halfedge leaves it (OpenMesh also calls isolated
-// vertices "boundary"; here they are not, so that they are reported instead of silently fixed).
-bool onBoundary(const TriMesh& mesh, TriMesh::VertexHandle v) {
-  return mesh.halfedge_handle(v).is_valid() && mesh.is_boundary(v);
+// A vertex is on the boundary when a boundary halfedge leaves it. Found from the halfedges, so
+// that it does not depend on OpenMesh's convention that a boundary vertex's own halfedge is a
+// boundary one; isolated vertices are not boundary vertices here (they are reported instead).
+std::vector<char> boundaryVertices(const TriMesh& mesh) {
+  std::vector<char> b(mesh.n_vertices(), 0);
+  for (auto h : mesh.halfedges())
+    if (mesh.is_boundary(h)) b[mesh.from_vertex_handle(h).idx()] = 1;
+  return b;
 }
 
 // Solves the uniform graph-Laplacian Dirichlet problem: rows of `values` at `fixed` vertices are
@@ -89,14 +93,15 @@ std::vector<double> harmonicField(const TriMesh& mesh, const std::vector<int>& s
   std::vector<char> fixed(n, 0);
   Eigen::MatrixXd values = Eigen::MatrixXd::Zero(n, 1);
   bool anyBoundary = false;
-  for (auto v : mesh.vertices())
-    if (onBoundary(mesh, v)) fixed[v.idx()] = 1, values(v.idx(), 0) = 1.0, anyBoundary = true;
+  const std::vector<char> boundary = boundaryVertices(mesh);
+  for (int v = 0; v < n; ++v)
+    if (boundary[v]) fixed[v] = 1, values(v, 0) = 1.0, anyBoundary = true;
   if (!anyBoundary) throw InputError("harmonic field: the mesh has no boundary (G = 1 needs a rim)");
   for (int s : sourceVertices) {
     if (s < 0 || s >= n)
       throw InputError("harmonic field: source vertex " + std::to_string(s) + " is out of range [0, " +
                        std::to_string(n) + ")");
-    if (onBoundary(mesh, TriMesh::VertexHandle(s)))
+    if (boundary[s])
       throw InputError("harmonic field: source vertex " + std::to_string(s) +
                        " lies on the boundary (where G = 1)");
     fixed[s] = 1;
@@ -159,12 +164,13 @@ std::vector<Eigen::Vector2d> harmonicDiscParametrization(const TriMesh& mesh) {
 
 int harmonicCentreVertex(const TriMesh& mesh) {
   const std::vector<Eigen::Vector2d> uv = harmonicDiscParametrization(mesh);
+  const std::vector<char> boundary = boundaryVertices(mesh);
   int best = -1, bestAny = -1;
   double bestD = 0, bestAnyD = 0;
   for (auto v : mesh.vertices()) {
     const double d = uv[v.idx()].squaredNorm();
     if (bestAny < 0 || d < bestAnyD) bestAny = v.idx(), bestAnyD = d;
-    if (onBoundary(mesh, v)) continue;
+    if (boundary[v.idx()]) continue;
     if (best < 0 || d < bestD) best = v.idx(), bestD = d;
   }
   return best >= 0 ? best : bestAny;

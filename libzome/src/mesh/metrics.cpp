@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include <Eigen/Geometry>
+
 #include "projection_cache.hpp"
 #include "zome/cost.hpp"
 #include "zome/error.hpp"

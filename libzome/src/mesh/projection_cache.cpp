@@ -169,10 +169,11 @@ MeshProjector::MeshProjector(const TriMesh& mesh) : tree_(triangles(mesh)) {
       }
     }
   }
-  vertexOnBoundary_.resize(mesh.n_vertices());
+  vertexOnBoundary_.assign(mesh.n_vertices(), false);
+  for (auto h : mesh.halfedges())
+    if (mesh.is_boundary(h)) vertexOnBoundary_[mesh.from_vertex_handle(h).idx()] = true;
   points_.resize(mesh.n_vertices());
   for (auto v : mesh.vertices()) {
-    vertexOnBoundary_[v.idx()] = mesh.is_boundary(v);
     const auto& p = mesh.point(v);
     points_[v.idx()] = {p[0], p[1], p[2]};
   }

@@ -13,7 +13,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "zome/trimesh.hpp"
 

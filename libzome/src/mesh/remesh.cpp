@@ -10,13 +10,15 @@ namespace zome::detail {
 
 void isotropicRemesh(TriMesh& mesh, double targetEdgeLength, int iterations) {
   namespace PMP = CGAL::Polygon_mesh_processing;
-  // Patch-boundary edges are constrained by default: split/collapsed along the rim, never
-  // flipped; relax_constraints lets rim vertices slide along the rim polyline so that the rim
-  // spacing evens out as well.
+  // Patch-boundary edges are constrained by default: split and collapsed along the rim, never
+  // flipped, their vertices not moved by smoothing (relax_constraints would let them slide, but
+  // CGAL's 1-D relaxation leaves the rim polyline where it bends).
   PMP::isotropic_remeshing(faces(mesh), targetEdgeLength, mesh,
-                           PMP::parameters::number_of_iterations(static_cast<unsigned>(iterations))
-                               .relax_constraints(true));
+                           PMP::parameters::number_of_iterations(static_cast<unsigned>(iterations)));
   mesh.garbage_collection();
+  // CGAL's graph traits do not keep OpenMesh's invariant that a boundary vertex's outgoing
+  // halfedge is a boundary halfedge, on which OpenMesh's is_boundary(v) and is_manifold(v) rely.
+  for (auto v : mesh.vertices()) mesh.adjust_outgoing_halfedge(v);
 }
 
 }  // namespace zome::detail

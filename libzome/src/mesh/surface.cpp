@@ -38,10 +38,13 @@ void requireDisk(const TriMesh& mesh) {
     const auto& p = mesh.point(v);
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
       throw InputError("surface vertex " + std::to_string(v.idx()) + " has a non-finite coordinate");
-    if (mesh.halfedge_handle(v).is_valid() && !mesh.is_manifold(v))
-      throw InputError("surface is non-manifold at vertex " + std::to_string(v.idx()) +
-                       " (several fans of faces meet there)");
   }
+  // Non-manifold vertex: more than one boundary halfedge leaves it (several fans of faces meet).
+  std::vector<int> boundaryOut(mesh.n_vertices(), 0);
+  for (auto h : mesh.halfedges())
+    if (mesh.is_boundary(h) && ++boundaryOut[mesh.from_vertex_handle(h).idx()] == 2)
+      throw InputError("surface is non-manifold at vertex " + std::to_string(mesh.from_vertex_handle(h).idx()) +
+                       " (several fans of faces meet there)");
   // Components, by a walk over faces.
   std::vector<char> seen(mesh.n_faces(), 0);
   int components = 0;
@@ -147,6 +150,7 @@ struct Surface::Impl {
   std::unique_ptr<detail::ProjectionCache<detail::MeshProjection>> cache;
   std::vector<double> field;
   std::vector<int> sources;
+  std::vector<char> workingBoundary;  // per working vertex: a boundary halfedge leaves it
   int centre = -1;
 
   SurfacePoint toSurfacePoint(const detail::MeshProjection& p) const {
@@ -237,6 +241,9 @@ Surface::Surface(const TriMesh& input, const SurfaceOptions& options) : impl_(st
   prep.workingVertices = static_cast<int>(m.working.n_vertices());
   prep.workingFaces = static_cast<int>(m.working.n_faces());
 
+  m.workingBoundary.assign(m.working.n_vertices(), 0);
+  for (auto h : m.working.halfedges())
+    if (m.working.is_boundary(h)) m.workingBoundary[m.working.from_vertex_handle(h).idx()] = 1;
   m.projector = std::make_unique<detail::MeshProjector>(m.working);
   if (m.projector->empty()) throw InputError("surface has only degenerate faces");
   m.cache = std::make_unique<detail::ProjectionCache<detail::MeshProjection>>(options.cacheEntries);
@@ -251,12 +258,12 @@ void Surface::setStart(const Eigen::Vector3d& start) {
   const detail::MeshProjection p = m.projector->project(start);
   std::vector<int> sources;
   for (int v : m.projector->faceVertices(p.face))
-    if (!m.working.is_boundary(TriMesh::VertexHandle(v))) sources.push_back(v);
+    if (!m.workingBoundary[v]) sources.push_back(v);
   if (sources.empty()) {
     int best = -1;
     double bestD = 0;
     for (auto v : m.working.vertices()) {
-      if (m.working.is_boundary(v)) continue;
+      if (m.workingBoundary[v.idx()]) continue;
       const double d = (pos(m.working, v) - p.point).squaredNorm();
       if (best < 0 || d < bestD) best = v.idx(), bestD = d;
     }
