@@ -1,0 +1,343 @@
+// Topology and defects of raw polygons (see inspect.hpp for the definitions used).
+#include "zome/inspect.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+
+#include "zome/mesh_io.hpp"
+
+namespace zome {
+namespace {
+
+class UnionFind {
+public:
+  explicit UnionFind(size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), size_t(0)); }
+  size_t find(size_t x) {
+    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
+    return x;
+  }
+  void unite(size_t a, size_t b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+  }
+
+private:
+  std::vector<size_t> parent_;
+};
+
+uint64_t edgeKey(int a, int b) {
+  const uint32_t lo = (uint32_t)std::min(a, b), hi = (uint32_t)std::max(a, b);
+  return (uint64_t)lo << 32 | hi;
+}
+
+struct EdgeInfo {
+  std::vector<std::pair<int, int>> uses;  // (face, corner k such that the edge is face[k] → face[k+1])
+  int forward = 0;                        // uses that go from the smaller to the larger vertex
+};
+
+std::string plural(size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); }
+
+std::string edgeName(const std::array<long, 2>& e) {
+  return "(" + std::to_string(e[0]) + ", " + std::to_string(e[1]) + ")";
+}
+
+}  // namespace
+
+MeshReport inspectPolygons(const PolygonSoup& soup) {
+  MeshReport r;
+  r.file = soup.file;
+  r.format = soup.format;
+  r.encoding = soup.encoding;
+  r.vertices = soup.points.size();
+  r.faces = soup.faces.size();
+
+  // Coordinates and bounds.
+  for (size_t i = 0; i < soup.points.size(); ++i) {
+    if (soup.points[i].allFinite()) {
+      r.bounds.extend(soup.points[i]);
+    } else {
+      if (r.nonFiniteCoordinates == 0) r.firstNonFiniteVertex = (long)i;
+      ++r.nonFiniteCoordinates;
+    }
+  }
+  const double diagonal = r.bounds.isEmpty() ? 0.0 : r.bounds.diagonal().norm();
+  const double areaTolerance = 1e-12 * diagonal * diagonal;
+
+  // Faces: degenerate (repeated corner, zero area) and duplicates.
+  std::vector<char> good(soup.faces.size(), 1);
+  std::vector<char> used(soup.points.size(), 0);
+  std::set<std::vector<int>> seen;
+  for (size_t f = 0; f < soup.faces.size(); ++f) {
+    const std::vector<int>& face = soup.faces[f];
+    if (face.size() > 3) ++r.nonTriangleFaces;
+    for (int v : face) used[(size_t)v] = 1;
+    std::vector<int> sorted(face);
+    std::sort(sorted.begin(), sorted.end());
+    const bool repeated = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+    Eigen::Vector3d newell = Eigen::Vector3d::Zero();
+    bool finite = true;
+    for (size_t k = 0; k < face.size(); ++k) {
+      const Eigen::Vector3d& p = soup.points[(size_t)face[k]];
+      const Eigen::Vector3d& q = soup.points[(size_t)face[(k + 1) % face.size()]];
+      finite = finite && p.allFinite();
+      // Relative to the first corner, so that far-away polygons keep their precision.
+      newell += (p - soup.points[(size_t)face[0]]).cross(q - soup.points[(size_t)face[0]]);
+    }
+    const double area = finite ? 0.5 * newell.norm() : 0.0;
+    if (finite) r.area += area;
+    if (repeated || (finite && area <= areaTolerance)) {
+      if (r.degenerateFaces == 0) r.firstDegenerateFace = (long)f;
+      ++r.degenerateFaces;
+      good[f] = 0;
+      continue;
+    }
+    if (!seen.insert(sorted).second) {
+      if (r.duplicateFaces == 0) r.firstDuplicateFace = (long)f;
+      ++r.duplicateFaces;
+    }
+  }
+  for (size_t i = 0; i < used.size(); ++i)
+    if (!used[i]) {
+      if (r.isolatedVertices == 0) r.firstIsolatedVertex = (long)i;
+      ++r.isolatedVertices;
+    }
+
+  // Edges of the non-degenerate faces.
+  std::unordered_map<uint64_t, EdgeInfo> edges;
+  edges.reserve(soup.faces.size() * 2);
+  size_t goodFaces = 0;
+  std::vector<char> usedByGood(soup.points.size(), 0);
+  for (size_t f = 0; f < soup.faces.size(); ++f) {
+    if (!good[f]) continue;
+    ++goodFaces;
+    const std::vector<int>& face = soup.faces[f];
+    for (size_t k = 0; k < face.size(); ++k) {
+      const int a = face[k], b = face[(k + 1) % face.size()];
+      usedByGood[(size_t)a] = 1;
+      EdgeInfo& e = edges[edgeKey(a, b)];
+      e.uses.emplace_back((int)f, (int)k);
+      if (a < b) ++e.forward;
+    }
+  }
+  r.edges = edges.size();
+
+  // Per-edge classification; corners (face, vertex) are joined across manifold edges to find fans.
+  std::vector<size_t> cornerBase(soup.faces.size() + 1, 0);
+  for (size_t f = 0; f < soup.faces.size(); ++f) cornerBase[f + 1] = cornerBase[f] + soup.faces[f].size();
+  UnionFind corners(cornerBase.back());
+  UnionFind boundary(soup.points.size());
+  std::vector<char> onBoundary(soup.points.size(), 0);
+  double lengthSum = 0;
+  size_t lengthCount = 0;
+  r.minEdgeLength = 0;
+  r.maxEdgeLength = 0;
+  std::array<long, 2> firstNonManifold{-1, -1}, firstInconsistent{-1, -1};
+  auto earlier = [](const std::array<long, 2>& cand, const std::array<long, 2>& best) {
+    return best[0] < 0 || cand < best;
+  };
+  for (const auto& [key, e] : edges) {
+    const int lo = (int)(key >> 32), hi = (int)(key & 0xffffffffu);
+    const std::array<long, 2> name{lo, hi};
+    const Eigen::Vector3d& pa = soup.points[(size_t)lo];
+    const Eigen::Vector3d& pb = soup.points[(size_t)hi];
+    if (pa.allFinite() && pb.allFinite()) {
+      const double len = (pa - pb).norm();
+      r.minEdgeLength = lengthCount == 0 ? len : std::min(r.minEdgeLength, len);
+      r.maxEdgeLength = std::max(r.maxEdgeLength, len);
+      lengthSum += len;
+      ++lengthCount;
+    }
+    if (e.uses.size() == 1) {
+      ++r.boundaryEdges;
+      boundary.unite((size_t)lo, (size_t)hi);
+      onBoundary[(size_t)lo] = onBoundary[(size_t)hi] = 1;
+    } else if (e.uses.size() == 2) {
+      if (e.forward != 1) {
+        ++r.inconsistentOrientation;
+        if (earlier(name, firstInconsistent)) firstInconsistent = name;
+      }
+      // Join the two faces' corners at each end of the edge.
+      const auto [f0, k0] = e.uses[0];
+      const auto [f1, k1] = e.uses[1];
+      const size_t n0 = soup.faces[(size_t)f0].size(), n1 = soup.faces[(size_t)f1].size();
+      auto corner = [&](int f, int k, size_t n, int vertex) {
+        const int kk = soup.faces[(size_t)f][(size_t)k] == vertex ? k : (int)((k + 1) % n);
+        return cornerBase[(size_t)f] + (size_t)kk;
+      };
+      for (int vertex : {lo, hi}) corners.unite(corner(f0, k0, n0, vertex), corner(f1, k1, n1, vertex));
+    } else {
+      ++r.nonManifoldEdges;
+      if (earlier(name, firstNonManifold)) firstNonManifold = name;
+    }
+  }
+  r.meanEdgeLength = lengthCount ? lengthSum / (double)lengthCount : 0.0;
+  r.firstNonManifoldEdge = firstNonManifold;
+  r.firstInconsistentEdge = firstInconsistent;
+
+  // Fans per vertex: distinct corner classes among the vertex's corners.
+  std::vector<size_t> fanRoot(soup.points.size(), SIZE_MAX);
+  std::vector<char> multiFan(soup.points.size(), 0);
+  for (size_t f = 0; f < soup.faces.size(); ++f) {
+    if (!good[f]) continue;
+    for (size_t k = 0; k < soup.faces[f].size(); ++k) {
+      const size_t v = (size_t)soup.faces[f][k];
+      const size_t root = corners.find(cornerBase[f] + k);
+      if (fanRoot[v] == SIZE_MAX) fanRoot[v] = root;
+      else if (fanRoot[v] != root) multiFan[v] = 1;
+    }
+  }
+  for (size_t v = 0; v < multiFan.size(); ++v)
+    if (multiFan[v]) {
+      if (r.nonManifoldVertices == 0) r.firstNonManifoldVertex = (long)v;
+      ++r.nonManifoldVertices;
+    }
+
+  // Components (through shared vertices) and boundary loops.
+  UnionFind components(soup.points.size());
+  for (size_t f = 0; f < soup.faces.size(); ++f) {
+    if (!good[f]) continue;
+    for (int v : soup.faces[f]) components.unite((size_t)soup.faces[f][0], (size_t)v);
+  }
+  size_t usedVertices = 0;
+  for (size_t v = 0; v < soup.points.size(); ++v) {
+    if (usedByGood[v]) {
+      ++usedVertices;
+      if (components.find(v) == v) ++r.components;
+    }
+    if (onBoundary[v] && boundary.find(v) == v) ++r.boundaryLoops;
+  }
+  r.eulerCharacteristic = (long)usedVertices - (long)r.edges + (long)goodFaces;
+  r.genus = -1;
+  if (r.nonManifoldEdges == 0 && r.nonManifoldVertices == 0 && r.inconsistentOrientation == 0 && goodFaces > 0) {
+    const long twiceGenus = 2 * (long)r.components - (long)r.boundaryLoops - r.eulerCharacteristic;
+    if (twiceGenus >= 0 && twiceGenus % 2 == 0) r.genus = twiceGenus / 2;
+  }
+  return r;
+}
+
+MeshReport inspectSurface(const std::string& path) { return inspectPolygons(readPolygonSoup(path)); }
+
+bool MeshReport::isManifold() const {
+  return faces > 0 && nonManifoldEdges == 0 && nonManifoldVertices == 0 && inconsistentOrientation == 0 &&
+         degenerateFaces == 0 && nonFiniteCoordinates == 0 && duplicateFaces == 0;
+}
+
+bool MeshReport::isDisk() const {
+  return isManifold() && isolatedVertices == 0 && components == 1 && boundaryLoops == 1 && eulerCharacteristic == 1;
+}
+
+std::string MeshReport::diskProblem() const {
+  if (faces == 0) return "no faces";
+  if (nonFiniteCoordinates)
+    return plural(nonFiniteCoordinates, "vertex has", "vertices have") + " a NaN or infinite coordinate (first: vertex " +
+           std::to_string(firstNonFiniteVertex) + ")";
+  if (degenerateFaces)
+    return plural(degenerateFaces, "face is", "faces are") + " degenerate: zero area or a repeated corner (first: face " +
+           std::to_string(firstDegenerateFace) + ")";
+  if (duplicateFaces)
+    return plural(duplicateFaces, "face repeats", "faces repeat") + " the vertices of an earlier face (first: face " +
+           std::to_string(firstDuplicateFace) + ")";
+  if (nonManifoldEdges)
+    return plural(nonManifoldEdges, "edge is", "edges are") + " non-manifold, shared by more than two faces (first: edge " +
+           edgeName(firstNonManifoldEdge) + ")";
+  if (nonManifoldVertices)
+    return plural(nonManifoldVertices, "vertex is", "vertices are") +
+           " non-manifold: its faces form several fans, like a bow-tie (first: vertex " +
+           std::to_string(firstNonManifoldVertex) + ")";
+  if (inconsistentOrientation)
+    return plural(inconsistentOrientation, "edge has", "edges have") +
+           " inconsistently oriented faces (both traverse it the same way; first: edge " + edgeName(firstInconsistentEdge) + ")";
+  if (isolatedVertices)
+    return plural(isolatedVertices, "vertex is", "vertices are") + " isolated, used by no face (first: vertex " +
+           std::to_string(firstIsolatedVertex) + ")";
+  if (components != 1) return std::to_string(components) + " connected components; a disk has one";
+  if (boundaryLoops == 0) return "closed surface (no boundary); a disk has exactly one boundary loop";
+  if (boundaryLoops != 1) return std::to_string(boundaryLoops) + " boundary loops (holes); a disk has exactly one";
+  if (eulerCharacteristic != 1)
+    return "Euler characteristic " + std::to_string(eulerCharacteristic) +
+           (genus > 0 ? " (genus " + std::to_string(genus) + ")" : std::string()) + "; a disk has 1";
+  return "";
+}
+
+nlohmann::json MeshReport::toJson() const {
+  nlohmann::json j;
+  j["file"] = file;
+  j["format"] = format;
+  j["encoding"] = encoding;
+  j["vertices"] = vertices;
+  j["faces"] = faces;
+  j["non_triangle_faces"] = nonTriangleFaces;
+  j["edges"] = edges;
+  j["components"] = components;
+  j["boundary_loops"] = boundaryLoops;
+  j["boundary_edges"] = boundaryEdges;
+  j["euler_characteristic"] = eulerCharacteristic;
+  j["genus"] = genus >= 0 ? nlohmann::json(genus) : nlohmann::json(nullptr);
+  j["non_manifold_edges"] = nonManifoldEdges;
+  j["non_manifold_vertices"] = nonManifoldVertices;
+  j["degenerate_faces"] = degenerateFaces;
+  j["non_finite_coordinates"] = nonFiniteCoordinates;
+  j["isolated_vertices"] = isolatedVertices;
+  j["duplicate_faces"] = duplicateFaces;
+  j["inconsistent_orientation"] = inconsistentOrientation;
+  j["area"] = area;
+  j["edge_length"] = {{"min", minEdgeLength}, {"max", maxEdgeLength}, {"mean", meanEdgeLength}};
+  if (bounds.isEmpty()) {
+    j["bounds"] = nullptr;
+  } else {
+    const Eigen::Vector3d lo = bounds.min(), hi = bounds.max(), size = hi - lo;
+    j["bounds"] = {{"min", {lo.x(), lo.y(), lo.z()}}, {"max", {hi.x(), hi.y(), hi.z()}}, {"size", {size.x(), size.y(), size.z()}}};
+  }
+  nlohmann::json first = nlohmann::json::object();
+  if (firstNonFiniteVertex >= 0) first["non_finite_vertex"] = firstNonFiniteVertex;
+  if (firstDegenerateFace >= 0) first["degenerate_face"] = firstDegenerateFace;
+  if (firstDuplicateFace >= 0) first["duplicate_face"] = firstDuplicateFace;
+  if (firstNonManifoldEdge[0] >= 0) first["non_manifold_edge"] = firstNonManifoldEdge;
+  if (firstNonManifoldVertex >= 0) first["non_manifold_vertex"] = firstNonManifoldVertex;
+  if (firstInconsistentEdge[0] >= 0) first["inconsistent_edge"] = firstInconsistentEdge;
+  if (firstIsolatedVertex >= 0) first["isolated_vertex"] = firstIsolatedVertex;
+  j["first_defect_at"] = first;
+  j["manifold"] = isManifold();
+  j["disk"] = isDisk();
+  j["disk_problem"] = diskProblem();
+  return j;
+}
+
+std::string MeshReport::toText() const {
+  std::ostringstream s;
+  s << file << " (" << format << (encoding == "ascii" ? "" : ", " + encoding) << ")\n";
+  s << "  vertices             " << vertices << "\n";
+  s << "  faces                " << faces;
+  if (nonTriangleFaces) s << " (" << nonTriangleFaces << " with more than 3 corners)";
+  s << "\n";
+  s << "  edges                " << edges << "\n";
+  s << "  components           " << components << "\n";
+  s << "  boundary loops       " << boundaryLoops << " (" << boundaryEdges << " boundary edges)\n";
+  s << "  Euler characteristic " << eulerCharacteristic << "\n";
+  s << "  genus                " << (genus >= 0 ? std::to_string(genus) : std::string("undefined (not an orientable manifold)")) << "\n";
+  s << "  area                 " << area << "\n";
+  if (!bounds.isEmpty()) {
+    const Eigen::Vector3d size = bounds.max() - bounds.min();
+    s << "  bounding box         " << size.x() << " x " << size.y() << " x " << size.z() << "\n";
+  }
+  s << "  edge length          min " << minEdgeLength << ", mean " << meanEdgeLength << ", max " << maxEdgeLength << "\n";
+  s << "  defects:\n";
+  s << "    non-manifold edges      " << nonManifoldEdges << "\n";
+  s << "    non-manifold vertices   " << nonManifoldVertices << "\n";
+  s << "    inconsistent edges      " << inconsistentOrientation << "\n";
+  s << "    degenerate faces        " << degenerateFaces << "\n";
+  s << "    duplicate faces         " << duplicateFaces << "\n";
+  s << "    non-finite coordinates  " << nonFiniteCoordinates << "\n";
+  s << "    isolated vertices       " << isolatedVertices << "\n";
+  const std::string problem = diskProblem();
+  if (problem.empty()) s << "usable disk: yes\n";
+  else s << "usable disk: no: " << problem << "\n";
+  return s.str();
+}
+
+}  // namespace zome
