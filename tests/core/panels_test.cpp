@@ -276,6 +276,48 @@ TEST(PanelTable, ClassifyRejectsNonPanels) {
   EXPECT_GE(nonConvex, 20);
 }
 
+TEST(PanelTable, ShapesAreCongruenceClasses) {
+  ASSERT_EQ(T().shapeCount(), 225);
+  std::vector<int> used(225, 0);
+  int next = 0;
+  for (const PanelClass& c : T().classes()) {
+    EXPECT_EQ(c.firstShape, next) << c.name;
+    next += c.shapes;
+  }
+  EXPECT_EQ(next, 225);
+  for (int sid = 0; sid < kNumStruts; ++sid)
+    for (const Placement& p : T().placements(Strut::fromId(sid))) {
+      const PanelClass& c = T().panelClass(p.panelClass);
+      ASSERT_GE(p.shape, c.firstShape);
+      ASSERT_LT(p.shape, c.firstShape + c.shapes);
+      used[p.shape] = 1;
+    }
+  EXPECT_EQ(std::count(used.begin(), used.end(), 1), 225);
+  // Symmetries of the system (a coordinate mirror, a cyclic coordinate permutation) and
+  // relabeling keep the shape; same-class placements of different shape differ in a diagonal.
+  for (int sid : {0, 1, 2, 40, 100}) {
+    for (const Placement& p : T().placements(Strut::fromId(sid))) {
+      std::vector<GVec3> c = cornersOf(p);
+      ASSERT_EQ(T().shapeOf(c), p.shape);
+      std::vector<GVec3> mirror = c, turned = c;
+      for (GVec3& x : mirror) x.x = -x.x;
+      for (GVec3& x : turned) x = GVec3{x.y, x.z, x.x};
+      std::reverse(turned.begin(), turned.end());
+      ASSERT_EQ(T().shapeOf(mirror), p.shape);
+      ASSERT_EQ(T().shapeOf(turned), p.shape);
+    }
+  }
+  const auto& list = T().placements(Strut{0, 0});
+  for (const Placement& a : list)
+    for (const Placement& b : list)
+      if (a.corners == 4 && b.corners == 4 && a.panelClass == b.panelClass && a.shape != b.shape) {
+        const Golden da = norm2(a.offset[2] - a.offset[0]), db = norm2(b.offset[2] - b.offset[0]);
+        const Golden ea = norm2(a.offset[3] - a.offset[1]), eb = norm2(b.offset[3] - b.offset[1]);
+        EXPECT_FALSE((da == db && ea == eb) || (da == eb && ea == db));
+      }
+  EXPECT_EQ(T().shapeOf({GVec3{}, L().strutVector(0, 0)}), -1);
+}
+
 TEST(PanelTable, CanonicalKindSequence) {
   EXPECT_EQ(canonicalKindSequence({2, 0, 1}), (std::vector<int>{0, 1, 2}));
   EXPECT_EQ(canonicalKindSequence({2, 1, 0}), (std::vector<int>{0, 1, 2}));  // reversal

@@ -12,13 +12,16 @@
 ///    strut kinds have 9 distinct lengths, so the class is the triangle's shape up to rigid
 ///    motion (a planar mirror image is a 3D rotation). There are 29 classes, named T01..T29.
 ///  - Quads: 118 classes, named Q001..Q118; 45 of them are parallelogram sequences (a b a b),
-///    each of which stands for several shapes (different angles). Placements are never merged
-///    by class.
+///    most of which stand for several shapes (different angles; the 6 all-red ones for one).
+///    Non-parallelogram classes are one shape each. 225 shapes in all (Placement::shape).
+///    Placements are never merged by class or shape.
 /// Classes are ordered: triangles first, then quads; within each, by canonical sequence.
 ///
 /// The table is built once (PanelTable::instance(), well under a second), immutable and safe to
 /// share between threads.
 #include <array>
+#include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -41,6 +44,7 @@ struct PanelClass {
   int placements = 0;                ///< number of placements of this class in the whole table
   int shapes = 0;                    ///< distinct shapes (up to rigid motion and mirroring) among
                                      ///< them: 1 for triangles, several for flexible quad sequences
+  int firstShape = -1;               ///< this class's shapes are firstShape .. firstShape+shapes-1
 };
 
 /// One placement of a panel of P on a directed strut s (s starts at the origin).
@@ -53,6 +57,7 @@ struct Placement {
   int plane = -1;               ///< PlaneSet index
   GVec3 normal;                 ///< exact, cross(offset[1]-offset[0], offset[2]-offset[1]): the
                                 ///< normal of the counter-clockwise orientation
+  int shape = -1;               ///< shape index 0..shapeCount()-1 (congruence up to mirroring)
 };
 
 class PanelTable {
@@ -71,7 +76,10 @@ public:
   int triangleCount() const { return numTriangles_; }  ///< number of triangle classes (29)
   int quadCount() const { return numQuads_; }          ///< number of quad classes (118)
   int parallelogramCount() const;                      ///< quad classes that are parallelograms (45)
-  int shapeCount() const;                              ///< distinct shapes over all classes
+  int shapeCount() const { return numShapes_; }        ///< distinct shapes over all classes (225)
+  /// Shape index (see Placement::shape) of an exact polygon, or -1 if it is not a panel of P.
+  /// Two panels have the same shape iff they are congruent (a mirror image counts as congruent).
+  int shapeOf(const std::vector<GVec3>& corners) const;
 
   /// Panel class of an exact polygon (3 or 4 corners in order, either orientation), or -1 if it
   /// is not a panel of P (not all edges struts, not planar, not strictly convex, adjacent edges
@@ -95,6 +103,8 @@ private:
   std::array<int, kNumStruts> triangleCount_{};
   std::vector<PanelClass> classes_;
   std::vector<int> triClass_, quadClass_;  // canonical kind code -> class index or -1
+  std::vector<std::map<std::array<int64_t, 8>, int>> shapeIndex_;  // per quad class: shape key -> shape
+  int numShapes_ = 0;
   int numTriangles_ = 0, numQuads_ = 0;
   long totalTri_ = 0, totalQuad_ = 0;
   double buildSeconds_ = 0;

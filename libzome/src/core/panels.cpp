@@ -31,10 +31,8 @@ constexpr int kTriCodes = kNumStrutKinds * kNumStrutKinds * kNumStrutKinds;
 constexpr int kQuadCodes = kTriCodes * kNumStrutKinds;
 
 // Congruence key of a convex quad: (kinds, |d02|², |d13|²) minimised over rotations/reversals.
-std::array<int64_t, 8> quadShapeKey(const Placement& p, const Lattice& L) {
-  std::array<int, 4> k;
-  for (int i = 0; i < 4; ++i) k[i] = L.kind(p.edges[i]).index();
-  const Golden d[2] = {norm2(p.offset[2] - p.offset[0]), norm2(p.offset[3] - p.offset[1])};
+std::array<int64_t, 8> quadShapeKey(const std::array<int, 4>& k, const GVec3* c) {
+  const Golden d[2] = {norm2(c[2] - c[0]), norm2(c[3] - c[1])};
   std::array<int64_t, 8> best{};
   bool first = true;
   for (int dir = 0; dir < 2; ++dir)
@@ -53,6 +51,12 @@ std::array<int64_t, 8> quadShapeKey(const Placement& p, const Lattice& L) {
       first = false;
     }
   return best;
+}
+
+std::array<int, 4> kindsOf(const Placement& p, const Lattice& L) {
+  std::array<int, 4> k{};
+  for (int i = 0; i < p.corners; ++i) k[i] = L.kind(p.edges[i]).index();
+  return k;
 }
 
 StrutKind kindFromIndex(int i) { return {(Color)(i / kNumLengths), i % kNumLengths}; }
@@ -185,10 +189,25 @@ PanelTable::PanelTable() {
     for (Placement& p : table_[sid]) {
       p.panelClass = (p.corners == 3 ? triClass_ : quadClass_)[p.panelClass];
       ++classes_[p.panelClass].placements;
-      if (p.corners == 4) shapes[p.panelClass].insert(quadShapeKey(p, L));
+      if (p.corners == 4) shapes[p.panelClass].insert(quadShapeKey(kindsOf(p, L), p.offset.data()));
     }
   }
-  for (PanelClass& c : classes_) c.shapes = c.corners == 3 ? 1 : (int)shapes[c.index].size();
+  // Shapes are numbered consecutively per class, in class order, then by key.
+  shapeIndex_.resize(classes_.size());
+  for (PanelClass& c : classes_) {
+    c.firstShape = numShapes_;
+    if (c.corners == 3) {
+      c.shapes = 1;
+    } else {
+      for (const auto& key : shapes[c.index]) shapeIndex_[c.index].emplace(key, numShapes_ + (int)shapeIndex_[c.index].size());
+      c.shapes = (int)shapes[c.index].size();
+    }
+    numShapes_ += c.shapes;
+  }
+  for (auto& list : table_)
+    for (Placement& p : list)
+      p.shape = p.corners == 3 ? classes_[p.panelClass].firstShape
+                               : shapeIndex_[p.panelClass].at(quadShapeKey(kindsOf(p, L), p.offset.data()));
   buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -201,10 +220,16 @@ int PanelTable::parallelogramCount() const {
   return (int)std::count_if(classes_.begin(), classes_.end(), [](const PanelClass& c) { return c.parallelogram; });
 }
 
-int PanelTable::shapeCount() const {
-  int n = 0;
-  for (const PanelClass& c : classes_) n += c.shapes;
-  return n;
+int PanelTable::shapeOf(const std::vector<GVec3>& corners) const {
+  const int cls = classify(corners);
+  if (cls < 0) return -1;
+  if (corners.size() == 3) return classes_[cls].firstShape;
+  const Lattice& L = Lattice::instance();
+  std::array<int, 4> k{};
+  for (int i = 0; i < 4; ++i) k[i] = L.kind(*L.strutFor(corners[(i + 1) % 4] - corners[i])).index();
+  const auto& index = shapeIndex_[cls];
+  auto it = index.find(quadShapeKey(k, corners.data()));
+  return it == index.end() ? -1 : it->second;
 }
 
 int PanelTable::classOfKinds(const std::vector<StrutKind>& kinds) const {
