@@ -243,6 +243,9 @@ TEST(PanelTable, ClassifyRejectsNonPanels) {
   // A collapsed triangle and an edge that is not a strut.
   EXPECT_EQ(T().classify({GVec3{}, b0, b1}), -1);
   EXPECT_EQ(T().classify({GVec3{}, b0, GVec3{{1, 0}, {1, 0}, {1, 0}}}), -1);
+  // Coordinates too large for exact arithmetic are reported, never wrapped silently.
+  const GVec3 big{{int64_t(3) << 61, 0}, {0, 0}, {0, 0}};
+  EXPECT_THROW(T().classify({big, -big, GVec3{}}), NumericError);
   // Five corners are not a panel of P.
   EXPECT_EQ(T().classify({GVec3{}, b0, b0 + b0, b0 + b0 + b0, b2}), -1);
 

@@ -84,6 +84,7 @@ public:
   /// Panel class of an exact polygon (3 or 4 corners in order, either orientation), or -1 if it
   /// is not a panel of P (not all edges struts, not planar, not strictly convex, adjacent edges
   /// parallel, ...).
+  /// @throws NumericError if the coordinates are so large that exact arithmetic would overflow.
   int classify(const std::vector<GVec3>& corners) const;
   /// Panel class of a cyclic edge-kind sequence (3 or 4 kinds, any rotation/direction), or -1.
   int classOfKinds(const std::vector<StrutKind>& kinds) const;
