@@ -1,6 +1,7 @@
 // `zome inspect`: runs the built binary and checks its output and exit codes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -14,20 +15,28 @@
 
 namespace {
 
-struct Run {
+struct CliRun {
   int exitCode = -1;
   std::string out, err;
 };
 
 /// Runs `zome ARGS` with stdout and stderr captured in files.
-Run zome(const std::string& args) {
+CliRun zome(const std::string& args) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("zome_inspect_cli_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  struct ScratchDir {  // one per test process, removed at exit
+    fs::path dir = fs::temp_directory_path() / ("zome_inspect_cli_test_" + std::to_string(::getpid()));
+    ScratchDir() { fs::create_directories(dir); }
+    ~ScratchDir() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  };
+  static ScratchDir scratch;
+  const fs::path& dir = scratch.dir;
   const std::string out = (dir / "out").string(), err = (dir / "err").string();
   const std::string cmd = std::string("'") + ZOME_CLI + "' " + args + " >'" + out + "' 2>'" + err + "'";
   const int status = std::system(cmd.c_str());
-  Run r;
+  CliRun r;
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   auto slurp = [](const std::string& p) {
     std::ifstream in(p);
@@ -46,7 +55,7 @@ std::string broken(const std::string& name) { return std::string(ZOME_TEST_DATA)
 }  // namespace
 
 TEST(InspectCli, TextReportOfADisk) {
-  const Run r = zome("inspect '" + shared("nefertiti_disk.off") + "'");
+  const CliRun r = zome("inspect '" + shared("nefertiti_disk.off") + "'");
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("vertices             299"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("faces                562"), std::string::npos) << r.out;
@@ -55,7 +64,7 @@ TEST(InspectCli, TextReportOfADisk) {
 }
 
 TEST(InspectCli, JsonReportOfANonDiskStillExitsZero) {
-  const Run r = zome("inspect --json '" + shared("head_3loops.off") + "'");
+  const CliRun r = zome("inspect --json '" + shared("head_3loops.off") + "'");
   EXPECT_EQ(r.exitCode, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["vertices"], 1487);
@@ -65,7 +74,7 @@ TEST(InspectCli, JsonReportOfANonDiskStillExitsZero) {
   EXPECT_EQ(j["disk"], false);
   EXPECT_NE(j["disk_problem"].get<std::string>().find("3 boundary loops"), std::string::npos);
 
-  const Run t = zome("inspect '" + broken("non_manifold_edge.off") + "'");
+  const CliRun t = zome("inspect '" + broken("non_manifold_edge.off") + "'");
   EXPECT_EQ(t.exitCode, 0) << t.err;
   EXPECT_NE(t.out.find("usable disk: no: 1 edge is non-manifold"), std::string::npos) << t.out;
 }
@@ -73,7 +82,7 @@ TEST(InspectCli, JsonReportOfANonDiskStillExitsZero) {
 TEST(InspectCli, UnreadableFileIsExitThreeWithOneLine) {
   for (const char* name : {"garbage.obj", "truncated.off", "index_out_of_range.off", "empty.off", "missing.obj"}) {
     const std::string path = broken(name);
-    const Run r = zome("inspect '" + path + "'");
+    const CliRun r = zome("inspect '" + path + "'");
     EXPECT_EQ(r.exitCode, 3) << name;
     EXPECT_EQ(r.err.rfind("zome: error: " + path + ": ", 0), 0u) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -85,7 +94,7 @@ TEST(InspectCli, UsageAndHelp) {
   EXPECT_EQ(zome("inspect").exitCode, 2);
   EXPECT_EQ(zome("inspect a.obj b.obj").exitCode, 2);
   EXPECT_EQ(zome("inspect --bogus a.obj").exitCode, 2);
-  const Run h = zome("inspect --help");
+  const CliRun h = zome("inspect --help");
   EXPECT_EQ(h.exitCode, 0);
   EXPECT_NE(h.out.find("--json"), std::string::npos);
 }
