@@ -1,11 +1,52 @@
+// `zome check`: the validator. Reads a .zome.json model, prints its figures and every violation of
+// the exact rules (libzome checkModel), exits 0 if the model is valid and 1 if it is not.
+#include <iostream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
 #include "cli.hpp"
+#include "zome/check.hpp"
+#include "zome/io/model_json.hpp"
 
 namespace zome::cli {
 
-// Placeholder until its issue lands; replaced by the real subcommand.
-int runCheck(int, char**) {
-  error("'zome check' is not built yet");
-  return kFailure;
+int runCheck(int argc, char** argv) {
+  Args args(argc, argv, "zome check MODEL.zome.json [--json] [--max-violations N]",
+            {{"--json", "", "print the report as one JSON object instead of text (default: text)"},
+             {"--max-violations", "N", "violations listed per kind; the rest are counted (default 20)"}},
+            1, 1);
+  if (args.done()) return kOk;
+  if (!args.ok()) return kUsage;
+  CheckOptions options;
+  if (auto n = args.integer("--max-violations")) {
+    if (*n < 1) throw OptionsError("--max-violations must be at least 1 (got " + std::to_string(*n) + ")");
+    options.maxPerKind = (size_t)*n;
+  }
+  const std::string path = args.positional()[0];
+  const ZomeModel model = io::readModel(path);
+  const CheckReport report = checkModel(model, options);
+
+  if (args.has("--json")) {
+    nlohmann::json j = report.toJson();
+    j["model"] = path;
+    std::cout << j.dump(2) << "\n";
+    return report.ok() ? kOk : kInvalid;
+  }
+  std::cout << "model " << path << "\n" << report.stats.toText() << "\n";
+  for (const Violation& v : report.violations) std::cout << "violation: " << v.kind << ": " << v.message << "\n";
+  for (const auto& [kind, count] : report.counts)
+    if (count > options.maxPerKind)
+      std::cout << "violation: " << kind << ": ... and " << (count - options.maxPerKind) << " more not listed\n";
+  if (report.ok()) {
+    std::cout << "valid\n";
+    return kOk;
+  }
+  std::string summary;
+  for (const auto& [kind, count] : report.counts) summary += (summary.empty() ? "" : ", ") + kind + " " + std::to_string(count);
+  std::cout << "invalid: " << report.total() << " violation" << (report.total() == 1 ? "" : "s") << " (" << summary
+            << ")\n";
+  return kInvalid;
 }
 
 }  // namespace zome::cli

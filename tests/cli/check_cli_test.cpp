@@ -1,0 +1,110 @@
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct CliRun {
+  int exitCode = -1;
+  std::string out;
+};
+
+// Runs the built `zome` binary; stdout captured, stderr appended after a marker when asked.
+CliRun zome(const std::string& args, bool withStderr = false) {
+  CliRun r;
+  const std::string cmd = std::string("\"") + ZOME_CLI + "\" " + args + (withStderr ? " 2>&1" : " 2>/dev/null");
+  FILE* f = popen(cmd.c_str(), "r");
+  if (!f) return r;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), f)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(f);
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string data(const std::string& name) { return std::string(ZOME_TEST_DATA) + "/check/" + name + ".zome.json"; }
+
+CliRun check(const std::string& name, const std::string& flags = "") { return zome("check \"" + data(name) + "\" " + flags); }
+
+bool hasLine(const std::string& out, const std::string& prefix) {
+  return out.find("\n" + prefix) != std::string::npos || out.rfind(prefix, 0) == 0;
+}
+
+}  // namespace
+
+TEST(CheckCli, ValidModelsExitZeroAndPrintFigures) {
+  for (const char* name : {"valid_triangle", "valid_quad", "valid_disk"}) {
+    const CliRun r = check(name);
+    EXPECT_EQ(r.exitCode, 0) << name << "\n" << r.out;
+    EXPECT_TRUE(hasLine(r.out, "valid")) << r.out;
+    EXPECT_EQ(r.out.find("violation:"), std::string::npos) << r.out;
+  }
+  const CliRun r = check("valid_disk");
+  EXPECT_NE(r.out.find("faces 2 (triangles 1, quads 1), quad:tri 1.00"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("struts 6: B0 4"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Y0 2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("%r/%b/%y 0.0/66.7/33.3"), std::string::npos) << r.out;
+}
+
+TEST(CheckCli, EachInvalidModelNamesItsViolation) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"non_strut_edge", "violation: non-strut-edge: edge 1-2"},
+      {"non_planar_quad", "violation: non-planar: panel 0"},
+      {"non_convex_quad", "violation: non-convex: panel 0"},
+      {"flipped_orientation", "violation: orientation: panels 0 and 1"},
+      {"duplicate_node", "violation: duplicate-node: nodes 1 and 6"},
+      {"crossing_panels", "violation: intersection: panels 0 and 1 intersect (no shared node)"},
+      {"node_in_strut", "violation: node-in-strut: node 4 lies inside strut 0-1"},
+      {"node_in_strut", "violation: slot-conflict: node 0 has two struts in slot"},
+      {"annulus", "violation: boundary-loops: the boundary has 2 loops"},
+      {"annulus", "violation: euler: V - E + F = 16 - 24 + 8 = 0"},
+  };
+  for (const auto& [name, line] : cases) {
+    const CliRun r = check(name);
+    EXPECT_EQ(r.exitCode, 1) << name << "\n" << r.out;
+    EXPECT_TRUE(hasLine(r.out, line)) << name << ": expected \"" << line << "\" in\n" << r.out;
+    EXPECT_TRUE(hasLine(r.out, "invalid: ")) << r.out;
+  }
+}
+
+TEST(CheckCli, JsonReport) {
+  const CliRun ok = check("valid_quad", "--json");
+  ASSERT_EQ(ok.exitCode, 0);
+  const auto j = nlohmann::json::parse(ok.out);
+  EXPECT_TRUE(j["valid"].get<bool>());
+  EXPECT_EQ(j["statistics"]["quads"], 1);
+  EXPECT_EQ(j["statistics"]["struts_by_kind"]["B0"], 4);
+  const CliRun bad = check("flipped_orientation", "--json");
+  ASSERT_EQ(bad.exitCode, 1);
+  const auto k = nlohmann::json::parse(bad.out);
+  EXPECT_FALSE(k["valid"].get<bool>());
+  EXPECT_EQ(k["counts"]["orientation"], 1);
+  ASSERT_EQ(k["violations"].size(), 1u);
+  EXPECT_EQ(k["violations"][0]["panels"], nlohmann::json::parse("[0, 1]"));
+}
+
+TEST(CheckCli, CapOnListedViolations) {
+  const CliRun r = check("non_strut_edge", "--max-violations 1");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_TRUE(hasLine(r.out, "violation: non-strut-edge: ... and 1 more not listed")) << r.out;
+  EXPECT_EQ(zome("check \"" + data("valid_quad") + "\" --max-violations 0").exitCode, 2);
+  EXPECT_EQ(zome("check \"" + data("valid_quad") + "\" --max-violations x").exitCode, 2);
+}
+
+TEST(CheckCli, UnreadableInputExitsThreeWithOneLine) {
+  for (const char* name : {"malformed", "bad_index", "does_not_exist"}) {
+    const CliRun r = zome("check \"" + data(name) + "\"", true);
+    EXPECT_EQ(r.exitCode, 3) << name << "\n" << r.out;
+    EXPECT_EQ(r.out.rfind("zome: error: ", 0), 0u) << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  }
+  EXPECT_EQ(zome("check").exitCode, 2);  // missing MODEL
+}
