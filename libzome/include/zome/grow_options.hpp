@@ -23,16 +23,22 @@ struct GrowOptions {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   /// Weight of orientation vs closeness energy in the panel cost, [0, 1]. Default 2/3 [Zimmer 2014].
   double alpha = 2.0 / 3.0;
-  /// Cost sample density (regular grid steps per panel edge, >= 1). Default 3.
-  int costSamples = 3;
+  /// Cost sample density (regular grid steps per panel edge, >= 1). Default 2 (6 samples per
+  /// triangle, 9 per quad: enough to rank panels; the projections dominate the run time).
+  int costSamples = 2;
   /// Maximal number of panels in one segment fill (recursion depth of OptFill), 1..8. Default 5.
   int maxDepth = 5;
+  /// Valid candidate panels recursed into per level of a fill, the cheapest first (>= 1). The
+  /// paper searches exhaustively (minutes to hours per model); a small branching factor keeps the
+  /// cheapest-first search nearly optimal at a tiny fraction of the cost. Default 4.
+  int maxBranching = 4;
   /// Candidate panels examined per fill before the search settles for the best fill found, >= 100.
   /// Default 60000 (rarely reached; it bounds the worst case).
   long fillBudget = 60000;
   /// A panel whose normal is tilted more than this (degrees) against the surface normal at the
-  /// active node is not tried. (0, 180]. Default 75.
-  double maxTiltDeg = 75.0;
+  /// active node is not tried. (0, 180]. Default 50 (halves the cost evaluations of 75 at the same
+  /// coverage on the shared disks; such panels are never the cheapest on a surface sampled at b0).
+  double maxTiltDeg = 50.0;
   /// Boundary rule: a new node is admissible only if its distance to S is at most this (in b0). Default 0.75.
   double maxNodeDistance = 0.75;
   /// Boundary rule: a new node whose projection lies on ∂S (beside or past the rim) is admissible

@@ -50,6 +50,16 @@ public:
   };
   void prefetchCosts(const std::vector<CostRequest>& requests);
 
+  /// The placements of `strut` anchored at `anchor` that pass the anchor-only filters: the tilt
+  /// bound against the normal at π(anchor) and the boundary rule on every corner but the strut's
+  /// two ends (existing nodes passed the same rule when they were made). Built once per
+  /// (anchor, strut) and cached; `excluded` lists the others with their reason.
+  struct Admissible {
+    std::vector<int> placements;
+    std::vector<std::pair<int, PruneReason>> excluded;
+  };
+  const Admissible& admissible(const GVec3& anchor, int strut, const GrowOptions& options);
+
   long projections() const { return projections_; }
   long costEvaluations() const { return costEvaluations_; }
 
@@ -70,6 +80,7 @@ private:
   CostOptions costOptions_;
   std::unordered_map<GVec3, SurfacePoint> points_;
   std::unordered_map<Key, double, KeyHash> costs_;
+  std::unordered_map<Key, Admissible, KeyHash> admissible_;
   long projections_ = 0, costEvaluations_ = 0;
 };
 

@@ -45,6 +45,7 @@ void GrowOptions::validate() const {
   if (!(alpha >= 0 && alpha <= 1)) bad("alpha", alpha, "0..1");
   if (costSamples < 1 || costSamples > 16) bad("costSamples", costSamples, "1..16");
   if (maxDepth < 1 || maxDepth > 8) bad("maxDepth", maxDepth, "1..8");
+  if (maxBranching < 1) bad("maxBranching", maxBranching, ">= 1");
   if (fillBudget < 100) bad("fillBudget", fillBudget, ">= 100");
   if (!(maxTiltDeg > 0 && maxTiltDeg <= 180)) bad("maxTiltDeg", maxTiltDeg, "(0, 180]");
   if (!(maxNodeDistance > 0 && std::isfinite(maxNodeDistance))) bad("maxNodeDistance", maxNodeDistance, "> 0");
@@ -63,6 +64,7 @@ nlohmann::json GrowOptions::toJson() const {
           {"alpha", alpha},
           {"costSamples", costSamples},
           {"maxDepth", maxDepth},
+          {"maxBranching", maxBranching},
           {"fillBudget", fillBudget},
           {"maxTiltDeg", maxTiltDeg},
           {"maxNodeDistance", maxNodeDistance},

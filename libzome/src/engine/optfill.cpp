@@ -69,6 +69,35 @@ void SurfaceCache::prefetchCosts(const std::vector<CostRequest>& requests) {
   costEvaluations_ += n;
 }
 
+const SurfaceCache::Admissible& SurfaceCache::admissible(const GVec3& anchor, int strut, const GrowOptions& opt) {
+  const Key key{anchor, strut};
+  auto it = admissible_.find(key);
+  if (it != admissible_.end()) return it->second;
+  const std::vector<Placement>& places = PanelTable::instance().placements(Strut::fromId(strut));
+  std::vector<GVec3> pts;
+  for (const Placement& pl : places)
+    for (int j = 2; j < pl.corners; ++j) pts.push_back(anchor + pl.offset[j]);
+  pts.push_back(anchor);
+  prefetch(pts);
+  const Eigen::Vector3d nu = at(anchor).normal;
+  const double cosTilt = std::cos(opt.maxTiltDeg * M_PI / 180.0);
+  Admissible a;
+  for (int i = 0; i < (int)places.size(); ++i) {
+    const Placement& pl = places[i];
+    PruneReason r = PruneReason::None;
+    for (int j = 2; j < pl.corners && r == PruneReason::None; ++j) {
+      const SurfacePoint& sp = at(anchor + pl.offset[j]);
+      const double limit = (sp.onBoundary ? opt.rimOverhang : opt.maxNodeDistance) * b0World_;
+      if (!(sp.distance <= limit)) r = PruneReason::Boundary;
+    }
+    if (r == PruneReason::None && transform_.applyDirection(pl.normal.toDouble()).normalized().dot(nu) < cosTilt)
+      r = PruneReason::Orientation;
+    if (r == PruneReason::None) a.placements.push_back(i);
+    else a.excluded.emplace_back(i, r);
+  }
+  return admissible_.emplace(key, std::move(a)).first->second;
+}
+
 // ---------------------------------------------------------------------------------------------
 
 double frontAngle(const Eigen::Vector3d& prev, const Eigen::Vector3d& v, const Eigen::Vector3d& next,
@@ -238,10 +267,25 @@ private:
     const int strut = s->id();
     const std::vector<Placement>& places = T.placements(*s);
 
-    // Pass 1: topology (exact hash lookups only).
-    std::vector<Candidate> cands;
-    std::vector<GVec3> toProject;
-    for (int i = 0; i < (int)places.size(); ++i) {
+    // Anchor-only filters (tilt, boundary rule) come cached per (anchor, strut).
+    const SurfaceCache::Admissible& adm = cache_.admissible(u.p, strut, opt_);
+    result_.candidates += (long)adm.excluded.size();
+    for (const auto& ex : adm.excluded) {
+      ++result_.pruned[(int)ex.second];
+      if (wantCandidates_) {
+        Candidate c;
+        c.index = ex.first;
+        c.m = places[ex.first].corners;
+        c.b = 0;
+        for (int j = 0; j < c.m; ++j) c.q[j] = u.p + places[ex.first].offset[j];
+        --result_.pruned[(int)ex.second];
+        emit(depth, strut, ex.first, c, NAN, NAN, ex.second);
+      }
+    }
+    // Topology (exact hash lookups) and arrival time of the new nodes.
+    std::vector<Candidate> kept;
+    std::vector<SurfaceCache::CostRequest> requests;
+    for (int i : adm.placements) {
       const Placement& pl = places[i];
       Candidate c;
       c.index = i;
@@ -253,46 +297,21 @@ private:
         ++b;
       c.b = b;
       ++result_.candidates;
-      bool ok = true;
-      for (int j = 2; j <= c.m - 1 - b && ok; ++j)
-        if (Z_.findNode(c.q[j]) >= 0 || isFillNode(c.q[j])) ok = false;
-      if (ok && c.m - 1 - b == 1) {  // a single new strut between two existing nodes
-        const ChainNode& end = chain_[k + b];
-        if (edgeExists(x.p, x.id, end.p, end.id)) ok = false;
-      }
-      if (!ok) {
-        emit(depth, strut, i, c, NAN, NAN, PruneReason::Topology);
-        continue;
-      }
-      for (int j = 2; j <= c.m - 1 - b; ++j) toProject.push_back(c.q[j]);
-      cands.push_back(c);
-    }
-    cache_.prefetch(toProject);
-
-    // Pass 2: arrival time, boundary rule, tilt.
-    const Eigen::Vector3d nu = cache_.at(u.p).normal;
-    const double b0 = cache_.b0World();
-    std::vector<Candidate> kept;
-    std::vector<SurfaceCache::CostRequest> requests;
-    for (const Candidate& c : cands) {
       PruneReason r = PruneReason::None;
-      for (int j = 2; j <= c.m - 1 - c.b && r == PruneReason::None; ++j) {
-        const SurfacePoint& sp = cache_.at(c.q[j]);
-        const double limit = (sp.onBoundary ? opt_.rimOverhang : opt_.maxNodeDistance) * b0;
-        if (!(sp.distance <= limit)) r = PruneReason::Boundary;
-        else if (!(sp.field > minG_)) r = PruneReason::Arrival;
+      for (int j = 2; j <= c.m - 1 - b && r == PruneReason::None; ++j)
+        if (Z_.findNode(c.q[j]) >= 0 || isFillNode(c.q[j])) r = PruneReason::Topology;
+      if (r == PruneReason::None && c.m - 1 - b == 1) {  // a single new strut between two existing nodes
+        const ChainNode& end = chain_[k + b];
+        if (edgeExists(x.p, x.id, end.p, end.id)) r = PruneReason::Topology;
       }
-      if (r == PruneReason::None) {
-        const Eigen::Vector3d n =
-            cache_.transform().applyDirection(places[c.index].normal.toDouble()).normalized();
-        if (n.dot(nu) < cosTilt_) r = PruneReason::Orientation;
-      }
+      for (int j = 2; j <= c.m - 1 - b && r == PruneReason::None; ++j)
+        if (!(cache_.at(c.q[j]).field > minG_)) r = PruneReason::Arrival;
       if (r != PruneReason::None) {
-        emit(depth, strut, c.index, c, NAN, NAN, r);
+        emit(depth, strut, i, c, NAN, NAN, r);
         continue;
       }
       kept.push_back(c);
-      requests.push_back({u.p, strut, c.index});
+      requests.push_back({u.p, strut, i});
     }
     cache_.prefetchCosts(requests);
     for (Candidate& c : kept) c.cost = cache_.cost(u.p, strut, c.index);
@@ -300,11 +319,13 @@ private:
       return a.cost != b.cost ? a.cost < b.cost : a.index < b.index;
     });
 
-    // Pass 3: by increasing cost; bound, exact validity, recursion.
+    // Pass 3: by increasing cost; bound, exact validity, recursion into at most maxBranching
+    // valid candidates per level (the cheapest ones).
+    int branches = 0;
     for (size_t ci = 0; ci < kept.size(); ++ci) {
       const Candidate& c = kept[ci];
       const Placement& pl = places[c.index];
-      if (stop_) {
+      if (stop_ || branches >= opt_.maxBranching) {
         for (size_t r = ci; r < kept.size(); ++r) ++result_.pruned[(int)PruneReason::Budget];
         return;
       }
@@ -326,6 +347,7 @@ private:
         continue;
       }
       emit(depth, strut, c.index, c, c.cost, partial, PruneReason::None);
+      ++branches;
       apply(c, pl, k, strut, depth);
     }
   }

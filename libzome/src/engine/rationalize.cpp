@@ -1,0 +1,140 @@
+#include "zome/rationalize.hpp"
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "zome/error.hpp"
+#include "zome/grower.hpp"
+#include "zome/lattice.hpp"
+#include "zome/statistics.hpp"
+#include "zome/surface.hpp"
+
+namespace zome {
+
+void RationalizeOptions::validate() const {
+  auto bad = [](const std::string& field, double v, const std::string& range) {
+    std::ostringstream s;
+    s << field << " = " << v << " is out of range (" << range << ")";
+    throw OptionsError(s.str());
+  };
+  if (!std::isfinite(faces) || faces < 0) bad("faces", faces, "a panel count >= 1");
+  if (faces > 0 && faces < 1) bad("faces", faces, "a panel count >= 1");
+  if (faces > 1e7) bad("faces", faces, "at most 10000000");
+  if (!std::isfinite(scale) || scale < 0) bad("scale", scale, "a world length > 0");
+  if (faces > 0 && scale > 0) throw OptionsError("faces and scale were both given: choose one (--faces N or --scale L)");
+  if (!(std::isfinite(panelArea) && panelArea > 0)) bad("panelArea", panelArea, "> 0");
+  if (seedVertex && *seedVertex < 0) bad("seedVertex", (double)*seedVertex, "a vertex index >= 0");
+  if (seedVertex && seedPoint) throw OptionsError("seedVertex and seedPoint were both given: choose one");
+  if (seedPoint && !seedPoint->allFinite()) throw OptionsError("seedPoint is not a finite point");
+  if (!std::isfinite(limits.timeLimitSeconds) || limits.timeLimitSeconds < 0)
+    bad("timeLimitSeconds", limits.timeLimitSeconds, "seconds >= 0 (0 = no limit)");
+  // Validate the engine parameters with a placeholder scale (the real one is derived later).
+  GrowOptions g = grow;
+  g.b0World = 1.0;
+  g.validate();
+}
+
+double meshArea(const TriMesh& mesh) {
+  double a = 0;
+  for (auto f : mesh.faces()) {
+    auto h = mesh.halfedge_handle(f);
+    const auto p0 = mesh.point(mesh.from_vertex_handle(h));
+    const auto p1 = mesh.point(mesh.to_vertex_handle(h));
+    const auto p2 = mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)));
+    a += 0.5 * ((p1 - p0) % (p2 - p0)).norm();
+  }
+  return a;
+}
+
+namespace {
+
+}  // namespace
+
+RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& options, Observer* observer) {
+  const auto t0 = std::chrono::steady_clock::now();
+  options.validate();
+  RationalizeResult result;
+  const double area = meshArea(input);
+  if (!(area > 0) || !std::isfinite(area)) throw InputError("the surface has no area");
+  const double faces = options.scale > 0 ? 0 : (options.faces > 0 ? options.faces : 500.0);
+  const double b0 = options.scale > 0 ? options.scale : std::sqrt(area / (faces * options.panelArea));
+  result.b0World = b0;
+
+  SurfaceOptions so;
+  so.targetEdgeLength = b0 / 4;
+  so.allowRemesh = options.allowRemesh;
+  Surface surface(input, so);
+  Eigen::Vector3d start;
+  if (options.seedVertex) {
+    if (*options.seedVertex >= (long)input.n_vertices())
+      throw OptionsError("seedVertex = " + std::to_string(*options.seedVertex) + " is out of range (the surface has " +
+                         std::to_string(input.n_vertices()) + " vertices)");
+    surface.setStartVertex((int)*options.seedVertex);
+    const auto p = input.point(TriMesh::VertexHandle((int)*options.seedVertex));
+    start = Eigen::Vector3d(p[0], p[1], p[2]);
+  } else if (options.seedPoint) {
+    surface.setStart(*options.seedPoint);
+    start = *options.seedPoint;
+  } else {
+    start = surface.harmonicCentre();
+    surface.setStart(start);
+  }
+  start = surface.project(start).point;  // the first node lies on S
+
+  GrowOptions g = options.grow;
+  g.b0World = b0;
+  g.start = start;
+  Grower grower(surface, g, observer);
+  grower.run(options.limits);
+  result.model = grower.model();
+  result.stats = grower.stats();
+  result.metrics = measureModel(result.model, input, b0);
+
+  const auto t1 = std::chrono::steady_clock::now();
+  const double seconds = std::chrono::duration<double>(t1 - t0).count();
+  const ModelStatistics st = computeStatistics(result.model);
+  nlohmann::json params = g.toJson();
+  params["faces"] = options.faces;
+  params["scale"] = options.scale;
+  params["panelArea"] = options.panelArea;
+  params["timeLimitSeconds"] = options.limits.timeLimitSeconds;
+  if (options.seedVertex) params["seedVertex"] = *options.seedVertex;
+  if (options.seedPoint) params["seedPoint"] = {options.seedPoint->x(), options.seedPoint->y(), options.seedPoint->z()};
+  nlohmann::json repairs = nlohmann::json::array();
+  for (const RepairRecord& r : grower.repairs())
+    repairs.push_back({{"step", r.step},
+                       {"where", {r.where.x(), r.where.y(), r.where.z()}},
+                       {"radius", r.radius},
+                       {"level", r.level},
+                       {"panelsRemoved", r.panelsRemoved}});
+  nlohmann::json& rep = result.report;
+  rep["faces"] = st.faces;
+  rep["triangles"] = st.triangles;
+  rep["quads"] = st.quads;
+  rep["quadToTri"] = st.triangles > 0 ? (double)st.quads / (double)st.triangles : 0.0;
+  rep["nodes"] = st.nodes;
+  rep["percentRed"] = st.percentRed;
+  rep["percentBlue"] = st.percentBlue;
+  rep["percentYellow"] = st.percentYellow;
+  rep["statistics"] = st.toJson();
+  rep["fixes"] = result.stats.repairs;
+  rep["repairs"] = repairs;
+  rep["seconds"] = seconds;
+  rep["growSeconds"] = result.stats.seconds;
+  rep["stopReason"] = result.stats.stopReason;
+  rep["b0World"] = b0;
+  rep["surfaceArea"] = area;
+  rep["remeshed"] = surface.wasRemeshed();
+  rep["start"] = {start.x(), start.y(), start.z()};
+  rep["parameters"] = params;
+  rep["error"] = result.metrics.toJson();
+  rep["engine"] = result.stats.toJson();
+  // Provenance in the model file too (no timings there, so that files are reproducible).
+  result.model.extra["parameters"] = params;
+  result.model.extra["b0World"] = b0;
+  return result;
+}
+
+}  // namespace zome
