@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <fstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -107,4 +108,23 @@ TEST(CheckCli, UnreadableInputExitsThreeWithOneLine) {
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
   }
   EXPECT_EQ(zome("check").exitCode, 2);  // missing MODEL
+}
+
+TEST(CheckCli, SurfaceErrorFigures) {
+  // The B0 square of valid_quad in world units (scale 0.05): [0, 0.2618]² at z = 0. A flat surface
+  // covering exactly that square: distance 0, normals aligned, full coverage.
+  const std::string obj = std::string(::testing::TempDir()) + "check_cli_square.obj";
+  {
+    std::ofstream f(obj);
+    const double b = 0.05 * 2 * (1 + 1.6180339887498949);
+    f << "v 0 0 0\nv " << b << " 0 0\nv " << b << " " << b << " 0\nv 0 " << b << " 0\nf 1 2 3\nf 1 3 4\n";
+  }
+  const CliRun r = check("valid_quad", "--surface \"" + obj + "\"");
+  EXPECT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_NE(r.out.find("distance mean/rms/max 0.000/0.000/0.000 b0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("coverage 100.0%"), std::string::npos) << r.out;
+  const CliRun j = check("valid_quad", "--json --surface \"" + obj + "\"");
+  ASSERT_EQ(j.exitCode, 0);
+  EXPECT_NEAR(nlohmann::json::parse(j.out)["surface"]["coverage"].get<double>(), 1.0, 1e-9);
+  EXPECT_EQ(check("valid_quad", "--surface /nonexistent/surface.obj").exitCode, 3);
 }
