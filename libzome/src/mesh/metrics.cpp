@@ -158,7 +158,7 @@ ErrorMetrics measureModel(const ZomeModel& model, const TriMesh& original, doubl
   double spacing = options.surfaceSpacing * b0World;
   auto subdivisions = [&](const Face& f) {
     const double s = std::ceil(f.longest / spacing);
-    return std::isfinite(s) ? std::clamp(static_cast<long>(s), 1L, 4096L) : 1L;
+    return std::isfinite(s) ? static_cast<long>(std::clamp(s, 1.0, 4096.0)) : 1L;  // clamp before the cast
   };
   for (int round = 0; round < 8; ++round) {
     double total = 0;
