@@ -2,11 +2,8 @@
 #include <iostream>
 
 #include "cli.hpp"
-#include "zome/error.hpp"
-#if __has_include("zome/check.hpp")
 #include "zome/check.hpp"
-#define ZOME_EXPORT_HAS_VALIDATOR 1
-#endif
+#include "zome/error.hpp"
 #include "zome/io/bom.hpp"
 #include "zome/io/build_sheet.hpp"
 #include "zome/io/mesh_export.hpp"
@@ -73,7 +70,6 @@ int runExport(int argc, char** argv) {
   sheet.validate();
 
   const ZomeModel model = io::readModel(modelPath);
-#ifdef ZOME_EXPORT_HAS_VALIDATOR
   // The full validator first (intersections, disk topology, ...), then the writers' own checks.
   const CheckReport report = checkModel(model);
   if (!report.ok()) {
@@ -82,7 +78,6 @@ int runExport(int argc, char** argv) {
           " violation(s), see 'zome check']");
     return kInvalid;
   }
-#endif
   try {
     io::requireExportable(model);
   } catch (const InputError& e) {
