@@ -353,3 +353,33 @@ TEST(MeshIo, RejectsMissingFilesAndUnknownExtensions) {
   const std::string badStl = scratch().write("bad.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0\n");
   EXPECT_NE(inputError([&] { readSurface(badStl); }).find("missing values after 'vertex'"), std::string::npos);
 }
+
+TEST(MeshIo, HugeNumbersInPlyAreErrorsNotUndefinedBehaviour) {
+  const std::string head =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\n"
+      "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n";
+  const std::string hugeIndex = scratch().write("huge_index.ply", head + "3 0 1 1e30\n");
+  EXPECT_NE(inputError([&] { readSurface(hugeIndex); }).find("face 0 refers to a vertex index beyond the 64-bit range"),
+            std::string::npos);
+  const std::string bigIndex = scratch().write("big_index.ply", head + "3 0 1 4000000000\n");
+  EXPECT_NE(inputError([&] { readSurface(bigIndex); }).find("refers to vertex 4000000000"), std::string::npos);
+  const std::string hugeList = scratch().write("huge_list.ply", head + "100000000000000000000 0 1 2\n");
+  EXPECT_NE(inputError([&] { readSurface(hugeList); }).find("larger than the file"), std::string::npos);
+  const std::string negative = scratch().write("negative.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 -1\n");
+  EXPECT_NE(inputError([&] { readSurface(negative); }).find("refers to vertex -1"), std::string::npos);
+}
+
+TEST(MeshIo, LargePolygonIsTriangulatedQuickly) {
+  // A 2000-gon (a circle): fan triangulation above the ear-clipping limit, still a disk of the right area.
+  std::string obj;
+  const int n = 2000;
+  for (int i = 0; i < n; ++i)
+    obj += "v " + std::to_string(std::cos(2 * M_PI * i / n)) + " " + std::to_string(std::sin(2 * M_PI * i / n)) + " 0\n";
+  obj += "f";
+  for (int i = 1; i <= n; ++i) obj += " " + std::to_string(i);
+  obj += "\n";
+  MeshReport r;
+  const TriMesh mesh = readSurface(scratch().write("circle.obj", obj), {true}, &r);
+  EXPECT_EQ(mesh.n_faces(), (size_t)n - 2);
+  EXPECT_NEAR(r.area, M_PI, 1e-3);
+}

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -127,7 +128,9 @@ std::string at(size_t line) { return "line " + std::to_string(line) + ": "; }
 
 void checkIndex(const std::string& file, long long index, size_t vertexCount, size_t face, const std::string& where) {
   if (index < 0 || (unsigned long long)index >= vertexCount)
-    fail(file, where + "face " + std::to_string(face) + " refers to vertex " + std::to_string(index) + ", but the file has " +
+    fail(file, where + "face " + std::to_string(face) + " refers to " +
+                   (index == LLONG_MIN ? std::string("a vertex index beyond the 64-bit range") : "vertex " + std::to_string(index)) +
+                   ", but the file has " +
                    std::to_string(vertexCount) + " vertices (indices 0.." + std::to_string((long long)vertexCount - 1) + ")");
 }
 
@@ -452,6 +455,7 @@ void readPly(const std::string& content, PolygonSoup& soup) {
         }
         const double n = body.scalar(prop.countType, what.c_str());
         if (n < 0) fail(soup.file, what + ": negative list length");
+        if (n > (double)bodyBytes) fail(soup.file, what + ": list length " + std::to_string(n) + " is larger than the file");
         const bool indices = isFace && (int)k == indexProperty;
         if (indices) {
           if (n < 3) fail(soup.file, "face " + std::to_string(i) + " has " + std::to_string((long long)n) + " corners (at least 3 needed)");
@@ -460,7 +464,9 @@ void readPly(const std::string& content, PolygonSoup& soup) {
         for (long long j = 0; j < (long long)n; ++j) {
           const double v = body.scalar(prop.type, what.c_str());
           if (indices) {
-            checkIndex(soup.file, (long long)v, vertexElement->count, (size_t)i, "");
+            // Range-check as a double first: casting a huge value to an integer is undefined.
+            checkIndex(soup.file, v > -1e18 && v < 1e18 ? (long long)v : LLONG_MIN, vertexElement->count,
+                       (size_t)i, "");
             face.push_back((int)v);
           }
         }
@@ -613,7 +619,9 @@ std::vector<std::array<int, 3>> triangulate(const std::vector<int>& face, const 
     return (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
   };
   std::vector<int> ring(face);
-  while (ring.size() > 3) {
+  // Ear clipping costs O(n³) here; very large polygons (never seen in surface meshes) get a fan.
+  constexpr size_t kMaxEarClipping = 256;
+  while (ring.size() > 3 && n <= kMaxEarClipping) {
     bool clipped = false;
     for (size_t k = 0; k < ring.size() && !clipped; ++k) {
       const int a = ring[(k + ring.size() - 1) % ring.size()], b = ring[k], c = ring[(k + 1) % ring.size()];
