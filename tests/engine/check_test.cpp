@@ -134,7 +134,9 @@ TEST(Check, TwoPanelDisksFromThePanelTable) {
         for (size_t b = 2; b < cb.size(); ++b) sharedExtra |= ca[a] == cb[b];
       if (sharedExtra) continue;
       EXPECT_EQ(has(r, "intersection"), clash) << i << " " << j << " " << kinds(r);
-      if (!clash) EXPECT_TRUE(r.ok()) << i << " " << j << " " << kinds(r);
+      if (!clash) {
+        EXPECT_TRUE(r.ok()) << i << " " << j << " " << kinds(r);
+      }
       valid += r.ok();
       folded += clash;
     }
