@@ -1,11 +1,173 @@
+// zome rationalize INPUT -o MODEL.zome.json [...]: grow a Zome model over a disk-topology surface.
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
 #include "cli.hpp"
+#include "zome/check.hpp"
+#include "zome/error.hpp"
+#include "zome/io/atomic_file.hpp"
+#include "zome/io/model_json.hpp"
+#include "zome/mesh_io.hpp"
+#include "zome/rationalize.hpp"
 
 namespace zome::cli {
 
-// Placeholder until its issue lands; replaced by the real subcommand.
-int runRationalize(int, char**) {
-  error("'zome rationalize' is not built yet");
-  return kFailure;
+namespace {
+
+std::atomic<bool> gInterrupted{false};
+extern "C" void onInterrupt(int) { gInterrupted.store(true); }
+
+// The progress line on stderr: rewritten in place on a terminal, one line per second otherwise.
+class ProgressLine : public Observer {
+public:
+  explicit ProgressLine(bool quiet) : quiet_(quiet), tty_(isatty(2)) {}
+  void progress(const ProgressEvent& e) override {
+    if (quiet_) return;
+    if (!tty_ && e.elapsed - last_ < 1.0) return;
+    last_ = e.elapsed;
+    char line[160];
+    std::snprintf(line, sizeof line, "growing: %d faces, front %d, fixes %d, %.1f s", e.faces, e.frontSize, e.fixes,
+                  e.elapsed);
+    std::cerr << (tty_ ? "\r" : "") << line << (tty_ ? "   " : "\n") << std::flush;
+    shown_ = true;
+  }
+  void finished(const ProgressEvent& e, const std::string& reason) override {
+    if (quiet_) return;
+    progress(e);
+    if (tty_ && shown_) std::cerr << "\n";
+    if (reason != "done") std::cerr << "zome: growth stopped early (" << reason << "): writing the partial model\n";
+  }
+
+private:
+  bool quiet_, tty_;
+  bool shown_ = false;
+  double last_ = -1e9;
+};
+
+Eigen::Vector3d parsePoint(const std::string& flag, const std::string& text) {
+  std::stringstream in(text);
+  Eigen::Vector3d p;
+  char c1 = 0, c2 = 0;
+  if (!(in >> p.x() >> c1 >> p.y() >> c2 >> p.z()) || c1 != ',' || c2 != ',' || !in.eof() || !p.allFinite())
+    throw OptionsError(flag + " expects three finite numbers X,Y,Z, got '" + text + "'");
+  return p;
+}
+
+}  // namespace
+
+int runRationalize(int argc, char** argv) {
+  Args args(argc, argv,
+            "zome rationalize INPUT -o MODEL.zome.json [--faces N | --scale L] [--seed-vertex I | --seed X,Y,Z]\n"
+            "                 [--alpha A] [--max-depth D] [--threads T] [--time-limit S] [--report REPORT.json]\n\n"
+            "Grows a Zome model over a disk-topology surface (harmonic advancing front with optimal segment\n"
+            "fills, [Zimmer et al. 2014]). Ctrl-C or the time limit still writes a valid partial model.\n"
+            "Exit 0 on success, 2 for bad options, 3 for an unusable input, 4 for anything else.",
+            {{"-o", "MODEL", "output model (.zome.json); required"},
+             {"--faces", "N", "approximate number of panels (default 500 when --scale is not given)"},
+             {"--scale", "L", "world length of a b0 strut (instead of --faces)"},
+             {"--seed-vertex", "I", "start at vertex I of the input (default: the harmonic centre)"},
+             {"--seed", "X,Y,Z", "start at the surface point closest to X,Y,Z"},
+             {"--alpha", "A", "orientation vs closeness weight in [0,1] (default 2/3)"},
+             {"--max-depth", "D", "maximal panels per segment fill, 1..8 (default 5)"},
+             {"--threads", "T", "threads for candidate evaluation (default: all; the result does not depend on it)"},
+             {"--time-limit", "S", "stop after S seconds and write the partial model (default: none)"},
+             {"--report", "REPORT", "write the report (figures, parameters, error) as JSON"},
+             {"--quiet", "", "no progress line"}},
+            1, 1);
+  if (args.done()) return kOk;
+  if (!args.ok()) return kUsage;
+  const std::string input = args.positional()[0];
+  const auto output = args.value("-o");
+  if (!output || output->empty()) {
+    error("missing -o MODEL.zome.json (where to write the model)");
+    return kUsage;
+  }
+
+  RationalizeOptions opt;
+  if (args.has("--faces") && args.has("--scale"))
+    throw OptionsError("--faces and --scale exclude each other: give one");
+  if (auto n = args.number("--faces")) {
+    if (!(*n >= 1) || *n > 1e7) throw OptionsError("--faces must be a panel count in 1..10000000, got " + *args.value("--faces"));
+    opt.faces = *n;
+  }
+  if (auto l = args.number("--scale")) {
+    if (!(*l > 0)) throw OptionsError("--scale must be a world length > 0, got " + *args.value("--scale"));
+    opt.scale = *l;
+  }
+  if (args.has("--seed-vertex") && args.has("--seed"))
+    throw OptionsError("--seed-vertex and --seed exclude each other: give one");
+  if (auto i = args.integer("--seed-vertex")) {
+    if (*i < 0) throw OptionsError("--seed-vertex must be a vertex index >= 0, got " + *args.value("--seed-vertex"));
+    opt.seedVertex = *i;
+  }
+  if (auto s = args.value("--seed")) opt.seedPoint = parsePoint("--seed", *s);
+  if (auto a = args.number("--alpha")) {
+    if (!(*a >= 0 && *a <= 1)) throw OptionsError("--alpha must be in [0, 1], got " + *args.value("--alpha"));
+    opt.grow.alpha = *a;
+  }
+  if (auto d = args.integer("--max-depth")) {
+    if (*d < 1 || *d > 8) throw OptionsError("--max-depth must be in 1..8, got " + *args.value("--max-depth"));
+    opt.grow.maxDepth = (int)*d;
+  }
+  if (auto t = args.integer("--threads")) {
+    if (*t < 1 || *t > 1024) throw OptionsError("--threads must be in 1..1024, got " + *args.value("--threads"));
+    opt.grow.threads = (int)*t;
+  }
+  if (auto s = args.number("--time-limit")) {
+    if (!(*s > 0)) throw OptionsError("--time-limit must be seconds > 0, got " + *args.value("--time-limit"));
+    opt.limits.timeLimitSeconds = *s;
+  }
+  opt.limits.cancel = &gInterrupted;
+  opt.validate();
+
+  ReadOptions ro;
+  ro.requireDisk = true;
+  const TriMesh mesh = readSurface(input, ro);
+
+  ProgressLine progress(args.has("--quiet"));
+  gInterrupted.store(false);
+  auto previous = std::signal(SIGINT, onInterrupt);
+  RationalizeResult r;
+  try {
+    r = rationalize(mesh, opt, &progress);
+  } catch (...) {
+    std::signal(SIGINT, previous);
+    throw;
+  }
+  std::signal(SIGINT, previous);
+
+  if (r.model.panels.empty()) {
+    error("no panel was grown (" + r.stats.stopReason + "): nothing written");
+    return kFailure;
+  }
+  // Every grown model must pass the validator; one that does not is an engine bug.
+  const CheckReport check = checkModel(r.model);
+  r.report["check"] = check.toJson();
+  io::writeModel(r.model, *output);
+  if (auto rp = args.value("--report")) io::writeFileAtomically(*rp, r.report.dump(2) + "\n");
+  if (!check.ok()) {
+    error("INTERNAL ERROR: the grown model fails the validator (" +
+          (check.violations.empty() ? std::string("?") : check.violations.front().message) +
+          "); it was written to " + *output + " for inspection. Please report this bug.");
+    return kFailure;
+  }
+
+  const auto& rep = r.report;
+  char line[400];
+  std::snprintf(line, sizeof line,
+                "%ld faces (%d triangles, %d quads, quad:tri %.2f), %d fixes, coverage %.1f%%, mean distance %.3f b0, "
+                "%.1f s%s\n",
+                rep["faces"].get<long>(), rep["triangles"].get<int>(), rep["quads"].get<int>(),
+                rep["quadToTri"].get<double>(), rep["fixes"].get<int>(), 100.0 * r.metrics.coverage,
+                r.metrics.meanDistance, rep["seconds"].get<double>(),
+                r.stats.stopReason == "done" ? "" : (" (stopped: " + r.stats.stopReason + ")").c_str());
+  std::cout << line;
+  return kOk;
 }
 
 }  // namespace zome::cli

@@ -36,9 +36,9 @@ struct GrowOptions {
   /// Default 60000 (rarely reached; it bounds the worst case).
   long fillBudget = 60000;
   /// A panel whose normal is tilted more than this (degrees) against the surface normal at the
-  /// active node is not tried. (0, 180]. Default 50 (halves the cost evaluations of 75 at the same
-  /// coverage on the shared disks; such panels are never the cheapest on a surface sampled at b0).
-  double maxTiltDeg = 50.0;
+  /// active node is not tried. (0, 180]. Default 75 (50 halves the cost evaluations but loses
+  /// coverage on steep parts, e.g. 77 % instead of 100 % on three_peaks_disk at 60 faces).
+  double maxTiltDeg = 75.0;
   /// Boundary rule: a new node is admissible only if its distance to S is at most this (in b0). Default 0.75.
   double maxNodeDistance = 0.75;
   /// Boundary rule: a new node whose projection lies on ∂S (beside or past the rim) is admissible

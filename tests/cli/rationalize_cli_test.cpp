@@ -1,0 +1,85 @@
+// `zome rationalize`: exit codes, outputs, partial models.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct CliRun {
+  int exitCode = -1;
+  std::string out;
+};
+
+CliRun zome(const std::string& args) {
+  CliRun r;
+  const std::string cmd = std::string("\"") + ZOME_CLI + "\" " + args + " 2>&1";
+  FILE* f = popen(cmd.c_str(), "r");
+  if (!f) return r;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), f)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(f);
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string mesh(const std::string& name) { return "\"" + std::string(ZOME_SHARED_MESHES) + "/" + name + "\""; }
+
+std::string tmp(const std::string& name) {
+  return ::testing::TempDir() + "/rationalize_cli_" + name;
+}
+
+}  // namespace
+
+TEST(RationalizeCli, WritesAModelThatPassesCheckAndAReport) {
+  const std::string model = tmp("hemi.zome.json"), report = tmp("hemi.report.json");
+  const CliRun r = zome("rationalize " + mesh("hemisphere_disk.obj") + " -o \"" + model + "\" --faces 80 --report \"" +
+                        report + "\" --quiet");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_NE(r.out.find("faces"), std::string::npos);
+  EXPECT_NE(r.out.find("coverage"), std::string::npos);
+  std::ifstream in(report);
+  const nlohmann::json rep = nlohmann::json::parse(in);
+  EXPECT_GT(rep["faces"].get<int>(), 20);
+  EXPECT_TRUE(rep.contains("error"));
+  EXPECT_TRUE(rep["check"].is_object());
+  const CliRun c = zome("check \"" + model + "\"");
+  EXPECT_EQ(c.exitCode, 0) << c.out;
+}
+
+TEST(RationalizeCli, BadOptionsExitWithUsageError) {
+  const std::string out = " -o \"" + tmp("bad.zome.json") + "\"";
+  const std::string in = mesh("hemisphere_disk.obj");
+  for (const std::string& flags :
+       {std::string("--faces 0"), std::string("--faces -3"), std::string("--alpha 2"), std::string("--faces 100 --scale 1"),
+        std::string("--scale nan"), std::string("--max-depth 0"), std::string("--threads 0"),
+        std::string("--seed 1,2"), std::string("--seed-vertex 1 --seed 0,0,0"), std::string("--time-limit -1")}) {
+    const CliRun r = zome("rationalize " + in + out + " " + flags);
+    EXPECT_EQ(r.exitCode, 2) << flags << ": " << r.out;
+    EXPECT_NE(r.out.find("zome: error:"), std::string::npos) << flags;
+  }
+  EXPECT_EQ(zome("rationalize " + in).exitCode, 2);  // no -o
+}
+
+TEST(RationalizeCli, NonDiskInputIsAnInputError) {
+  const CliRun r = zome("rationalize " + mesh("head_3loops.off") + " -o \"" + tmp("nd.zome.json") + "\" --faces 50");
+  EXPECT_EQ(r.exitCode, 3) << r.out;
+  EXPECT_NE(r.out.find("zome: error:"), std::string::npos);
+  EXPECT_EQ(zome("rationalize /nonexistent.obj -o \"" + tmp("x.zome.json") + "\"").exitCode, 3);
+}
+
+TEST(RationalizeCli, TimeLimitStillWritesAValidPartialModel) {
+  const std::string model = tmp("partial.zome.json");
+  const CliRun r = zome("rationalize " + mesh("cow_head_disk.obj") + " -o \"" + model +
+                        "\" --faces 600 --time-limit 0.5 --quiet");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_NE(r.out.find("time limit"), std::string::npos) << r.out;
+  EXPECT_EQ(zome("check \"" + model + "\"").exitCode, 0);
+}
