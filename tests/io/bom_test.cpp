@@ -138,13 +138,13 @@ TEST(Bom, RequireExportableNamesTheViolation) {
   EXPECT_EQ(message(fixture::gridModel(2, 2)), "");
   ZomeModel dup = fixture::gridModel(1, 1);
   dup.nodes.push_back(dup.nodes[0]);
-  EXPECT_NE(message(dup).find("same point"), std::string::npos);
+  EXPECT_NE(message(dup).find("duplicate-node"), std::string::npos);
   ZomeModel range = fixture::gridModel(1, 1);
   range.panels[0][2] = 7;
-  EXPECT_NE(message(range).find("out of range"), std::string::npos);
+  EXPECT_NE(message(range).find("bad-index"), std::string::npos);
   ZomeModel five = fixture::gridModel(1, 1);
   five.panels[0].push_back(0);
-  EXPECT_NE(message(five).find("corners"), std::string::npos);
+  EXPECT_NE(message(five).find("panel-size"), std::string::npos);
   // A non-convex "quad": a straight corner (two collinear b0 edges) is not a panel of P.
   ZomeModel straight;
   const Golden b0{2, 2};
@@ -154,6 +154,6 @@ TEST(Bom, RequireExportableNamesTheViolation) {
   ZomeModel three = fixture::gridModel(1, 1);
   three.panels.push_back(three.panels[0]);
   three.panels.push_back(three.panels[0]);
-  EXPECT_NE(message(three).find("more than two panels"), std::string::npos) << message(three);
+  EXPECT_NE(message(three).find("non-manifold-edge"), std::string::npos) << message(three);
   EXPECT_NE(message(ZomeModel{}).find("no panels"), std::string::npos);
 }

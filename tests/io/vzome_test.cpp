@@ -153,7 +153,7 @@ TEST(VZome, RefusesInvalidModelsAndWritesNothing) {
     writeVZome(bad, path);
     ADD_FAILURE() << "accepted an invalid model";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("panel 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("non-strut-edge"), std::string::npos) << e.what();
   }
   EXPECT_TRUE(std::filesystem::is_empty(dir)) << "no file and no temporary file may be left";
   ZomeModel empty;

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "zome/check.hpp"
 #include "zome/error.hpp"
 #include "zome/io/atomic_file.hpp"
 #include "zome/panels.hpp"
@@ -79,44 +80,15 @@ std::vector<ModelStrut> modelStruts(const ZomeModel& model) {
 
 void requireExportable(const ZomeModel& model) {
   if (model.panels.empty()) throw InputError("the model has no panels: nothing to export");
-  {
-    std::unordered_map<GVec3, int> where;
-    for (size_t i = 0; i < model.nodes.size(); ++i) {
-      auto [it, fresh] = where.emplace(model.nodes[i], (int)i);
-      if (!fresh)
-        throw InputError("nodes " + std::to_string(it->second) + " and " + std::to_string(i) + " are the same point (" +
-                         model.nodes[i].toString() + ")");
-    }
-  }
-  const std::vector<ModelStrut> struts = modelStruts(model);  // indices, corners, every edge a strut
-  const PanelTable& table = PanelTable::instance();
-  std::unordered_map<uint64_t, int> edgeUse;
-  for (size_t p = 0; p < model.panels.size(); ++p) {
-    const auto& panel = model.panels[p];
-    std::vector<GVec3> corners;
-    for (int v : panel) corners.push_back(model.nodes[v]);
-    if (table.classify(corners) < 0)
-      throw InputError("panel " + std::to_string(p) + " is not a panel of P (not planar or not strictly convex)");
-    for (size_t i = 0; i < panel.size(); ++i) {
-      const int a = panel[i], b = panel[(i + 1) % panel.size()];
-      if (++edgeUse[edgeKey(a, b)] > 2)
-        throw InputError("edge " + edgeName(a, b) + " is shared by more than two panels (panel " + std::to_string(p) + ")");
-    }
-  }
-  // No two struts in one slot of a node: the slot is the strut's direction at that end.
-  std::unordered_map<uint64_t, int> slotUse;  // (node, direction) -> strut index
-  const Lattice& lat = Lattice::instance();
-  for (size_t i = 0; i < struts.size(); ++i) {
-    const ModelStrut& s = struts[i];
-    const int dFrom = s.strut.direction, dTo = lat.direction(s.strut.direction).opposite;
-    for (auto [node, dir] : {std::pair<int, int>{s.from, dFrom}, std::pair<int, int>{s.to, dTo}}) {
-      auto [it, fresh] = slotUse.emplace(((uint64_t)node << 8) | (uint64_t)dir, (int)i);
-      if (!fresh) {
-        const ModelStrut& o = struts[it->second];
-        throw InputError("node " + std::to_string(node) + ": struts " + edgeName(o.from, o.to) + " and " +
-                         edgeName(s.from, s.to) + " use the same slot");
-      }
-    }
+  // The one validator decides; writers never keep a second, weaker copy of its rules.
+  CheckOptions options;
+  options.maxPerKind = 1;
+  const CheckReport report = checkModel(model, options);
+  if (!report.ok()) {
+    const Violation& first = report.violations.front();
+    throw InputError("the model is not valid (" + std::to_string(report.total()) + " violation" +
+                     (report.total() == 1 ? "" : "s") + "; first: " + first.kind + ": " + first.message +
+                     "); see 'zome check'");
   }
 }
 

@@ -29,10 +29,8 @@ struct ModelStrut {
 std::vector<ModelStrut> modelStruts(const ZomeModel& model);
 
 /// The refusal every writer applies before writing anything: the model must be non-empty and
-/// pass the exact checks (node indices in range, 3 or 4 distinct corners, no duplicate nodes,
-/// every edge a Zome strut, every panel a panel of P (planar, strictly convex), at most two
-/// panels per edge, no two struts in one slot of a node).
-/// @throws zome::InputError naming the first violation ("panel 12: edge 3→4 is not a Zome strut").
+/// pass the validator (checkModel, zome/check.hpp) with no violation.
+/// @throws zome::InputError naming the number of violations and the first one.
 void requireExportable(const ZomeModel& model);
 
 /// Part code of a ball in vZome's parts list: "PZB-BAL-W" (white ball).
