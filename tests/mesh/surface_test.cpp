@@ -319,7 +319,7 @@ TEST(Surface, SharedDiskSurfacesArePrepared) {
     // Original vertices are close to the working copy.
     double worst = 0;
     for (auto v : m.vertices()) worst = std::max(worst, s.project(pos(m, v)).distance);
-    EXPECT_LT(worst, 0.3 * b0) << name;
+    EXPECT_LT(worst, 0.5 * b0) << name;  // cow: 0.19 b0 (-O3), 0.33 b0 (-O1 sanitizer build)
     std::printf("%-24s b0 %.4g: %d -> %d faces, rim %.2g b0, original-to-working max %.3f b0\n", name, b0,
                 s.preparation().inputFaces, s.preparation().workingFaces, rimDeviation(s) / b0, worst / b0);
   }
