@@ -4,11 +4,13 @@
 #include "cli.hpp"
 #include "zome/check.hpp"
 #include "zome/error.hpp"
+#include "zome/io/atomic_file.hpp"
 #include "zome/io/bom.hpp"
 #include "zome/io/build_sheet.hpp"
 #include "zome/io/mesh_export.hpp"
 #include "zome/io/model_json.hpp"
 #include "zome/io/physical.hpp"
+#include "zome/io/render.hpp"
 #include "zome/io/struts_export.hpp"
 #include "zome/io/vzome.hpp"
 
@@ -25,6 +27,7 @@ int runExport(int argc, char** argv) {
                 {"--bom", "F.csv", "parts list; JSON if F ends in .json, CSV otherwise"},
                 {"--bom-json", "F.json", "parts list as JSON"},
                 {"--build-sheet", "F.html", "printable build sheet (pictures, parts, assembly steps)"},
+                {"--svg", "F.svg", "a picture of the model (shaded panels, coloured struts)"},
                 {"--color-by", "class|shape", "panel colours of OBJ/PLY/OFF: per panel class or tri/quad (default class)"},
                 {"--solid-units", "world|mm", "units of --struts-obj (default world)"},
                 {"--steps", "N", "struts per assembly step in the build sheet (default 6)"},
@@ -33,12 +36,12 @@ int runExport(int argc, char** argv) {
             1, 1);
   if (args.done()) return kOk;
   if (!args.ok()) return kUsage;
-  static const char* outputs[] = {"--vzome", "--obj", "--ply", "--off", "--struts-obj", "--bom", "--bom-json", "--build-sheet"};
+  static const char* outputs[] = {"--vzome", "--obj", "--ply", "--off", "--struts-obj", "--bom", "--bom-json", "--build-sheet", "--svg"};
   bool any = false;
   for (const char* o : outputs) any |= args.has(o);
   if (!any) {
     error("no output requested; give at least one of --vzome, --obj, --ply, --off, --struts-obj, --bom, --bom-json, "
-          "--build-sheet (see 'zome export --help')");
+          "--build-sheet, --svg (see 'zome export --help')");
     return kUsage;
   }
 
@@ -70,18 +73,12 @@ int runExport(int argc, char** argv) {
   sheet.validate();
 
   const ZomeModel model = io::readModel(modelPath);
-  // The full validator first (intersections, disk topology, ...), then the writers' own checks.
+  // The validator first, for a clear message and exit code (every writer also refuses invalid models).
   const CheckReport report = checkModel(model);
   if (!report.ok()) {
     const Violation& v = report.violations.front();
     error(modelPath + ": not exportable: " + v.message + " [" + v.kind + "; " + std::to_string(report.total()) +
           " violation(s), see 'zome check']");
-    return kInvalid;
-  }
-  try {
-    io::requireExportable(model);
-  } catch (const InputError& e) {
-    error(modelPath + ": not exportable: " + e.what());
     return kInvalid;
   }
 
@@ -120,6 +117,10 @@ int runExport(int argc, char** argv) {
   if (auto f = args.value("--build-sheet")) {
     io::writeBuildSheet(model, *f, sheet);
     std::cout << "wrote " << *f << " (build sheet)\n";
+  }
+  if (auto f = args.value("--svg")) {
+    io::writeFileAtomically(*f, io::renderModelSvg(model, {}));
+    std::cout << "wrote " << *f << " (picture)\n";
   }
   std::cout << "real size: " << io::formatMillimetres(parts.size.widthMm()) << " wide x "
             << io::formatMillimetres(parts.size.heightMm()) << " high x " << io::formatMillimetres(parts.size.depthMm())
