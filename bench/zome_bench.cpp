@@ -1,0 +1,123 @@
+// zome_bench: the paper's Table 1 on our inputs. Rationalizes every disk surface of a folder at
+// the requested face counts and prints one Markdown table row per run (faces, quad:tri, colour
+// shares, time, fixes, coverage, distances, validator verdict). Times are wall clock of the whole
+// pipeline (surface preparation, field, growing, measuring) in this process.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "zome/check.hpp"
+#include "zome/error.hpp"
+#include "zome/io/atomic_file.hpp"
+#include "zome/mesh_io.hpp"
+#include "zome/rationalize.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void usage() {
+  std::cout << "usage: zome_bench --meshes DIR [--faces N,N,...] [--only NAME] [--threads T] [--out FILE.md]\n"
+               "  Rationalizes every disk surface (*.obj *.off *.ply *.stl whose name contains 'disk') in DIR\n"
+               "  at each face count (default 500,1500) and prints a Markdown table; --out also writes it.\n";
+}
+
+std::vector<double> parseList(const std::string& s) {
+  std::vector<double> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) out.push_back(std::stod(item));
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string meshes, out, only;
+  std::vector<double> faces = {500, 1500};
+  int threads = 0;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::cerr << "zome_bench: " << a << " needs a value\n";
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--meshes") meshes = next();
+    else if (a == "--faces") faces = parseList(next());
+    else if (a == "--out") out = next();
+    else if (a == "--only") only = next();
+    else if (a == "--threads") threads = std::stoi(next());
+    else if (a == "--help" || a == "-h") { usage(); return 0; }
+    else { std::cerr << "zome_bench: unknown option " << a << "\n"; return 2; }
+  }
+  if (meshes.empty() || !fs::is_directory(meshes)) {
+    std::cerr << "zome_bench: --meshes DIR is required and must be a folder\n";
+    return 2;
+  }
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(meshes)) {
+    const std::string name = e.path().filename().string(), ext = e.path().extension().string();
+    if (name.find("disk") == std::string::npos) continue;
+    if (ext != ".obj" && ext != ".off" && ext != ".ply" && ext != ".stl") continue;
+    if (!only.empty() && name.find(only) == std::string::npos) continue;
+    files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+
+  std::ostringstream table;
+  table << "| model | target | faces | quad:tri | %r | %b | %y | time (s) | fixes | coverage | mean dist (b0) | max dist (b0) | valid |\n"
+        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::cout << table.str() << std::flush;
+  int failures = 0;
+  for (const fs::path& file : files) {
+    for (double target : faces) {
+      std::ostringstream row;
+      row << "| " << file.stem().string() << " | " << target << " | ";
+      try {
+        const auto t0 = std::chrono::steady_clock::now();
+        zome::ReadOptions ro;
+        ro.requireDisk = true;
+        const zome::TriMesh mesh = zome::readSurface(file.string(), ro);
+        zome::RationalizeOptions opt;
+        opt.faces = target;
+        opt.grow.threads = threads;
+        const zome::RationalizeResult r = zome::rationalize(mesh, opt);
+        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const zome::CheckReport check = zome::checkModel(r.model);
+        const auto& s = check.stats;
+        char buf[512];
+        std::snprintf(buf, sizeof buf, "%zu | %.2f | %.0f | %.0f | %.0f | %.1f | %d | %.1f %% | %.3f | %.3f | %s |",
+                      s.faces, s.quadTriRatio, s.percentRed, s.percentBlue, s.percentYellow, secs, r.stats.repairs,
+                      100 * r.metrics.coverage, r.metrics.meanDistance, r.metrics.maxDistance,
+                      check.ok() ? "yes" : "NO");
+        row << buf;
+        if (!check.ok()) ++failures;
+      } catch (const std::exception& e) {
+        row << "error: " << e.what() << " | | | | | | | | | | |";
+        ++failures;
+      }
+      std::cout << row.str() << "\n" << std::flush;
+      table << row.str() << "\n";
+    }
+  }
+  if (!out.empty()) {
+    std::ostringstream doc;
+    doc << "# Benchmark (paper Table 1 on the shared surfaces)\n\n"
+        << "Reproduce: `cmake --build build/release --target bench` (runs `build/release/bench/zome_bench --meshes "
+           "../shared/meshes --out docs/benchmark.md`).\n"
+        << "Wall-clock seconds of the whole pipeline per model on the 2-core development machine; `fixes` = deadlock "
+           "repairs; coverage = share of the original surface within b0/2 of the model; `valid` = `zome check` verdict.\n\n"
+        << table.str();
+    zome::io::writeFileAtomically(out, doc.str());
+  }
+  return failures == 0 ? 0 : 1;
+}
