@@ -51,13 +51,18 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--meshes") meshes = next();
-    else if (a == "--faces") faces = parseList(next());
-    else if (a == "--out") out = next();
-    else if (a == "--only") only = next();
-    else if (a == "--threads") threads = std::stoi(next());
-    else if (a == "--help" || a == "-h") { usage(); return 0; }
-    else { std::cerr << "zome_bench: unknown option " << a << "\n"; return 2; }
+    try {
+      if (a == "--meshes") meshes = next();
+      else if (a == "--faces") faces = parseList(next());
+      else if (a == "--out") out = next();
+      else if (a == "--only") only = next();
+      else if (a == "--threads") threads = std::stoi(next());
+      else if (a == "--help" || a == "-h") { usage(); return 0; }
+      else { std::cerr << "zome_bench: unknown option " << a << "\n"; return 2; }
+    } catch (const std::logic_error&) {  // stod/stoi on a malformed number
+      std::cerr << "zome_bench: " << a << " expects a number (list), got '" << argv[i] << "'\n";
+      return 2;
+    }
   }
   if (meshes.empty() || !fs::is_directory(meshes)) {
     std::cerr << "zome_bench: --meshes DIR is required and must be a folder\n";
