@@ -10,24 +10,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/run_zome.hpp"
+
 namespace {
 
-struct CliRun {
-  int exitCode = -1;
-  std::string out;
-};
+using clitest::CliRun;
 
-// Runs the built `zome` binary; stdout captured, stderr appended after a marker when asked.
+// stdout, and stderr appended after it when asked.
 CliRun zome(const std::string& args, bool withStderr = false) {
-  CliRun r;
-  const std::string cmd = std::string("\"") + ZOME_CLI + "\" " + args + (withStderr ? " 2>&1" : " 2>/dev/null");
-  FILE* f = popen(cmd.c_str(), "r");
-  if (!f) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), f)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(f);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  CliRun r = clitest::runZome(args);
+  if (withStderr) r.out += r.err;
   return r;
 }
 

@@ -12,41 +12,17 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli/run_zome.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int exitCode = -1;
-  std::string out, err;
-};
+using clitest::CliRun;
 
-CliRun zome(const std::string& args) {
-  static int counter = 0;
-  const fs::path errFile = fs::temp_directory_path() / ("zome_export_cli_err_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-  CliRun r;
-  const std::string cmd = std::string("\"") + ZOME_CLI + "\" export " + args + " 2>\"" + errFile.string() + "\"";
-  FILE* f = popen(cmd.c_str(), "r");
-  if (!f) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), f)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(f);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(errFile);
-  std::stringstream ss;
-  ss << e.rdbuf();
-  r.err = ss.str();
-  fs::remove(errFile);
-  return r;
-}
+CliRun zome(const std::string& args) { return clitest::runZome("export " + args); }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string slurp(const fs::path& p) { return clitest::slurpFile(p); }
 
 size_t count(const std::string& text, const std::string& what) {
   size_t n = 0;

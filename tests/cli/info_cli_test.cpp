@@ -6,31 +6,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/run_zome.hpp"
+
 namespace {
 
-struct InfoRun {
-  int exitCode = -1;
-  std::string out;
-};
+using clitest::CliRun;
 
-// Runs the built `zome` binary with arguments; stdout captured, stderr discarded.
-InfoRun runZomeInfo(const std::string& args) {
-  InfoRun r;
-  const std::string cmd = std::string("\"") + ZOME_CLI + "\" " + args + " 2>/dev/null";
-  FILE* f = popen(cmd.c_str(), "r");
-  if (!f) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), f)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(f);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CliRun runZomeInfo(const std::string& args) { return clitest::runZome(args); }
 
 }  // namespace
 
 TEST(InfoCli, JsonFacts) {
-  const InfoRun r = runZomeInfo("info --json");
+  const CliRun r = runZomeInfo("info --json");
   ASSERT_EQ(r.exitCode, 0);
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["directions"]["total"], 62);
@@ -63,7 +50,7 @@ TEST(InfoCli, JsonFacts) {
 }
 
 TEST(InfoCli, JsonClassList) {
-  const InfoRun r = runZomeInfo("info --json --classes");
+  const CliRun r = runZomeInfo("info --json --classes");
   ASSERT_EQ(r.exitCode, 0);
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["classes"].size(), 147u);
@@ -79,13 +66,13 @@ TEST(InfoCli, JsonClassList) {
 }
 
 TEST(InfoCli, TextAndUsage) {
-  const InfoRun text = runZomeInfo("info");
+  const CliRun text = runZomeInfo("info");
   ASSERT_EQ(text.exitCode, 0);
   EXPECT_NE(text.out.find("62 slots: 30 blue, 20 yellow, 12 red"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("121 in 6 types"), std::string::npos);
   EXPECT_NE(text.out.find("29 triangles, 118 quads"), std::string::npos);
   EXPECT_NE(text.out.find("43.55 triangles and 368.39 quads"), std::string::npos);
-  const InfoRun help = runZomeInfo("info --help");
+  const CliRun help = runZomeInfo("info --help");
   EXPECT_EQ(help.exitCode, 0);
   EXPECT_NE(help.out.find("--json"), std::string::npos);
   EXPECT_EQ(runZomeInfo("info --no-such-flag").exitCode, 2);

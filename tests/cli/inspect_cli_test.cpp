@@ -13,41 +13,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/run_zome.hpp"
+
 namespace {
 
-struct CliRun {
-  int exitCode = -1;
-  std::string out, err;
-};
+using clitest::CliRun;
 
-/// Runs `zome ARGS` with stdout and stderr captured in files.
-CliRun zome(const std::string& args) {
-  namespace fs = std::filesystem;
-  struct ScratchDir {  // one per test process, removed at exit
-    fs::path dir = fs::temp_directory_path() / ("zome_inspect_cli_test_" + std::to_string(::getpid()));
-    ScratchDir() { fs::create_directories(dir); }
-    ~ScratchDir() {
-      std::error_code ec;
-      fs::remove_all(dir, ec);
-    }
-  };
-  static ScratchDir scratch;
-  const fs::path& dir = scratch.dir;
-  const std::string out = (dir / "out").string(), err = (dir / "err").string();
-  const std::string cmd = std::string("'") + ZOME_CLI + "' " + args + " >'" + out + "' 2>'" + err + "'";
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  auto slurp = [](const std::string& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
+CliRun zome(const std::string& args) { return clitest::runZome(args); }
 
 std::string shared(const std::string& name) { return std::string(ZOME_SHARED_MESHES) + "/" + name; }
 std::string broken(const std::string& name) { return std::string(ZOME_TEST_DATA) + "/broken/" + name; }
