@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "cli.hpp"
@@ -12,6 +13,7 @@
 #include "zome/error.hpp"
 #include "zome/io/atomic_file.hpp"
 #include "zome/io/model_json.hpp"
+#include "zome/io/physical.hpp"
 #include "zome/mesh_io.hpp"
 #include "zome/rationalize.hpp"
 
@@ -62,7 +64,8 @@ Eigen::Vector3d parsePoint(const std::string& flag, const std::string& text) {
 
 int runRationalize(int argc, char** argv) {
   Args args(argc, argv,
-            "zome rationalize INPUT -o MODEL.zome.json [--faces N | --scale L] [--seed-vertex I | --seed X,Y,Z]\n"
+            "zome rationalize INPUT -o MODEL.zome.json [--faces N | --scale L | --height LEN | --width LEN]\n"
+            "                 [--seed-vertex I | --seed X,Y,Z]\n"
             "                 [--alpha A] [--max-depth D] [--threads T] [--time-limit S] [--report REPORT.json]\n\n"
             "Grows a Zome model over a disk-topology surface (harmonic advancing front with optimal segment\n"
             "fills, [Zimmer et al. 2014]). Ctrl-C or the time limit still writes a valid partial model.\n"
@@ -70,6 +73,8 @@ int runRationalize(int argc, char** argv) {
             {{"-o", "MODEL", "output model (.zome.json); required"},
              {"--faces", "N", "approximate number of panels (default 500 when --scale is not given)"},
              {"--scale", "L", "world length of a b0 strut (instead of --faces)"},
+             {"--height", "LEN", "real height of the built model (world Y extent of the surface), e.g. 1.4m, 80cm, 30in"},
+             {"--width", "LEN", "real width of the built model (world X extent of the surface), e.g. 1.4m, 800mm"},
              {"--seed-vertex", "I", "start at vertex I of the input (default: the harmonic centre)"},
              {"--seed", "X,Y,Z", "start at the surface point closest to X,Y,Z"},
              {"--alpha", "A", "orientation vs closeness weight in [0,1] (default 2/3)"},
@@ -89,8 +94,14 @@ int runRationalize(int argc, char** argv) {
   }
 
   RationalizeOptions opt;
-  if (args.has("--faces") && args.has("--scale"))
-    throw OptionsError("--faces and --scale exclude each other: give one");
+  {
+    int sizing = 0;
+    for (const char* f : {"--faces", "--scale", "--height", "--width"}) sizing += args.has(f) ? 1 : 0;
+    if (sizing > 1) throw OptionsError("--faces, --scale, --height and --width exclude each other: give one");
+  }
+  std::optional<double> heightM, widthM;
+  if (auto h = args.value("--height")) heightM = io::parseLengthMetres(*h, "--height");
+  if (auto w = args.value("--width")) widthM = io::parseLengthMetres(*w, "--width");
   if (auto n = args.number("--faces")) {
     if (!(*n >= 1) || *n > 1e7) throw OptionsError("--faces must be a panel count in 1..10000000, got " + *args.value("--faces"));
     opt.faces = *n;
@@ -128,6 +139,23 @@ int runRationalize(int argc, char** argv) {
   ReadOptions ro;
   ro.requireDisk = true;
   const TriMesh mesh = readSurface(input, ro);
+  if (heightM || widthM) {
+    // The real size fixes b0: the surface's world extent along Y (height) or X (width).
+    const int axis = heightM ? 1 : 0;
+    double lo = 0, hi = 0;
+    bool first = true;
+    for (auto v : mesh.vertices()) {
+      const double c = mesh.point(v)[axis];
+      if (first || c < lo) lo = c;
+      if (first || c > hi) hi = c;
+      first = false;
+    }
+    const double extent = hi - lo;
+    if (!(extent > 0))
+      throw InputError(std::string("the surface has no extent along world ") + (heightM ? "Y (--height)" : "X (--width)"));
+    opt.scale = io::b0WorldForPhysicalSize(extent, heightM ? *heightM : *widthM);
+    opt.validate();
+  }
 
   ProgressLine progress(args.has("--quiet"));
   gInterrupted.store(false);
@@ -167,6 +195,10 @@ int runRationalize(int argc, char** argv) {
                 r.metrics.meanDistance, rep["seconds"].get<double>(),
                 r.stats.stopReason == "done" ? "" : (" (stopped: " + r.stats.stopReason + ")").c_str());
   std::cout << line;
+  const io::PhysicalSize size = io::physicalSize(r.model);
+  std::cout << "real size: " << io::formatMillimetres(size.widthMm()) << " wide x "
+            << io::formatMillimetres(size.heightMm()) << " high x " << io::formatMillimetres(size.depthMm())
+            << " deep (ball centres; b0 = " << io::formatMillimetres(size.b0Mm) << ")\n";
   return kOk;
 }
 

@@ -83,3 +83,43 @@ TEST(RationalizeCli, TimeLimitStillWritesAValidPartialModel) {
   EXPECT_NE(r.out.find("time limit"), std::string::npos) << r.out;
   EXPECT_EQ(zome("check \"" + model + "\"").exitCode, 0);
 }
+
+// --height / --width set b0 from a real size: the built model's ball centres span about that much.
+TEST(RationalizeCli, HeightAndWidthSetTheRealSize) {
+  const std::string model = tmp("height.zome.json"), report = tmp("height.report.json");
+  const CliRun r = zome("rationalize " + mesh("hemisphere_disk.obj") + " -o \"" + model + "\" --height 20cm --report \"" +
+                        report + "\" --quiet");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const auto at = r.out.find("real size:");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  // "... wide x H high x ..." in mm or m: the height within 25 % of 200 mm (the nodes sit near S).
+  const auto x = r.out.find(" wide x ", at);
+  ASSERT_NE(x, std::string::npos) << r.out;
+  const double h = std::stod(r.out.substr(x + 8));
+  const bool metres = r.out.compare(r.out.find(' ', x + 8), 3, " m ") == 0;
+  const double mm = metres ? 1000 * h : h;
+  EXPECT_GT(mm, 0.75 * 200) << r.out;
+  EXPECT_LT(mm, 1.25 * 200) << r.out;
+  EXPECT_EQ(zome("check \"" + model + "\"").exitCode, 0);
+  std::ifstream in(report);
+  const nlohmann::json rep = nlohmann::json::parse(in);
+  EXPECT_GT(rep["faces"].get<int>(), 10);
+
+  const CliRun w = zome("rationalize " + mesh("hemisphere_disk.obj") + " -o \"" + tmp("width.zome.json") +
+                        "\" --width 8in --quiet");
+  ASSERT_EQ(w.exitCode, 0) << w.out;
+  EXPECT_NE(w.out.find("real size:"), std::string::npos) << w.out;
+}
+
+TEST(RationalizeCli, RealSizeOptionsAreExclusiveAndNeedAUnit) {
+  const std::string out = " -o \"" + tmp("badsize.zome.json") + "\"";
+  const std::string in = mesh("hemisphere_disk.obj");
+  for (const std::string& flags :
+       {std::string("--height 1.4m --faces 100"), std::string("--width 1m --scale 0.1"),
+        std::string("--height 1m --width 1m"), std::string("--height 1.4"), std::string("--height 3furlongs"),
+        std::string("--width -1m"), std::string("--height 0cm")}) {
+    const CliRun r = zome("rationalize " + in + out + " " + flags);
+    EXPECT_EQ(r.exitCode, 2) << flags << ": " << r.out;
+    EXPECT_NE(r.out.find("zome: error:"), std::string::npos) << flags;
+  }
+}
