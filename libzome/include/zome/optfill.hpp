@@ -72,13 +72,22 @@ private:
   struct KeyHash {
     size_t operator()(const Key& k) const noexcept { return std::hash<GVec3>()(k.anchor) * 31 + (size_t)k.code; }
   };
-  double computeCost(const GVec3& anchor, int strut, int placement) const;
+  // A panel's cost samples are exact lattice combinations of its corners: with k samples per
+  // edge and K = k², sample x has the key K·x = Σ w_i c_i (integer weights summing to K), so a
+  // sample shared by several panels (an edge point) is projected once. The corners are lattice
+  // nodes and use at(); `keys` holds the other samples.
+  void sampleKeys(const GVec3& anchor, int strut, int placement, std::vector<GVec3>& keys) const;
+  double costFromSamples(const GVec3& anchor, int strut, int placement, const std::vector<GVec3>& keys);
+  void projectSamples(const std::vector<GVec3>& keys);
 
   const SurfaceQuery& surface_;
   Transform transform_;
   double b0World_;
   CostOptions costOptions_;
   std::unordered_map<GVec3, SurfacePoint> points_;
+  std::unordered_map<GVec3, SurfacePoint> samples_;  // by key K·x
+  std::vector<std::array<int, 4>> triWeights_, quadWeights_;
+  int sampleScale_ = 1;  // K
   std::unordered_map<Key, double, KeyHash> costs_;
   std::unordered_map<Key, Admissible, KeyHash> admissible_;
   long projections_ = 0, costEvaluations_ = 0;

@@ -15,7 +15,22 @@ namespace zome {
 
 SurfaceCache::SurfaceCache(const SurfaceQuery& surface, const Transform& transform, double b0World,
                            const CostOptions& cost)
-    : surface_(surface), transform_(transform), b0World_(b0World), costOptions_(cost) {}
+    : surface_(surface), transform_(transform), b0World_(b0World), costOptions_(cost) {
+  costOptions_.validate();
+  // Sample weights of panelSamples() (cost.hpp), scaled by K = k² to integers: a triangle's
+  // (i/k, j/k, 1 − i/k − j/k) becomes k·(i, j, k − i − j), a quad's bilinear ((1−s)(1−t), s(1−t),
+  // st, (1−s)t) with s = i/k, t = j/k becomes ((k−i)(k−j), i(k−j), ij, (k−i)j).
+  const int k = costOptions_.samplesPerEdge;
+  sampleScale_ = k * k;
+  // The corners themselves (one weight K) are lattice nodes: they are looked up with at() instead.
+  auto add = [&](std::vector<std::array<int, 4>>& to, const std::array<int, 4>& w) {
+    if (std::max({w[0], w[1], w[2], w[3]}) < sampleScale_) to.push_back(w);
+  };
+  for (int i = 0; i <= k; ++i)
+    for (int j = 0; i + j <= k; ++j) add(triWeights_, {k * i, k * j, k * (k - i - j), 0});
+  for (int i = 0; i <= k; ++i)
+    for (int j = 0; j <= k; ++j) add(quadWeights_, {(k - i) * (k - j), i * (k - j), i * j, (k - i) * j});
+}
 
 const SurfacePoint& SurfaceCache::at(const GVec3& p) {
   auto it = points_.find(p);
@@ -39,11 +54,62 @@ void SurfaceCache::prefetch(const std::vector<GVec3>& points) {
   projections_ += n;
 }
 
-double SurfaceCache::computeCost(const GVec3& anchor, int strut, int placement) const {
+void SurfaceCache::sampleKeys(const GVec3& anchor, int strut, int placement, std::vector<GVec3>& keys) const {
   const Placement& pl = PanelTable::instance().placements(Strut::fromId(strut))[placement];
-  std::vector<Eigen::Vector3d> corners;
-  for (int i = 0; i < pl.corners; ++i) corners.push_back(world(anchor + pl.offset[i]));
-  return panelCost(surface_, corners, b0World_, costOptions_);
+  const auto& weights = pl.corners == 3 ? triWeights_ : quadWeights_;
+  keys.clear();
+  for (const auto& w : weights) {
+    GVec3 k;
+    for (int i = 0; i < pl.corners; ++i)
+      if (w[i] != 0) k += Golden(w[i], 0) * (anchor + pl.offset[i]);
+    keys.push_back(k);
+  }
+}
+
+void SurfaceCache::projectSamples(const std::vector<GVec3>& keys) {
+  std::vector<GVec3> missing;
+  for (const GVec3& k : keys)
+    if (!samples_.count(k)) missing.push_back(k);
+  if (missing.empty()) return;
+  std::sort(missing.begin(), missing.end());
+  missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
+  std::vector<SurfacePoint> out(missing.size());
+  const long n = (long)missing.size();
+  const double inv = 1.0 / sampleScale_;
+#pragma omp parallel for schedule(dynamic, 8) if (n > 16)
+  for (long i = 0; i < n; ++i) out[i] = surface_.project(transform_.apply(Eigen::Vector3d(missing[i].toDouble() * inv)));
+  for (long i = 0; i < n; ++i) samples_.emplace(missing[i], out[i]);
+  projections_ += n;
+}
+
+double SurfaceCache::costFromSamples(const GVec3& anchor, int strut, int placement,
+                                     const std::vector<GVec3>& keys) {
+  // The same energy as panelCost() (cost.hpp) on the same samples, with cached projections.
+  const Placement& pl = PanelTable::instance().placements(Strut::fromId(strut))[placement];
+  std::array<Eigen::Vector3d, 4> c;
+  for (int i = 0; i < pl.corners; ++i) c[i] = world(anchor + pl.offset[i]);
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  for (int i = 0; i < pl.corners; ++i) n += c[i].cross(c[(i + 1) % pl.corners]);
+  const double len = n.norm();
+  if (!(len > 0) || !std::isfinite(len)) throw InputError("panel is degenerate (zero area or non-finite corners)");
+  n /= len;
+  const double inv = 1.0 / sampleScale_;
+  double close = 0, orient = 0;
+  for (int i = 0; i < pl.corners; ++i) {
+    const SurfacePoint& p = at(anchor + pl.offset[i]);
+    close += (p.point - c[i]).squaredNorm();
+    orient += (p.normal - n).squaredNorm();
+  }
+  for (const GVec3& k : keys) {
+    const SurfacePoint& p = samples_.at(k);
+    const Eigen::Vector3d x = transform_.apply(Eigen::Vector3d(k.toDouble() * inv));
+    close += (p.point - x).squaredNorm();
+    orient += (p.normal - n).squaredNorm();
+  }
+  const double count = (double)(keys.size() + pl.corners);
+  const double eClose = close / (count * b0World_ * b0World_);
+  const double eOrient = orient / (4.0 * count);
+  return (1.0 - costOptions_.alpha) * eClose + costOptions_.alpha * eOrient;
 }
 
 double SurfaceCache::cost(const GVec3& anchor, int strut, int placement) {
@@ -51,7 +117,10 @@ double SurfaceCache::cost(const GVec3& anchor, int strut, int placement) {
   auto it = costs_.find(key);
   if (it != costs_.end()) return it->second;
   ++costEvaluations_;
-  const double c = computeCost(anchor, strut, placement);
+  std::vector<GVec3> keys;
+  sampleKeys(anchor, strut, placement, keys);
+  projectSamples(keys);
+  const double c = costFromSamples(anchor, strut, placement, keys);
   costs_.emplace(key, c);
   return c;
 }
@@ -61,12 +130,21 @@ void SurfaceCache::prefetchCosts(const std::vector<CostRequest>& requests) {
   for (const CostRequest& r : requests)
     if (!costs_.count(Key{r.anchor, r.strut * 4096 + r.placement})) missing.push_back(r);
   if (missing.empty()) return;
-  std::vector<double> out(missing.size());
-  const long n = (long)missing.size();
-#pragma omp parallel for schedule(dynamic, 2) if (n > 4)
-  for (long i = 0; i < n; ++i) out[i] = computeCost(missing[i].anchor, missing[i].strut, missing[i].placement);
-  for (long i = 0; i < n; ++i) costs_.emplace(Key{missing[i].anchor, missing[i].strut * 4096 + missing[i].placement}, out[i]);
-  costEvaluations_ += n;
+  // Keys first (sequential), then the missing projections in parallel, then the costs in order.
+  std::vector<std::vector<GVec3>> keys(missing.size());
+  std::vector<GVec3> all, corners;
+  for (size_t i = 0; i < missing.size(); ++i) {
+    sampleKeys(missing[i].anchor, missing[i].strut, missing[i].placement, keys[i]);
+    all.insert(all.end(), keys[i].begin(), keys[i].end());
+    const Placement& pl = PanelTable::instance().placements(Strut::fromId(missing[i].strut))[missing[i].placement];
+    for (int j = 0; j < pl.corners; ++j) corners.push_back(missing[i].anchor + pl.offset[j]);
+  }
+  prefetch(corners);
+  projectSamples(all);
+  for (size_t i = 0; i < missing.size(); ++i)
+    costs_.emplace(Key{missing[i].anchor, missing[i].strut * 4096 + missing[i].placement},
+                   costFromSamples(missing[i].anchor, missing[i].strut, missing[i].placement, keys[i]));
+  costEvaluations_ += (long)missing.size();
 }
 
 const SurfaceCache::Admissible& SurfaceCache::admissible(const GVec3& anchor, int strut, const GrowOptions& opt) {
@@ -140,6 +218,11 @@ Eigen::AlignedBox3d boxOf(const std::vector<GVec3>& pts) {
 
 // Conservative double prefilter for "p may lie on segment ab".
 bool nearSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  // Bounding box of the segment first (with the same 1e-4 slack as the distance test below).
+  constexpr double s = 1e-4;
+  if (p.x() < std::min(a.x(), b.x()) - s || p.x() > std::max(a.x(), b.x()) + s || p.y() < std::min(a.y(), b.y()) - s ||
+      p.y() > std::max(a.y(), b.y()) + s || p.z() < std::min(a.z(), b.z()) - s || p.z() > std::max(a.z(), b.z()) + s)
+    return false;
   const Eigen::Vector3d ab = b - a;
   const double t = (p - a).dot(ab) / ab.squaredNorm();
   if (t < -1e-9 || t > 1 + 1e-9) return false;
