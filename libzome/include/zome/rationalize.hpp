@@ -19,13 +19,17 @@ namespace zome {
 
 struct RationalizeOptions {
   /// Approximate number of panels wanted (> 0), used when `scale` is 0: the world length of b0 is
-  /// √(area / (faces · panelArea)). Default 500 (when neither faces nor scale is given).
+  /// √area · (facesScale / faces)^(1 / facesExponent). Default 500 (when neither faces nor scale
+  /// is given).
   double faces = 0;
   /// World length of b0 (> 0). 0 = derive it from `faces`. Setting both is an error.
   double scale = 0;
-  /// Mean panel area in units of b0², measured on the shared disk surfaces (docs/engine.md).
-  /// Default 0.7.
-  double panelArea = 0.7;
+  /// The measured panel count law of the engine: faces ≈ facesScale · (√area / b0)^facesExponent.
+  /// The exponent is not 2 because the share of the surface a panel covers shrinks with b0 (the
+  /// grown sheet is rougher at finer scales); fitted on the shared disks at 150..1400 faces
+  /// (docs/engine.md). Defaults 0.35 and 2.8.
+  double facesScale = 0.35;
+  double facesExponent = 2.8;
   /// Start at this vertex of the input (0-based), or ...
   std::optional<long> seedVertex;
   /// ... at the surface point closest to this world point; default: the harmonic centre.

@@ -24,7 +24,9 @@ void RationalizeOptions::validate() const {
   if (faces > 1e7) bad("faces", faces, "at most 10000000");
   if (!std::isfinite(scale) || scale < 0) bad("scale", scale, "a world length > 0");
   if (faces > 0 && scale > 0) throw OptionsError("faces and scale were both given: choose one (--faces N or --scale L)");
-  if (!(std::isfinite(panelArea) && panelArea > 0)) bad("panelArea", panelArea, "> 0");
+  if (!(std::isfinite(facesScale) && facesScale > 0)) bad("facesScale", facesScale, "> 0");
+  if (!(std::isfinite(facesExponent) && facesExponent >= 1 && facesExponent <= 4))
+    bad("facesExponent", facesExponent, "1..4");
   if (seedVertex && *seedVertex < 0) bad("seedVertex", (double)*seedVertex, "a vertex index >= 0");
   if (seedVertex && seedPoint) throw OptionsError("seedVertex and seedPoint were both given: choose one");
   if (seedPoint && !seedPoint->allFinite()) throw OptionsError("seedPoint is not a finite point");
@@ -59,7 +61,9 @@ RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& op
   const double area = meshArea(input);
   if (!(area > 0) || !std::isfinite(area)) throw InputError("the surface has no area");
   const double faces = options.scale > 0 ? 0 : (options.faces > 0 ? options.faces : 500.0);
-  const double b0 = options.scale > 0 ? options.scale : std::sqrt(area / (faces * options.panelArea));
+  // faces ≈ facesScale · (√area / b0)^facesExponent (measured on the shared disks, docs/engine.md).
+  const double b0 = options.scale > 0 ? options.scale
+                                      : std::sqrt(area) * std::pow(options.facesScale / faces, 1.0 / options.facesExponent);
   result.b0World = b0;
 
   SurfaceOptions so;
@@ -98,7 +102,8 @@ RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& op
   nlohmann::json params = g.toJson();
   params["faces"] = options.faces;
   params["scale"] = options.scale;
-  params["panelArea"] = options.panelArea;
+  params["facesScale"] = options.facesScale;
+  params["facesExponent"] = options.facesExponent;
   params["timeLimitSeconds"] = options.limits.timeLimitSeconds;
   if (options.seedVertex) params["seedVertex"] = *options.seedVertex;
   if (options.seedPoint) params["seedPoint"] = {options.seedPoint->x(), options.seedPoint->y(), options.seedPoint->z()};
