@@ -60,7 +60,8 @@ TEST(RationalizeCli, BadOptionsExitWithUsageError) {
   for (const std::string& flags :
        {std::string("--faces 0"), std::string("--faces -3"), std::string("--alpha 2"), std::string("--faces 100 --scale 1"),
         std::string("--scale nan"), std::string("--max-depth 0"), std::string("--threads 0"),
-        std::string("--seed 1,2"), std::string("--seed-vertex 1 --seed 0,0,0"), std::string("--time-limit -1")}) {
+        std::string("--seed 1,2"), std::string("--seed-vertex 1 --seed 0,0,0"), std::string("--time-limit -1"),
+        std::string("--scale 0.0001") /* billions of panels: refused up front, not grown for hours */}) {
     const CliRun r = zome("rationalize " + in + out + " " + flags);
     EXPECT_EQ(r.exitCode, 2) << flags << ": " << r.out;
     EXPECT_NE(r.out.find("zome: error:"), std::string::npos) << flags;

@@ -3,6 +3,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "zome/error.hpp"
@@ -65,6 +66,17 @@ RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& op
   const double b0 = options.scale > 0 ? options.scale
                                       : std::sqrt(area) * std::pow(options.facesScale / faces, 1.0 / options.facesExponent);
   result.b0World = b0;
+  // A scale far too small for the surface would mean millions of panels and hours of growing:
+  // refuse it up front, with the estimate, rather than grow until a limit stops it.
+  const double expectedFaces = options.facesScale * std::pow(std::sqrt(area) / b0, options.facesExponent);
+  if (!(expectedFaces <= (double)options.grow.maxPanels)) {
+    char msg[256];
+    std::snprintf(msg, sizeof msg,
+                  "the scale is too small for this surface: b0 = %g world units gives about %.3g panels, more than "
+                  "the limit of %d; choose a larger --scale or --height/--width, or fewer --faces",
+                  b0, expectedFaces, options.grow.maxPanels);
+    throw OptionsError(msg);
+  }
 
   SurfaceOptions so;
   so.targetEdgeLength = b0 / 4;
