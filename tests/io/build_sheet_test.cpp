@@ -38,7 +38,9 @@ void expectBuildable(const ZomeModel& m, const AssemblyPlan& plan, int perStep) 
     for (int s : st.struts) {
       ++seen[s];
       const ModelStrut& ms = plan.struts[s];
-      if (!first) EXPECT_TRUE(placed[ms.from] || placed[ms.to]) << "strut " << s << " floats free";
+      if (!first) {
+        EXPECT_TRUE(placed[ms.from] || placed[ms.to]) << "strut " << s << " floats free";
+      }
       first = false;
       for (int node : {ms.from, ms.to})
         if (!placed[node]) {

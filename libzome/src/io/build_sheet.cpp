@@ -88,17 +88,6 @@ std::vector<double> bfsKeys(const ZomeModel& model) {
   return key;
 }
 
-std::string html(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
-}
 
 std::string partName(const ModelStrut& s) { return Lattice::instance().kind(s.strut).name(); }
 
@@ -212,7 +201,7 @@ std::string buildSheetHtml(const ZomeModel& model, const BuildSheetOptions& opti
     for (size_t i = 0; i < model.nodes.size(); ++i) scene.discs[i].label = std::to_string(plan.ballNumber[i]);
 
   std::ostringstream out;
-  const std::string title = html(options.title);
+  const std::string title = escapeXml(options.title);
   out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << title << " — build sheet</title>\n"
       << "<style>\n"
          "body{font-family:sans-serif;margin:1.5em;color:#111}\n"

@@ -116,6 +116,9 @@ Rgb shadeColor(Rgb c, double k) {
   return {s(c.r), s(c.g), s(c.b)};
 }
 
+
+}  // namespace
+
 std::string escapeXml(const std::string& s) {
   std::string out;
   for (char c : s) {
@@ -127,8 +130,6 @@ std::string escapeXml(const std::string& s) {
   }
   return out;
 }
-
-}  // namespace
 
 std::string renderSvg(const Scene& scene, const View& view, bool xmlHeader) {
   struct Item {

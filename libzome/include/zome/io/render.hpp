@@ -75,6 +75,9 @@ Scene modelScene(const ZomeModel& model, const RenderOptions& options, const Vie
 /// outside the picture are skipped.
 std::string renderSvg(const Scene& scene, const View& view, bool xmlHeader = false);
 
+/// Text escaped for XML/HTML content and attribute values (< > & ").
+std::string escapeXml(const std::string& s);
+
 /// The model, fitted to the picture, as an SVG document.
 /// @throws zome::OptionsError (options), zome::InputError (model not exportable).
 std::string renderModelSvg(const ZomeModel& model, const RenderOptions& options = {});
