@@ -10,43 +10,13 @@
 #include "zome/intersect.hpp"
 #include "zome/panels.hpp"
 
+#include "core/sat_reference.hpp"
+
 using namespace zome;
+using reference::satIntersect;
 
 namespace {
 
-Golden minDot(const std::vector<GVec3>& pts, const GVec3& axis) {
-  Golden m = dot(pts[0], axis);
-  for (const GVec3& p : pts) m = std::min(m, dot(p, axis));
-  return m;
-}
-Golden maxDot(const std::vector<GVec3>& pts, const GVec3& axis) {
-  Golden m = dot(pts[0], axis);
-  for (const GVec3& p : pts) m = std::max(m, dot(p, axis));
-  return m;
-}
-
-// Reference for closed flat convex polygons: separating axes (normals, in-plane edge normals, edge
-// cross products). Independent of the triangle code under test.
-bool satMeet(const std::vector<GVec3>& a, const std::vector<GVec3>& b) {
-  auto edges = [](const std::vector<GVec3>& p) {
-    std::vector<GVec3> e;
-    for (size_t i = 0; i < p.size(); ++i) e.push_back(p[(i + 1) % p.size()] - p[i]);
-    return e;
-  };
-  const auto ea = edges(a), eb = edges(b);
-  const GVec3 na = cross(ea[0], ea[1]), nb = cross(eb[0], eb[1]);
-  std::vector<GVec3> axes = {na, nb};
-  for (const auto& e : ea) {
-    axes.push_back(cross(na, e));
-    for (const auto& f : eb) axes.push_back(cross(e, f));
-  }
-  for (const auto& f : eb) axes.push_back(cross(nb, f));
-  for (const GVec3& ax : axes) {
-    if (ax.isZero()) continue;
-    if (maxDot(a, ax) < minDot(b, ax) || maxDot(b, ax) < minDot(a, ax)) return false;
-  }
-  return true;
-}
 
 const Golden kCut = Golden::phiPow(-8);  // ≈ 0.021: cuts a sliver far smaller than any panel feature
 
@@ -84,8 +54,8 @@ bool bruteIntersect(const std::vector<GVec3>& a, const std::vector<GVec3>& b) {
   for (size_t i = 0; i < a.size(); ++i)
     for (size_t j = 0; j < b.size(); ++j)
       if (a[i] == b[j]) shared.push_back({i, j});
-  if (shared.empty()) return satMeet(a, b);
-  if (shared.size() == 1) return satMeet(a, cutCorner(b, shared[0].second));
+  if (shared.empty()) return satIntersect(a, b);
+  if (shared.size() == 1) return satIntersect(a, cutCorner(b, shared[0].second));
   if (shared.size() >= 3) return true;
   const size_t na = a.size(), nb = b.size();
   auto [i0, j0] = shared[0];
@@ -94,7 +64,7 @@ bool bruteIntersect(const std::vector<GVec3>& a, const std::vector<GVec3>& b) {
   const bool edgeB = (j0 + 1) % nb == j1 || (j1 + 1) % nb == j0;
   if (!edgeA || !edgeB) return true;  // a shared diagonal: segment uv is a common, forbidden set
   const size_t jStart = (j0 + 1) % nb == j1 ? j0 : j1;
-  return satMeet(a, cutEdge(b, jStart));
+  return satIntersect(a, cutEdge(b, jStart));
 }
 
 std::vector<GVec3> place(const Placement& p, const GVec3& at) {
