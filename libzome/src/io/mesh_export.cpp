@@ -118,6 +118,15 @@ std::string mtlText(const ZomeModel& model, const MeshExportOptions& options) {
   return out.str();
 }
 
+// Face lines "n i j k ... r g b": the same in PLY (list + colour properties) and colour OFF.
+static void writeColouredFaces(std::ostream& out, const ZomeModel& model, const std::vector<PanelInfo>& info) {
+  for (size_t p = 0; p < model.panels.size(); ++p) {
+    out << model.panels[p].size();
+    for (int v : model.panels[p]) out << " " << v;
+    out << " " << (int)info[p].color.r << " " << (int)info[p].color.g << " " << (int)info[p].color.b << "\n";
+  }
+}
+
 std::string plyText(const ZomeModel& model, const MeshExportOptions& options) {
   prepare(model, options);
   const std::vector<PanelInfo> info = panelInfo(model, options);
@@ -127,11 +136,7 @@ std::string plyText(const ZomeModel& model, const MeshExportOptions& options) {
       << "element face " << model.panels.size() << "\nproperty list uchar int vertex_indices\n"
       << "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
   for (size_t i = 0; i < model.nodes.size(); ++i) out << vertexLine(model, (int)i, options) << "\n";
-  for (size_t p = 0; p < model.panels.size(); ++p) {
-    out << model.panels[p].size();
-    for (int v : model.panels[p]) out << " " << v;
-    out << " " << (int)info[p].color.r << " " << (int)info[p].color.g << " " << (int)info[p].color.b << "\n";
-  }
+  writeColouredFaces(out, model, info);
   return out.str();
 }
 
@@ -141,11 +146,7 @@ std::string offText(const ZomeModel& model, const MeshExportOptions& options) {
   std::ostringstream out;
   out << "OFF\n" << model.nodes.size() << " " << model.panels.size() << " 0\n";
   for (size_t i = 0; i < model.nodes.size(); ++i) out << vertexLine(model, (int)i, options) << "\n";
-  for (size_t p = 0; p < model.panels.size(); ++p) {
-    out << model.panels[p].size();
-    for (int v : model.panels[p]) out << " " << v;
-    out << " " << (int)info[p].color.r << " " << (int)info[p].color.g << " " << (int)info[p].color.b << "\n";
-  }
+  writeColouredFaces(out, model, info);
   return out.str();
 }
 
