@@ -79,8 +79,8 @@ int main(int argc, char** argv) {
   std::sort(files.begin(), files.end());
 
   std::ostringstream table;
-  table << "| model | target | faces | quad:tri | %r | %b | %y | time (s) | fixes | coverage | mean dist (b0) | max dist (b0) | valid |\n"
-        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  table << "| model | target | faces | quad:tri | %r | %b | %y | time (s) | fixes | coverage | sheets | mean dist (b0) | max dist (b0) | valid |\n"
+        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::cout << table.str() << std::flush;
   int failures = 0;
   for (const fs::path& file : files) {
@@ -100,14 +100,14 @@ int main(int argc, char** argv) {
         const zome::CheckReport check = zome::checkModel(r.model);
         const auto& s = check.stats;
         char buf[512];
-        std::snprintf(buf, sizeof buf, "%zu | %.2f | %.0f | %.0f | %.0f | %.1f | %d | %.1f %% | %.3f | %.3f | %s |",
+        std::snprintf(buf, sizeof buf, "%zu | %.2f | %.0f | %.0f | %.0f | %.1f | %d | %.1f %% | %.2f | %.3f | %.3f | %s |",
                       s.faces, s.quadTriRatio, s.percentRed, s.percentBlue, s.percentYellow, secs, r.stats.repairs,
-                      100 * r.metrics.coverage, r.metrics.meanDistance, r.metrics.maxDistance,
+                      100 * r.metrics.coverage, r.metrics.sheets, r.metrics.meanDistance, r.metrics.maxDistance,
                       check.ok() ? "yes" : "NO");
         row << buf;
         if (!check.ok()) ++failures;
       } catch (const std::exception& e) {
-        row << "error: " << e.what() << " | | | | | | | | | | |";
+        row << "error: " << e.what() << " | | | | | | | | | | | |";
         ++failures;
       }
       std::cout << row.str() << "\n" << std::flush;
@@ -120,7 +120,8 @@ int main(int argc, char** argv) {
         << "Reproduce: `cmake --build build/release --target bench` (runs `build/release/bench/zome_bench --meshes "
            "../shared/meshes --out docs/benchmark.md`).\n"
         << "Wall-clock seconds of the whole pipeline per model on the 2-core development machine; `fixes` = deadlock "
-           "repairs; coverage = share of the original surface within b0/2 of the model; `valid` = `zome check` verdict.\n\n"
+           "repairs; coverage = share of the original surface within b0/2 of the model; sheets = panel area projected onto the surface "
+           "/ covered surface area (1 = one sheet; more = the model lies over itself); `valid` = `zome check` verdict.\n\n"
         << table.str();
     zome::io::writeFileAtomically(out, doc.str());
   }

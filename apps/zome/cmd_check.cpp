@@ -49,9 +49,10 @@ int runCheck(int argc, char** argv) {
   if (metrics) {
     char line[256];
     std::snprintf(line, sizeof line,
-                  "distance mean/rms/max %.3f/%.3f/%.3f b0, normal deviation mean %.1f deg (max %.1f), coverage %.1f%%",
+                  "distance mean/rms/max %.3f/%.3f/%.3f b0, normal deviation mean %.1f deg (max %.1f), coverage %.1f%%, "
+                  "sheets %.2f",
                   metrics->meanDistance, metrics->rmsDistance, metrics->maxDistance, metrics->meanNormalDeviationDeg,
-                  metrics->maxNormalDeviationDeg, 100.0 * metrics->coverage);
+                  metrics->maxNormalDeviationDeg, 100.0 * metrics->coverage, metrics->sheets);
     std::cout << line << "\n";
   }
   for (const Violation& v : report.violations) std::cout << "violation: " << v.kind << ": " << v.message << "\n";

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -82,6 +83,7 @@ int runRationalize(int argc, char** argv) {
              {"--threads", "T", "threads for candidate evaluation (default: all; the result does not depend on it)"},
              {"--time-limit", "S", "stop after S seconds and write the partial model (default: none)"},
              {"--report", "REPORT", "write the report (figures, parameters, error) as JSON"},
+             {"--set", "K=V,...", "engine parameters by name, e.g. maxNodeDistance=0.5,maxBranching=6 (see docs/engine.md)"},
              {"--quiet", "", "no progress line"}},
             1, 1);
   if (args.done()) return kOk;
@@ -132,6 +134,20 @@ int runRationalize(int argc, char** argv) {
   if (auto s = args.number("--time-limit")) {
     if (!(*s > 0)) throw OptionsError("--time-limit must be seconds > 0, got " + *args.value("--time-limit"));
     opt.limits.timeLimitSeconds = *s;
+  }
+  if (auto s = args.value("--set")) {
+    std::stringstream list(*s);
+    std::string item;
+    while (std::getline(list, item, ',')) {
+      const auto eq = item.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 == item.size())
+        throw OptionsError("--set expects NAME=VALUE items separated by commas, got '" + item + "'");
+      const std::string value = item.substr(eq + 1);
+      char* end = nullptr;
+      const double v = std::strtod(value.c_str(), &end);
+      if (end == value.c_str() || *end != '\0') throw OptionsError("--set " + item + ": '" + value + "' is not a number");
+      opt.grow.set(item.substr(0, eq), v);
+    }
   }
   opt.limits.cancel = &gInterrupted;
   opt.validate();
@@ -188,10 +204,10 @@ int runRationalize(int argc, char** argv) {
   const auto& rep = r.report;
   char line[400];
   std::snprintf(line, sizeof line,
-                "%ld faces (%d triangles, %d quads, quad:tri %.2f), %d fixes, coverage %.1f%%, mean distance %.3f b0, "
-                "%.1f s%s\n",
+                "%ld faces (%d triangles, %d quads, quad:tri %.2f), %d fixes, coverage %.1f%%, sheets %.2f, "
+                "mean distance %.3f b0, %.1f s%s\n",
                 rep["faces"].get<long>(), rep["triangles"].get<int>(), rep["quads"].get<int>(),
-                rep["quadToTri"].get<double>(), rep["fixes"].get<int>(), 100.0 * r.metrics.coverage,
+                rep["quadToTri"].get<double>(), rep["fixes"].get<int>(), 100.0 * r.metrics.coverage, r.metrics.sheets,
                 r.metrics.meanDistance, rep["seconds"].get<double>(),
                 r.stats.stopReason == "done" ? "" : (" (stopped: " + r.stats.stopReason + ")").c_str());
   std::cout << line;

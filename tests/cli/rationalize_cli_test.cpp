@@ -61,12 +61,25 @@ TEST(RationalizeCli, BadOptionsExitWithUsageError) {
        {std::string("--faces 0"), std::string("--faces -3"), std::string("--alpha 2"), std::string("--faces 100 --scale 1"),
         std::string("--scale nan"), std::string("--max-depth 0"), std::string("--threads 0"),
         std::string("--seed 1,2"), std::string("--seed-vertex 1 --seed 0,0,0"), std::string("--time-limit -1"),
+        std::string("--set nosuch=1"), std::string("--set maxBranching=2.5"), std::string("--set maxNodeDistance=-1"),
+        std::string("--set maxDepth"), std::string("--set alpha=x"),
         std::string("--scale 0.0001") /* billions of panels: refused up front, not grown for hours */}) {
     const CliRun r = zome("rationalize " + in + out + " " + flags);
     EXPECT_EQ(r.exitCode, 2) << flags << ": " << r.out;
     EXPECT_NE(r.out.find("zome: error:"), std::string::npos) << flags;
   }
   EXPECT_EQ(zome("rationalize " + in).exitCode, 2);  // no -o
+}
+
+TEST(RationalizeCli, SetChangesEngineParametersByName) {
+  const std::string model = tmp("set.zome.json"), report = tmp("set.report.json");
+  const CliRun r = zome("rationalize " + mesh("hemisphere_disk.obj") + " -o \"" + model +
+                        "\" --faces 40 --set maxBranching=2,maxNodeDistance=0.5 --report \"" + report + "\" --quiet");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  std::ifstream in(report);
+  const nlohmann::json rep = nlohmann::json::parse(in);
+  EXPECT_EQ(rep["parameters"]["maxBranching"].get<int>(), 2);
+  EXPECT_EQ(rep["parameters"]["maxNodeDistance"].get<double>(), 0.5);
 }
 
 TEST(RationalizeCli, NonDiskInputIsAnInputError) {

@@ -21,6 +21,7 @@ public:
     s.point = Eigen::Vector3d(q.x(), q.y(), 0);
     s.normal = Eigen::Vector3d::UnitZ();
     s.field = std::min(1.0, q.norm() / R_);
+    s.rimDistance = R_ - q.norm();
     s.distance = (x - s.point).norm();
     return s;
   }
@@ -51,6 +52,7 @@ public:
     s.point = c + Rs_ * d;
     s.normal = d;
     s.field = theta / tmax_;
+    s.rimDistance = Rs_ * (tmax_ - theta);
     s.distance = (x - s.point).norm();
     return s;
   }

@@ -306,3 +306,67 @@ TEST(Grower, NoPanelFitsWhenTheStartIsFarFromTheSurface) {
   Grower g(plane, o);
   EXPECT_THROW(g.step(), InputError);
 }
+
+TEST(Footprints, OverlapOnlyWhenInteriorsOverlap) {
+  const Footprint unit{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 1), Eigen::Vector2d(0, 1)};
+  auto shifted = [&](double dx, double dy) {
+    Footprint f = unit;
+    for (auto& p : f) p += Eigen::Vector2d(dx, dy);
+    return f;
+  };
+  EXPECT_TRUE(footprintsOverlap(unit, 4, shifted(0.5, 0.5), 4, 0.01));
+  EXPECT_FALSE(footprintsOverlap(unit, 4, shifted(1.0, 0.0), 4, 0.01));   // a shared edge
+  EXPECT_FALSE(footprintsOverlap(unit, 4, shifted(1.0, 1.0), 4, 0.01));   // a shared corner
+  EXPECT_FALSE(footprintsOverlap(unit, 4, shifted(0.995, 0.0), 4, 0.01)); // within the margin
+  EXPECT_TRUE(footprintsOverlap(unit, 4, shifted(0.9, 0.0), 4, 0.01));
+  // A triangle across the square's diagonal corner, wound clockwise: windings do not matter.
+  const Footprint tri{Eigen::Vector2d(0.8, 0.8), Eigen::Vector2d(2, 0.8), Eigen::Vector2d(0.8, 2), {}};
+  EXPECT_TRUE(footprintsOverlap(unit, 4, tri, 3, 0.01));
+  const Footprint far{Eigen::Vector2d(1.2, 1.2), Eigen::Vector2d(1.2, 2), Eigen::Vector2d(2, 1.2), {}};
+  EXPECT_FALSE(footprintsOverlap(unit, 4, far, 3, 0.01));
+}
+
+// The single-sheet rule: seen from the sphere's centre, the panels of a model grown on a cap cover
+// the cap's solid angle about once (before the rule the front grew over itself, 1.6 times on the
+// shared hemisphere).
+TEST(Grower, ModelIsOneSheetOverASphericalCap) {
+  const double R = 6.0, tmax = 0.9;
+  SphericalCap cap(R, tmax);
+  GrowOptions o;
+  o.b0World = 1.0;
+  Grower g(cap, o);
+  g.run();
+  const ZomeModel m = g.model();
+  ASSERT_EQ(test::validateModel(m), "");
+  const Eigen::Vector3d c(0, 0, -R);
+  auto solid = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& d) {
+    const double la = a.norm(), lb = b.norm(), ld = d.norm();
+    return 2 * std::atan2(a.dot(b.cross(d)), la * lb * ld + a.dot(b) * ld + a.dot(d) * lb + b.dot(d) * la);
+  };
+  double omega = 0;
+  for (const auto& f : m.panels)
+    for (size_t i = 1; i + 1 < f.size(); ++i)
+      omega += solid(m.worldPosition(f[0]) - c, m.worldPosition(f[i]) - c, m.worldPosition(f[i + 1]) - c);
+  const double capOmega = 2 * M_PI * (1 - std::cos(tmax));
+  EXPECT_GT(omega / capOmega, 0.8);
+  EXPECT_LT(omega / capOmega, 1.1);
+  EXPECT_GT(g.stats().pruned[(int)PruneReason::Overlap], 0);
+}
+
+TEST(GrowOptions, SetByNameChecksNamesAndIntegers) {
+  GrowOptions o;
+  o.set("maxNodeDistance", 0.5);
+  o.set("maxBranching", 6);
+  o.set("fillBudget", 1000);
+  EXPECT_EQ(o.maxNodeDistance, 0.5);
+  EXPECT_EQ(o.maxBranching, 6);
+  EXPECT_EQ(o.fillBudget, 1000);
+  EXPECT_THROW(o.set("maxBranching", 2.5), OptionsError);
+  try {
+    o.set("maxNodeDistanse", 1);
+    FAIL();
+  } catch (const OptionsError& e) {
+    EXPECT_NE(std::string(e.what()).find("maxNodeDistance"), std::string::npos);  // the known names are listed
+  }
+  for (const std::string& name : GrowOptions::settableNames()) EXPECT_TRUE(o.toJson().contains(name)) << name;
+}

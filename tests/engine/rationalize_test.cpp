@@ -24,19 +24,22 @@ TEST_P(DiskSurfaces, GrowsAValidModelCoveringTheSurface) {
   ro.requireDisk = true;
   const TriMesh input = readSurface(mesh(GetParam()), ro);
   RationalizeOptions opt;
-  opt.faces = 100;
+  opt.faces = 200;
   const RationalizeResult r = rationalize(input, opt);
   const CheckReport check = checkModel(r.model);
   EXPECT_TRUE(check.ok()) << check.toJson().dump();
   EXPECT_EQ(r.stats.stopReason, "done");
-  EXPECT_GT(r.model.panels.size(), 20u);
+  EXPECT_GT(r.model.panels.size(), 100u);
   EXPECT_LT(r.model.panels.size(), 400u);
-  // Goal: >= 90 % everywhere. Known shortfall: lion_head_disk reaches 82 % at this small scale
-  // (its rim fray is a large share of the area at 100 faces); it is held to 80 % until the
-  // boundary rule improves (docs/engine.md, "Measured").
-  const double minCoverage = std::string(GetParam()) == "lion_head_disk.off" ? 0.80 : 0.90;
+  // Goal: >= 90 % everywhere. Known shortfall: cow_head_disk reaches 88 % at this scale (the
+  // horns and ears are thinner than b0: one sheet cannot follow them, docs/engine.md); it is held
+  // to 85 %.
+  const double minCoverage = std::string(GetParam()) == "cow_head_disk.obj" ? 0.85 : 0.90;
   EXPECT_GE(r.metrics.coverage, minCoverage) << GetParam();
-  EXPECT_LE(r.metrics.meanDistance, 0.35) << GetParam();
+  // One sheet over the surface (it was 1.6 to 3 before the single-sheet rule).
+  EXPECT_LE(r.metrics.sheets, 1.1) << GetParam();
+  EXPECT_GE(r.metrics.sheets, 0.7) << GetParam();
+  EXPECT_LE(r.metrics.meanDistance, 0.25) << GetParam();
   // The report carries the figures of the paper's Table 1 and the error against the input.
   for (const char* key : {"faces", "triangles", "quads", "quadToTri", "percentRed", "percentBlue", "percentYellow",
                           "fixes", "seconds", "parameters", "error", "statistics", "b0World"})

@@ -77,6 +77,26 @@ TEST(ErrorMetrics, FullCoverageAndNormalDeviation) {
   EXPECT_NEAR(g.maxDistance, 0.5 * std::sin(10 * M_PI / 180), 1e-9);
 }
 
+TEST(ErrorMetrics, SheetsCountHowOftenTheModelLiesOverTheSurface) {
+  const double scale = 0.1;
+  const double b0 = scale * Lattice::b0Length();
+  const TriMesh plane = testing::gridDisk(8, b0);  // exactly under the square
+  const ErrorMetrics one = measureModel(squareModel(scale), plane, b0);
+  EXPECT_NEAR(one.projectedArea, b0 * b0, 1e-9);
+  EXPECT_NEAR(one.sheets, 1.0, 1e-9);
+  // A second square b0/5 above the first (the model grew over itself without intersecting).
+  ZomeModel two = squareModel(scale);
+  const ZomeModel upper = squareModel(scale);
+  for (const GVec3& n : upper.nodes) two.nodes.push_back(n + GVec3{kZero, kZero, Golden(1, 0)});
+  two.panels.push_back({4, 5, 6, 7});
+  const ErrorMetrics e = measureModel(two, plane, b0);
+  EXPECT_NEAR(e.coverage, 1.0, 1e-12);
+  EXPECT_NEAR(e.sheets, 2.0, 1e-9);
+  // A panel wound the other way counts against the sheets (its projection is negative).
+  const ErrorMetrics f = measureModel(squareModel(scale, 0.0, true), plane, b0);
+  EXPECT_NEAR(f.sheets, -1.0, 1e-9);
+}
+
 TEST(ErrorMetrics, RealSurfaceSampledFinely) {
   // A coarse input (two triangles per 2·b0 cell) is subdivided for coverage: the estimate matches
   // the one of a fine tessellation of the same plane.
@@ -127,8 +147,8 @@ TEST(ErrorMetrics, JsonHasEveryFigure) {
   const double b0 = 0.1 * Lattice::b0Length();
   const nlohmann::json j = measureModel(squareModel(0.1), testing::gridDisk(8, 2 * b0), b0).toJson();
   for (const char* key : {"meanDistance", "rmsDistance", "maxDistance", "meanNormalDeviationDeg",
-                          "maxNormalDeviationDeg", "coverage", "modelArea", "surfaceArea", "panelSamples",
-                          "surfaceSamples"})
+                          "maxNormalDeviationDeg", "coverage", "modelArea", "projectedArea", "sheets", "surfaceArea",
+                          "panelSamples", "surfaceSamples"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_GT(j["coverage"].get<double>(), 0.5);
 }

@@ -32,11 +32,13 @@ enum class PruneReason {
   Slot,          ///< a new strut would share a node slot with another strut
   Strut,         ///< a new strut passes through a node, or a new node lies inside a strut
   Topology,      ///< a new node coincides with an existing one (not the allowed closure), or an edge repeats
-  Boundary,      ///< a new node projects past ∂S or too far from S (the boundary rule)
+  Boundary,      ///< a new node lies beside or past the rim ∂S farther than GrowOptions::rimOverhang
   Budget,        ///< the search budget of the fill was exhausted
+  Overlap,       ///< seen along the surface normal, lies over or under a nearby panel (a second sheet)
+  Distance,      ///< a new node is farther than GrowOptions::maxNodeDistance from S (inside the rim)
 };
 const char* pruneReasonName(PruneReason r);  ///< "cost", "arrival", ...
-constexpr int kNumPruneReasons = 10;
+constexpr int kNumPruneReasons = 12;
 
 /// A front segment chosen for filling: front nodes u0 … u(n+1); u1 … un are to be covered.
 struct SegmentEvent {

@@ -6,6 +6,7 @@
 #include <array>
 #include <atomic>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -61,6 +62,12 @@ struct GrowOptions {
   /// Throws OptionsError naming the field, its value and the allowed range.
   void validate() const;
   nlohmann::json toJson() const;
+  /// Sets the numeric parameter named as in toJson() (e.g. "maxNodeDistance") — the one entry
+  /// point for `zome rationalize --set`, GUI fields and script slots. Throws OptionsError for an
+  /// unknown name or a non-integer value of an integer field; ranges are checked by validate().
+  void set(const std::string& name, double value);
+  /// Names accepted by set(), in toJson() order.
+  static const std::vector<std::string>& settableNames();
 };
 
 /// When a run stops (each limit <= 0 / nullptr means "no limit").
@@ -81,6 +88,7 @@ struct GrowStats {
   int repairs = 0;                ///< deletions performed (the "fixes" of the paper's Table 1)
   int panelsRemoved = 0;          ///< panels deleted by repairs
   int finishedBoundary = 0;       ///< front nodes finished by the boundary rule
+  int finishedInterior = 0;       ///< ... of which farther than 2 b0 from ∂S along S (holes inside)
   int finishedGivenUp = 0;        ///< front nodes given up after retries / exhausted repairs
   long costEvaluations = 0;       ///< panel costs computed (cache misses)
   long projections = 0;           ///< node projections computed (cache misses)

@@ -32,6 +32,12 @@ struct ErrorMetrics {
   /// Share of the ORIGINAL input's area within coverageRadius·b0 of the model, in [0, 1].
   double coverage = 0;
   double modelArea = 0;    ///< total panel area, world units²
+  /// Panel area projected onto S (each sample's area × cos of its normal deviation), world units².
+  double projectedArea = 0;
+  /// Sheets of the model over the covered part of S: projectedArea / (coverage × surfaceArea).
+  /// About 1 for a model that is one sheet over S; 2 where it lies over S twice (a model that
+  /// grew over or under itself without intersecting). 0 for an empty model.
+  double sheets = 0;
   double surfaceArea = 0;  ///< area of the original input, world units²
   int panelSamples = 0;    ///< samples taken on the panels
   int surfaceSamples = 0;  ///< samples taken on the surface (coverage)

@@ -90,6 +90,7 @@ private:
   int sampleScale_ = 1;  // K
   std::unordered_map<Key, double, KeyHash> costs_;
   std::unordered_map<Key, Admissible, KeyHash> admissible_;
+  std::vector<std::array<double, 3>> filters_;  // filter parameters of each admissible_ slice
   long projections_ = 0, costEvaluations_ = 0;
 };
 
@@ -98,6 +99,13 @@ private:
 /// tangent plane there. A > 180 means convex (the front bulges out).
 double frontAngle(const Eigen::Vector3d& prev, const Eigen::Vector3d& v, const Eigen::Vector3d& next,
                   const Eigen::Vector3d& normal);
+
+/// A convex polygon in 2D with 3 or 4 corners (the rest unused), in either winding.
+using Footprint = std::array<Eigen::Vector2d, 4>;
+/// Do the interiors of convex polygons a (na corners) and b (nb corners) overlap by more than
+/// `margin` along every edge normal of both (separating axes)? Touching along an edge or at a
+/// corner is not overlapping. Used for the single-sheet rule (PruneReason::Overlap).
+bool footprintsOverlap(const Footprint& a, int na, const Footprint& b, int nb, double margin);
 
 /// One panel of a fill, as it will be committed.
 struct PlannedPanel {

@@ -25,11 +25,11 @@ struct RationalizeOptions {
   /// World length of b0 (> 0). 0 = derive it from `faces`. Setting both is an error.
   double scale = 0;
   /// The measured panel count law of the engine: faces ≈ facesScale · (√area / b0)^facesExponent.
-  /// The exponent is not 2 because the share of the surface a panel covers shrinks with b0 (the
-  /// grown sheet is rougher at finer scales); fitted on the shared disks at 150..1400 faces
-  /// (docs/engine.md). Defaults 0.35 and 2.8.
-  double facesScale = 0.35;
-  double facesExponent = 2.8;
+  /// The model is one sheet over S (GrowOptions' overlap rule), so a panel covers a roughly fixed
+  /// share of the surface: the exponent is 2 and a panel covers ≈ b0² / 1.36 ≈ 0.73 b0² of S.
+  /// Fitted on the shared disks at 60..500 faces (docs/engine.md). Defaults 1.36 and 2.
+  double facesScale = 1.36;
+  double facesExponent = 2.0;
   /// Start at this vertex of the input (0-based), or ...
   std::optional<long> seedVertex;
   /// ... at the surface point closest to this world point; default: the harmonic centre.

@@ -3,6 +3,8 @@
 /// What the growing engine asks of the freeform surface S: the closest-point projection π with the
 /// normal and the arrival-time field G there. An interface, so that the engine can be tested on
 /// analytic surfaces and the CGAL-backed Surface stays in its own translation units.
+#include <limits>
+
 #include <Eigen/Core>
 
 namespace zome {
@@ -14,6 +16,9 @@ struct SurfacePoint {
   double field = 0.0;     ///< G(π(x)): harmonic arrival time, 0 at the start, 1 on ∂S
   double distance = 0.0;  ///< |x − π(x)|
   bool onBoundary = false;///< π(x) lies on ∂S: x is beside or past the rim, not over S
+  /// Distance from π(x) to ∂S measured along S (world units; shortest edge paths on a mesh, so a
+  /// slight over-estimate). +inf when the surface does not know it.
+  double rimDistance = std::numeric_limits<double>::infinity();
   int face = -1;          ///< face of S holding π(x) (-1 for analytic surfaces)
 };
 

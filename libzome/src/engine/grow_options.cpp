@@ -23,6 +23,8 @@ const char* pruneReasonName(PruneReason r) {
     case PruneReason::Topology: return "topology";
     case PruneReason::Boundary: return "boundary";
     case PruneReason::Budget: return "budget";
+    case PruneReason::Overlap: return "overlap";
+    case PruneReason::Distance: return "distance";
   }
   return "?";
 }
@@ -75,6 +77,64 @@ nlohmann::json GrowOptions::toJson() const {
           {"maxPanels", maxPanels}};
 }
 
+namespace {
+// One table for set() and settableNames(): name, pointer to a double field or to an int/long field.
+struct Field {
+  const char* name;
+  double GrowOptions::*real;
+  int GrowOptions::*integer;
+  long GrowOptions::*wide;
+};
+const Field kFields[] = {
+    {"alpha", &GrowOptions::alpha, nullptr, nullptr},
+    {"costSamples", nullptr, &GrowOptions::costSamples, nullptr},
+    {"maxDepth", nullptr, &GrowOptions::maxDepth, nullptr},
+    {"maxBranching", nullptr, &GrowOptions::maxBranching, nullptr},
+    {"fillBudget", nullptr, nullptr, &GrowOptions::fillBudget},
+    {"maxTiltDeg", &GrowOptions::maxTiltDeg, nullptr, nullptr},
+    {"maxNodeDistance", &GrowOptions::maxNodeDistance, nullptr, nullptr},
+    {"rimOverhang", &GrowOptions::rimOverhang, nullptr, nullptr},
+    {"maxRepairs", nullptr, &GrowOptions::maxRepairs, nullptr},
+    {"maxRepairLevel", nullptr, &GrowOptions::maxRepairLevel, nullptr},
+    {"maxAttemptsPerNode", nullptr, &GrowOptions::maxAttemptsPerNode, nullptr},
+    {"maxPanels", nullptr, &GrowOptions::maxPanels, nullptr},
+};
+}  // namespace
+
+void GrowOptions::set(const std::string& name, double value) {
+  for (const Field& f : kFields) {
+    if (name != f.name) continue;
+    if (f.real) {
+      this->*f.real = value;
+      return;
+    }
+    if (!(std::isfinite(value) && value == std::floor(value) && std::fabs(value) < 1e15)) {
+      std::ostringstream s;
+      s << "GrowOptions." << name << " must be an integer, got " << value;
+      throw OptionsError(s.str());
+    }
+    if (f.integer) {
+      if (std::fabs(value) > 2e9) bad(f.name, value, "an int");
+      this->*f.integer = (int)value;
+    } else {
+      this->*f.wide = (long)value;
+    }
+    return;
+  }
+  std::string names;
+  for (const Field& f : kFields) names += (names.empty() ? "" : ", ") + std::string(f.name);
+  throw OptionsError("unknown engine parameter '" + name + "' (known: " + names + ")");
+}
+
+const std::vector<std::string>& GrowOptions::settableNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const Field& f : kFields) n.push_back(f.name);
+    return n;
+  }();
+  return names;
+}
+
 nlohmann::json GrowStats::toJson() const {
   nlohmann::json pr = nlohmann::json::object();
   for (int i = 1; i < kNumPruneReasons; ++i) pr[pruneReasonName((PruneReason)i)] = pruned[i];
@@ -87,6 +147,7 @@ nlohmann::json GrowStats::toJson() const {
           {"repairs", repairs},
           {"panelsRemoved", panelsRemoved},
           {"finishedBoundary", finishedBoundary},
+          {"finishedInterior", finishedInterior},
           {"finishedGivenUp", finishedGivenUp},
           {"costEvaluations", costEvaluations},
           {"projections", projections},

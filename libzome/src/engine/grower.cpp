@@ -287,6 +287,19 @@ void Grower::emitProgress(bool force) {
   observer_->progress(e);
 }
 
+bool Grower::atBoundary(const std::vector<int>& inner, const FillResult& r) {
+  // A candidate was refused for overhanging ∂S or for leaving the band around S: the segment is
+  // where the model ends. Near the rim that is the rim; deeper inside it is a hole the lattice
+  // cannot cover as one sheet at this scale (a thin part of S, fronts meeting in a slit), counted
+  // in GrowStats::finishedInterior. Treating those as deadlocks and repairing them was measured
+  // to lose far more than it gains (docs/engine.md).
+  if (r.pruned[(int)PruneReason::Boundary] == 0 && r.pruned[(int)PruneReason::Distance] == 0) return false;
+  constexpr double kRimBand = 2.0;  // b0
+  for (int x : inner)
+    if (cache_->at(Z_.position(x)).rimDistance > kRimBand * options_.b0World) ++stats_.finishedInterior;
+  return true;
+}
+
 bool Grower::step() {
   if (done_) return false;
   const double t0 = now();
@@ -328,9 +341,12 @@ bool Grower::step() {
     observer_->segmentChosen(e);
   }
   const FillResult r = optFill(Z_, seg, *cache_, options_, observer_, step);
-  stats_.candidates += r.candidates;
-  for (int i = 0; i < kNumPruneReasons; ++i) stats_.pruned[i] += r.pruned[i];
-  if (r.budgetExhausted) ++stats_.budgetExhausted;
+  auto count = [&](const FillResult& f) {
+    stats_.candidates += f.candidates;
+    for (int i = 0; i < kNumPruneReasons; ++i) stats_.pruned[i] += f.pruned[i];
+    if (f.budgetExhausted) ++stats_.budgetExhausted;
+  };
+  count(r);
   const std::vector<int> inner(seg.begin() + 1, seg.end() - 1);
   if (r.found) {
     FillEvent e;
@@ -352,7 +368,7 @@ bool Grower::step() {
     }
     for (int x : e.newNodes) push(x);
     if (observer_) observer_->fillCommitted(e);
-  } else if (r.pruned[(int)PruneReason::Boundary] > 0) {
+  } else if (atBoundary(inner, r)) {
     finishNodes(inner, true);
   } else {
     ++stats_.deadlocks;

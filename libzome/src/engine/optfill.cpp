@@ -148,7 +148,12 @@ void SurfaceCache::prefetchCosts(const std::vector<CostRequest>& requests) {
 }
 
 const SurfaceCache::Admissible& SurfaceCache::admissible(const GVec3& anchor, int strut, const GrowOptions& opt) {
-  const Key key{anchor, strut};
+  // The verdicts depend on the filter parameters too (callers may pass other options): one cache
+  // slice per distinct (maxTiltDeg, maxNodeDistance, rimOverhang).
+  const std::array<double, 3> filter{opt.maxTiltDeg, opt.maxNodeDistance, opt.rimOverhang};
+  int slice = (int)(std::find(filters_.begin(), filters_.end(), filter) - filters_.begin());
+  if (slice == (int)filters_.size()) filters_.push_back(filter);
+  const Key key{anchor, slice * 1024 + strut};
   auto it = admissible_.find(key);
   if (it != admissible_.end()) return it->second;
   const std::vector<Placement>& places = PanelTable::instance().placements(Strut::fromId(strut));
@@ -165,8 +170,8 @@ const SurfaceCache::Admissible& SurfaceCache::admissible(const GVec3& anchor, in
     PruneReason r = PruneReason::None;
     for (int j = 2; j < pl.corners && r == PruneReason::None; ++j) {
       const SurfacePoint& sp = at(anchor + pl.offset[j]);
-      const double limit = (sp.onBoundary ? opt.rimOverhang : opt.maxNodeDistance) * b0World_;
-      if (!(sp.distance <= limit)) r = PruneReason::Boundary;
+      if (sp.onBoundary ? !(sp.distance <= opt.rimOverhang * b0World_) : !(sp.distance <= opt.maxNodeDistance * b0World_))
+        r = sp.onBoundary ? PruneReason::Boundary : PruneReason::Distance;
     }
     if (r == PruneReason::None && transform_.applyDirection(pl.normal.toDouble()).normalized().dot(nu) < cosTilt)
       r = PruneReason::Orientation;
@@ -188,6 +193,33 @@ double frontAngle(const Eigen::Vector3d& prev, const Eigen::Vector3d& v, const E
   if (deg >= 360.0) deg -= 360.0;
   return deg;
 }
+
+// Convex polygons in 2D (CCW or CW, at most 4 corners): do their interiors overlap by more than
+// `margin` along every edge normal of both? (Separating-axis test; touching is not overlapping.)
+bool footprintsOverlap(const Footprint& a, int na, const Footprint& b, int nb, double margin) {
+  auto separatedBy = [&](const Footprint& p, int np) {
+    for (int i = 0; i < np; ++i) {
+      const Eigen::Vector2d e = p[(i + 1) % np] - p[i];
+      const Eigen::Vector2d axis(-e.y(), e.x());
+      double amin = INFINITY, amax = -INFINITY, bmin = INFINITY, bmax = -INFINITY;
+      for (int j = 0; j < na; ++j) {
+        const double t = axis.dot(a[j]);
+        amin = std::min(amin, t);
+        amax = std::max(amax, t);
+      }
+      for (int j = 0; j < nb; ++j) {
+        const double t = axis.dot(b[j]);
+        bmin = std::min(bmin, t);
+        bmax = std::max(bmax, t);
+      }
+      const double m = margin * axis.norm();
+      if (amax <= bmin + m || bmax <= amin + m) return true;
+    }
+    return false;
+  };
+  return !separatedBy(a, na) && !separatedBy(b, nb);
+}
+
 
 namespace {
 
@@ -258,6 +290,16 @@ public:
       nbPanels_.push_back(Z.corners(p));
       nbBoxes_.push_back(Z.panel(p).box);
     }
+    // For the footprint test: each neighbour panel in lattice doubles, with the surface normal at
+    // the projection of its first corner (a Z node, so the projection is cached).
+    const Eigen::Matrix3d toLattice = cache_.transform().rotation.transpose();
+    for (const auto& corners : nbPanels_) {
+      std::array<Eigen::Vector3d, 4> q;
+      for (size_t j = 0; j < corners.size(); ++j) q[j] = corners[j].toDouble();
+      nbPanelsD_.push_back(q);
+      nbSurfaceNormal_.push_back(toLattice * cache_.at(corners[0]).normal);
+    }
+    b0Lattice_ = cache_.b0World() / cache_.transform().scale;
     for (int v : Z.nodesIn(region)) {
       nbNodes_.push_back(Z.position(v));
       nbNodesD_.push_back(Z.position(v).toDouble());
@@ -471,8 +513,9 @@ private:
       for (const FillEdge& e : fillEdges_)
         if (strictlyInsideSegment(c.q[j], e.a, e.b)) return PruneReason::Strut;
     }
-    // Intersections with the neighbourhood and with the fill itself (exact).
     const std::vector<GVec3> poly(c.q.begin(), c.q.begin() + m);
+    if (overlapsNearbySheet(c)) return PruneReason::Overlap;
+    // Intersections with the neighbourhood and with the fill itself (exact).
     Eigen::AlignedBox3d box = boxOf(poly);
     box = Eigen::AlignedBox3d(box.min().array() - 1e-6, box.max().array() + 1e-6);
     for (size_t i = 0; i < nbPanels_.size(); ++i)
@@ -480,6 +523,51 @@ private:
     for (size_t i = 0; i < fill_.size(); ++i)
       if (fillBoxes_[i].intersects(box) && panelsIntersect(poly, fill_[i].corners)) return PruneReason::Intersection;
     return PruneReason::None;
+  }
+
+  // The model must stay one sheet over S: seen along the surface normal n at π(anchor), the new
+  // panel must not lie over or under a nearby panel of Z or of the fill (the paper's fillings that
+  // grow "underneath" neighbouring parts of Z without intersecting them, §3.6). Neighbours farther
+  // than the band the boundary rule allows (2 · maxNodeDistance) along n, or whose surface normal
+  // faces away from n (the other side of a thin part of S), are a different part of S and are
+  // skipped. This is a test against the surface, in doubles, like the cost; a margin of b0/50
+  // lets panels that share an edge or a node touch.
+  bool overlapsNearbySheet(const Candidate& c) const {
+    const Eigen::Matrix3d toLattice = cache_.transform().rotation.transpose();
+    const Eigen::Vector3d n = toLattice * cache_.at(c.q[0]).normal;
+    const Eigen::Vector3d e1 = n.unitOrthogonal(), e2 = n.cross(e1);
+    std::array<Eigen::Vector3d, 4> q;
+    Footprint a;
+    Eigen::AlignedBox3d box;
+    for (int j = 0; j < c.m; ++j) {
+      q[j] = c.q[j].toDouble();
+      a[j] = {e1.dot(q[j]), e2.dot(q[j])};
+      box.extend(q[j]);
+    }
+    const double reach = 2 * opt_.maxNodeDistance * b0Lattice_;
+    const Eigen::AlignedBox3d near(box.min().array() - reach, box.max().array() + reach);
+    const double margin = 0.02 * b0Lattice_;
+    const Eigen::Vector3d centre = box.center();
+    auto test = [&](const std::array<Eigen::Vector3d, 4>& p, int np) {
+      Footprint b;
+      double height = 0;
+      for (int j = 0; j < np; ++j) {
+        b[j] = {e1.dot(p[j]), e2.dot(p[j])};
+        height += n.dot(p[j] - centre) / np;
+      }
+      if (std::abs(height) > reach) return false;
+      return footprintsOverlap(a, c.m, b, np, margin);
+    };
+    for (size_t i = 0; i < nbPanelsD_.size(); ++i) {
+      if (!nbBoxes_[i].intersects(near) || nbSurfaceNormal_[i].dot(n) <= 0) continue;
+      if (test(nbPanelsD_[i], (int)nbPanels_[i].size())) return true;
+    }
+    for (const PlannedPanel& f : fill_) {
+      std::array<Eigen::Vector3d, 4> p;
+      for (size_t j = 0; j < f.corners.size(); ++j) p[j] = f.corners[j].toDouble();
+      if (test(p, (int)f.corners.size())) return true;
+    }
+    return false;
   }
 
   void apply(const Candidate& c, const Placement& pl, int k, int strut, int depth) {
@@ -533,6 +621,9 @@ private:
   GVec3 before_, after_;
   std::vector<std::vector<GVec3>> nbPanels_;
   std::vector<Eigen::AlignedBox3d> nbBoxes_;
+  std::vector<std::array<Eigen::Vector3d, 4>> nbPanelsD_;
+  std::vector<Eigen::Vector3d> nbSurfaceNormal_;
+  double b0Lattice_ = 1;
   std::vector<GVec3> nbNodes_;
   std::vector<Eigen::Vector3d> nbNodesD_;
   std::vector<std::pair<GVec3, GVec3>> nbStruts_;

@@ -30,6 +30,8 @@ nlohmann::json ErrorMetrics::toJson() const {
           {"maxNormalDeviationDeg", maxNormalDeviationDeg},
           {"coverage", coverage},
           {"modelArea", modelArea},
+          {"projectedArea", projectedArea},
+          {"sheets", sheets},
           {"surfaceArea", surfaceArea},
           {"panelSamples", panelSamples},
           {"surfaceSamples", surfaceSamples}};
@@ -143,6 +145,7 @@ ErrorMetrics measureModel(const ZomeModel& model, const TriMesh& original, doubl
     dSum += w * dist[i];
     d2Sum += w * dist[i] * dist[i];
     devSum += w * dev[i];
+    m.projectedArea += w * std::cos(dev[i] / kRadToDeg);
     m.maxDistance = std::max(m.maxDistance, dist[i]);
     if (w > 0) m.maxNormalDeviationDeg = std::max(m.maxNormalDeviationDeg, dev[i]);
   }
@@ -200,6 +203,7 @@ ErrorMetrics measureModel(const ZomeModel& model, const TriMesh& original, doubl
       m.coverage = std::clamp(coveredArea / m.surfaceArea, 0.0, 1.0);
     }
   }
+  if (m.coverage > 0 && m.surfaceArea > 0) m.sheets = m.projectedArea / (m.coverage * m.surfaceArea);
   return m;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <queue>
 #include <sstream>
 
 #include "projection_cache.hpp"
@@ -137,6 +138,32 @@ constexpr double kLongEdgeFactor = 1.5;   // "coarser than 1.5 × target"
 constexpr double kLongEdgeShare = 0.05;   // ... for more than 5 % of the edges
 constexpr double kSliverShare = 0.01;     // more than 1 % slivers
 
+// Dijkstra over the edges from every boundary vertex: the distance along S to ∂S per vertex.
+std::vector<double> distanceToBoundary(const TriMesh& mesh, const std::vector<char>& boundary) {
+  std::vector<double> d(mesh.n_vertices(), std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  for (size_t v = 0; v < boundary.size(); ++v)
+    if (boundary[v]) {
+      d[v] = 0;
+      queue.push({0.0, (int)v});
+    }
+  while (!queue.empty()) {
+    const auto [dv, v] = queue.top();
+    queue.pop();
+    if (dv > d[v]) continue;
+    const auto vh = TriMesh::VertexHandle(v);
+    for (auto w : mesh.vv_range(vh)) {
+      const double dw = dv + (pos(mesh, w) - pos(mesh, vh)).norm();
+      if (dw < d[w.idx()]) {
+        d[w.idx()] = dw;
+        queue.push({dw, w.idx()});
+      }
+    }
+  }
+  return d;
+}
+
 }  // namespace
 
 struct Surface::Impl {
@@ -151,6 +178,7 @@ struct Surface::Impl {
   std::vector<double> field;
   std::vector<int> sources;
   std::vector<char> workingBoundary;  // per working vertex: a boundary halfedge leaves it
+  std::vector<double> rimDistance;    // per working vertex: shortest edge path to ∂S
   int centre = -1;
 
   SurfacePoint toSurfacePoint(const detail::MeshProjection& p) const {
@@ -163,6 +191,12 @@ struct Surface::Impl {
     if (!field.empty()) {
       const auto& fv = projector->faceVertices(p.face);
       s.field = std::clamp(p.bary[0] * field[fv[0]] + p.bary[1] * field[fv[1]] + p.bary[2] * field[fv[2]], 0.0, 1.0);
+    }
+    if (!rimDistance.empty() && p.face >= 0) {
+      const auto& fv = projector->faceVertices(p.face);
+      s.rimDistance = p.onBoundary ? 0.0
+                                   : p.bary[0] * rimDistance[fv[0]] + p.bary[1] * rimDistance[fv[1]] +
+                                         p.bary[2] * rimDistance[fv[2]];
     }
     return s;
   }
@@ -244,6 +278,7 @@ Surface::Surface(const TriMesh& input, const SurfaceOptions& options) : impl_(st
   m.workingBoundary.assign(m.working.n_vertices(), 0);
   for (auto h : m.working.halfedges())
     if (m.working.is_boundary(h)) m.workingBoundary[m.working.from_vertex_handle(h).idx()] = 1;
+  m.rimDistance = distanceToBoundary(m.working, m.workingBoundary);
   m.projector = std::make_unique<detail::MeshProjector>(m.working);
   if (m.projector->empty()) throw InputError("surface has only degenerate faces");
   m.cache = std::make_unique<detail::ProjectionCache<detail::MeshProjection>>(options.cacheEntries);
