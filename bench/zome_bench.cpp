@@ -83,6 +83,17 @@ int main(int argc, char** argv) {
         << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::cout << table.str() << std::flush;
   int failures = 0;
+  // Goals of the engine issue, counted over the rows (generated, so the verdict never goes stale).
+  struct Goal {
+    const char* what;
+    int met = 0, of = 0;
+  };
+  Goal gTime500{"~500 faces in <= 10 s"}, gTime1500{"~1500 faces in <= 30 s"}, gCoverage{"coverage >= 95 %"},
+      gDistance{"mean distance <= 0.1 b0"}, gQuads{"quad:tri >= 1.5"}, gFixes{"no fixes"}, gValid{"valid"};
+  auto count = [](Goal& g, bool ok) {
+    ++g.of;
+    g.met += ok ? 1 : 0;
+  };
   for (const fs::path& file : files) {
     for (double target : faces) {
       std::ostringstream row;
@@ -95,6 +106,7 @@ int main(int argc, char** argv) {
         zome::RationalizeOptions opt;
         opt.faces = target;
         opt.grow.threads = threads;
+        opt.tries = 2;  // as `zome rationalize` (two orientations on the two cores)
         const zome::RationalizeResult r = zome::rationalize(mesh, opt);
         const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const zome::CheckReport check = zome::checkModel(r.model);
@@ -106,6 +118,13 @@ int main(int argc, char** argv) {
                       check.ok() ? "yes" : "NO");
         row << buf;
         if (!check.ok()) ++failures;
+        if (target <= 700) count(gTime500, secs <= 10);
+        if (target >= 1200 && target <= 1800) count(gTime1500, secs <= 30);
+        count(gCoverage, r.metrics.coverage >= 0.95);
+        count(gDistance, r.metrics.meanDistance <= 0.1);
+        count(gQuads, s.quadTriRatio >= 1.5);
+        count(gFixes, r.stats.repairs == 0);
+        count(gValid, check.ok());
       } catch (const std::exception& e) {
         row << "error: " << e.what() << " | | | | | | | | | | | |";
         ++failures;
@@ -119,10 +138,12 @@ int main(int argc, char** argv) {
     doc << "# Benchmark (paper Table 1 on the shared surfaces)\n\n"
         << "Reproduce: `cmake --build build/release --target bench` (runs `build/release/bench/zome_bench --meshes "
            "../shared/meshes --out docs/benchmark.md`).\n"
-        << "Wall-clock seconds of the whole pipeline per model on the 2-core development machine; `fixes` = deadlock "
-           "repairs; coverage = share of the original surface within b0/2 of the model; sheets = panel area projected onto the surface "
+        << "Default options of `zome rationalize` (two tries in parallel). Wall-clock seconds of the whole pipeline "
+           "per model on the 2-core development machine; `fixes` = deadlock repairs; coverage = share of the original surface within b0/2 of the model; sheets = panel area projected onto the surface "
            "/ covered surface area (1 = one sheet; more = the model lies over itself); `valid` = `zome check` verdict.\n\n"
-        << table.str();
+        << table.str() << "\nGoals of the engine issue met (rows):\n\n";
+    for (const Goal* g : {&gTime500, &gTime1500, &gCoverage, &gDistance, &gQuads, &gFixes, &gValid})
+      if (g->of > 0) doc << "- " << g->what << ": " << g->met << " of " << g->of << "\n";
     zome::io::writeFileAtomically(out, doc.str());
   }
   return failures == 0 ? 0 : 1;

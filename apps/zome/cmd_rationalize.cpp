@@ -67,7 +67,7 @@ int runRationalize(int argc, char** argv) {
   Args args(argc, argv,
             "zome rationalize INPUT -o MODEL.zome.json [--faces N | --scale L | --height LEN | --width LEN]\n"
             "                 [--seed-vertex I | --seed X,Y,Z]\n"
-            "                 [--alpha A] [--max-depth D] [--threads T] [--time-limit S] [--report REPORT.json]\n\n"
+            "                 [--alpha A] [--max-depth D] [--tries K] [--threads T] [--time-limit S] [--report REPORT.json]\n\n"
             "Grows a Zome model over a disk-topology surface (harmonic advancing front with optimal segment\n"
             "fills, [Zimmer et al. 2014]). Ctrl-C or the time limit still writes a valid partial model.\n"
             "Exit 0 on success, 2 for bad options, 3 for an unusable input, 4 for anything else.",
@@ -78,8 +78,9 @@ int runRationalize(int argc, char** argv) {
              {"--width", "LEN", "real width of the built model (world X extent of the surface), e.g. 1.4m, 800mm"},
              {"--seed-vertex", "I", "start at vertex I of the input (default: the harmonic centre)"},
              {"--seed", "X,Y,Z", "start at the surface point closest to X,Y,Z"},
-             {"--alpha", "A", "orientation vs closeness weight in [0,1] (default 2/3)"},
+             {"--alpha", "A", "orientation vs closeness weight in [0,1] (default 0.5; the paper's 2/3 is --alpha 0.667)"},
              {"--max-depth", "D", "maximal panels per segment fill, 1..8 (default 5)"},
+             {"--tries", "K", "grow K times under different node orientations, keep the best (default 2; 1 for a single growth)"},
              {"--threads", "T", "threads for candidate evaluation (default: all; the result does not depend on it)"},
              {"--time-limit", "S", "stop after S seconds and write the partial model (default: none)"},
              {"--report", "REPORT", "write the report (figures, parameters, error) as JSON"},
@@ -126,6 +127,11 @@ int runRationalize(int argc, char** argv) {
   if (auto d = args.integer("--max-depth")) {
     if (*d < 1 || *d > 8) throw OptionsError("--max-depth must be in 1..8, got " + *args.value("--max-depth"));
     opt.grow.maxDepth = (int)*d;
+  }
+  opt.tries = 2;
+  if (auto k = args.integer("--tries")) {
+    if (*k < 1 || *k > 16) throw OptionsError("--tries must be in 1..16, got " + *args.value("--tries"));
+    opt.tries = (int)*k;
   }
   if (auto t = args.integer("--threads")) {
     if (*t < 1 || *t > 1024) throw OptionsError("--threads must be in 1..1024, got " + *args.value("--threads"));

@@ -25,13 +25,14 @@ TEST_P(DiskSurfaces, GrowsAValidModelCoveringTheSurface) {
   const TriMesh input = readSurface(mesh(GetParam()), ro);
   RationalizeOptions opt;
   opt.faces = 200;
+  opt.tries = 2;  // as `zome rationalize` does by default
   const RationalizeResult r = rationalize(input, opt);
   const CheckReport check = checkModel(r.model);
   EXPECT_TRUE(check.ok()) << check.toJson().dump();
   EXPECT_EQ(r.stats.stopReason, "done");
   EXPECT_GT(r.model.panels.size(), 100u);
   EXPECT_LT(r.model.panels.size(), 400u);
-  // Goal: >= 90 % everywhere. Known shortfall: cow_head_disk reaches 88 % at this scale (the
+  // Goal: >= 90 % everywhere. Known shortfall: cow_head_disk reaches 86-88 % at this scale (the
   // horns and ears are thinner than b0: one sheet cannot follow them, docs/engine.md); it is held
   // to 85 %.
   const double minCoverage = std::string(GetParam()) == "cow_head_disk.obj" ? 0.85 : 0.90;
@@ -46,6 +47,9 @@ TEST_P(DiskSurfaces, GrowsAValidModelCoveringTheSurface) {
     EXPECT_TRUE(r.report.contains(key)) << key;
   EXPECT_EQ(r.report["faces"].get<size_t>(), r.model.panels.size());
   EXPECT_TRUE(r.model.extra.contains("engine"));
+  ASSERT_EQ(r.report["tries"].size(), 2u);
+  const int chosen = r.report["chosenTry"].get<int>();
+  for (const auto& t : r.report["tries"]) EXPECT_LE(t["score"].get<double>(), r.report["tries"][chosen]["score"].get<double>());
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedMeshes, DiskSurfaces,
@@ -106,4 +110,26 @@ TEST(Rationalize, TimeLimitGivesAValidPartialModel) {
   EXPECT_FALSE(r.model.panels.empty());
   EXPECT_TRUE(checkModel(r.model).ok());
   EXPECT_LT(r.metrics.coverage, 0.9);
+}
+
+TEST(Rationalize, TriesGiveTheSameModelWhateverTheThreadCount) {
+  ReadOptions ro;
+  ro.requireDisk = true;
+  const TriMesh input = readSurface(mesh("hemisphere_disk.obj"), ro);
+  ZomeModel models[2];
+  for (int t = 0; t < 2; ++t) {
+    RationalizeOptions opt;
+    opt.faces = 60;
+    opt.tries = 3;
+    opt.grow.threads = t + 1;
+    models[t] = rationalize(input, opt).model;
+  }
+  EXPECT_TRUE(models[0].nodes == models[1].nodes);
+  EXPECT_TRUE(models[0].panels == models[1].panels);
+  EXPECT_EQ(models[0].transform.rotation, models[1].transform.rotation);
+  EXPECT_EQ(models[0].extra.dump(), models[1].extra.dump());
+  // The chosen try's orientation is one of the tries'.
+  bool known = false;
+  for (int k = 0; k < 3; ++k) known = known || models[0].transform.rotation.isApprox(tryRotation(k), 1e-12);
+  EXPECT_TRUE(known);
 }

@@ -22,17 +22,19 @@ struct GrowOptions {
   Eigen::Vector3d start = Eigen::Vector3d::Zero();
   /// Global node orientation (proper rotation, lattice → world). Default identity (vZome's).
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-  /// Weight of orientation vs closeness energy in the panel cost, [0, 1]. Default 2/3 [Zimmer 2014].
-  double alpha = 2.0 / 3.0;
+  /// Weight of orientation vs closeness energy in the panel cost, [0, 1]. Default 0.5 (the paper's
+  /// 2/3 was measured 10-20 % farther from S with the single-sheet rule, docs/engine.md).
+  double alpha = 0.5;
   /// Cost sample density (regular grid steps per panel edge, >= 1). Default 2 (6 samples per
   /// triangle, 9 per quad: enough to rank panels; the projections dominate the run time).
   int costSamples = 2;
   /// Maximal number of panels in one segment fill (recursion depth of OptFill), 1..8. Default 5.
   int maxDepth = 5;
   /// Valid candidate panels recursed into per level of a fill, the cheapest first (>= 1). The
-  /// paper searches exhaustively (minutes to hours per model); a small branching factor keeps the
-  /// cheapest-first search nearly optimal at a tiny fraction of the cost. Default 4.
-  int maxBranching = 4;
+  /// paper searches exhaustively (minutes to hours per model). 4 found the greedy fill nearly
+  /// always but preferred small panels (quad:tri ≈ 1.2); 16 reaches quad:tri ≈ 1.6 at 1.3-2x the
+  /// time (docs/engine.md). Default 16.
+  int maxBranching = 16;
   /// Candidate panels examined per fill before the search settles for the best fill found, >= 100.
   /// Default 60000 (rarely reached; it bounds the worst case).
   long fillBudget = 60000;
@@ -40,8 +42,9 @@ struct GrowOptions {
   /// active node is not tried. (0, 180]. Default 75 (50 halves the cost evaluations but loses
   /// coverage on steep parts, e.g. 77 % instead of 100 % on three_peaks_disk at 60 faces).
   double maxTiltDeg = 75.0;
-  /// Boundary rule: a new node is admissible only if its distance to S is at most this (in b0). Default 0.75.
-  double maxNodeDistance = 0.75;
+  /// Boundary rule: a new node is admissible only if its distance to S is at most this (in b0).
+  /// Default 0.6 (0.75 leaves the model rougher, 0.5 and less leave more holes on rough S).
+  double maxNodeDistance = 0.6;
   /// Boundary rule: a new node whose projection lies on ∂S (beside or past the rim) is admissible
   /// only if it is within this distance of S (in b0), i.e. the model may overhang the rim by this
   /// much. 0 forbids any node past the rim. Default 0.35.

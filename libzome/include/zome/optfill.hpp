@@ -56,6 +56,9 @@ public:
   /// (anchor, strut) and cached; `excluded` lists the others with their reason.
   struct Admissible {
     std::vector<int> placements;
+    /// G(π) of each admitted placement's corners (corners 0 and 1, the strut's ends, are 0 here):
+    /// the arrival test reads them without a hash lookup per candidate.
+    std::vector<std::array<double, 4>> fields;
     std::vector<std::pair<int, PruneReason>> excluded;
   };
   const Admissible& admissible(const GVec3& anchor, int strut, const GrowOptions& options);

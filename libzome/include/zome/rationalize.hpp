@@ -25,11 +25,12 @@ struct RationalizeOptions {
   /// World length of b0 (> 0). 0 = derive it from `faces`. Setting both is an error.
   double scale = 0;
   /// The measured panel count law of the engine: faces ≈ facesScale · (√area / b0)^facesExponent.
-  /// The model is one sheet over S (GrowOptions' overlap rule), so a panel covers a roughly fixed
-  /// share of the surface: the exponent is 2 and a panel covers ≈ b0² / 1.36 ≈ 0.73 b0² of S.
-  /// Fitted on the shared disks at 60..500 faces (docs/engine.md). Defaults 1.36 and 2.
-  double facesScale = 1.36;
-  double facesExponent = 2.0;
+  /// The model is one sheet over S (the overlap rule), so the exponent is close to 2; it is a
+  /// little less because the search finds larger quads where there is room (finer scales).
+  /// Fitted on the shared disks at 200, 500 and 1500 faces with the default options (21 runs,
+  /// counts within −17 % … +28 %, docs/engine.md). Defaults 1.9 and 1.85.
+  double facesScale = 1.9;
+  double facesExponent = 1.85;
   /// Start at this vertex of the input (0-based), or ...
   std::optional<long> seedVertex;
   /// ... at the surface point closest to this world point; default: the harmonic centre.
@@ -38,6 +39,10 @@ struct RationalizeOptions {
   GrowOptions grow;
   /// Time limit (seconds, <= 0: none), step limit, cancel flag.
   RunLimits limits;
+  /// Independent growths under different global node orientations (tryRotation), run in
+  /// parallel; the best by tryScore() is returned. 1..16. Default 1. With more than one, the
+  /// observer sees try 0 only (live views should grow one try).
+  int tries = 1;
   /// Remesh a working copy where the input is coarse or irregular. Default true.
   bool allowRemesh = true;
 
@@ -58,6 +63,11 @@ struct RationalizeResult {
 /// Runs the pipeline. A time limit or cancellation still returns a valid (partial) model.
 /// @throws InputError if `input` is not a usable disk, OptionsError for bad options.
 RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& options, Observer* observer = nullptr);
+
+/// Rotation of try k (applied before GrowOptions::rotation): identity for k = 0.
+Eigen::Matrix3d tryRotation(int k);
+/// How a try is ranked: coverage − 0.25 · mean distance (in b0).
+double tryScore(const ErrorMetrics& metrics);
 
 /// Sum of triangle areas of a mesh (world units²).
 double meshArea(const TriMesh& mesh);

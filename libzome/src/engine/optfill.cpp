@@ -175,8 +175,14 @@ const SurfaceCache::Admissible& SurfaceCache::admissible(const GVec3& anchor, in
     }
     if (r == PruneReason::None && transform_.applyDirection(pl.normal.toDouble()).normalized().dot(nu) < cosTilt)
       r = PruneReason::Orientation;
-    if (r == PruneReason::None) a.placements.push_back(i);
-    else a.excluded.emplace_back(i, r);
+    if (r == PruneReason::None) {
+      a.placements.push_back(i);
+      std::array<double, 4> g{0, 0, 0, 0};
+      for (int j = 2; j < pl.corners; ++j) g[j] = at(anchor + pl.offset[j]).field;
+      a.fields.push_back(g);
+    } else {
+      a.excluded.emplace_back(i, r);
+    }
   }
   return admissible_.emplace(key, std::move(a)).first->second;
 }
@@ -223,10 +229,50 @@ bool footprintsOverlap(const Footprint& a, int na, const Footprint& b, int nb, d
 
 namespace {
 
+// Buckets of a uniform grid over lattice doubles, so the strut-through-node tests look only at
+// nodes and struts near the new strut instead of the whole neighbourhood (it was 30 % of the run).
+class CellGrid {
+public:
+  explicit CellGrid(double cell) : inv_(1.0 / cell) {}
+  void insert(const Eigen::AlignedBox3d& box, int item) {
+    const Eigen::Vector3i lo = cellOf(box.min()), hi = cellOf(box.max());
+    for (int x = lo.x(); x <= hi.x(); ++x)
+      for (int y = lo.y(); y <= hi.y(); ++y)
+        for (int z = lo.z(); z <= hi.z(); ++z) cells_[key(x, y, z)].push_back(item);
+  }
+  /// Whether f(item) holds for an item whose box may meet `box` (items may be tried twice). The
+  /// box is widened by 1e-6 so that rounding cannot move a point on a cell face to the next cell.
+  template <class F>
+  bool any(const Eigen::AlignedBox3d& box, F&& f) const {
+    const Eigen::Vector3i lo = cellOf(box.min().array() - 1e-6), hi = cellOf(box.max().array() + 1e-6);
+    for (int x = lo.x(); x <= hi.x(); ++x)
+      for (int y = lo.y(); y <= hi.y(); ++y)
+        for (int z = lo.z(); z <= hi.z(); ++z) {
+          auto it = cells_.find(key(x, y, z));
+          if (it == cells_.end()) continue;
+          for (int item : it->second)
+            if (f(item)) return true;
+        }
+    return false;
+  }
+
+private:
+  Eigen::Vector3i cellOf(const Eigen::Vector3d& p) const {
+    return {(int)std::floor(p.x() * inv_), (int)std::floor(p.y() * inv_), (int)std::floor(p.z() * inv_)};
+  }
+  static int64_t key(int x, int y, int z) {
+    return ((int64_t)(x & 0x1FFFFF) << 42) | ((int64_t)(y & 0x1FFFFF) << 21) | (int64_t)(z & 0x1FFFFF);
+  }
+  double inv_;
+  std::unordered_map<int64_t, std::vector<int>> cells_;
+};
+
 struct ChainNode {
   GVec3 p;
   int id = -1;         // Z node id, or -1 for a node created by this fill
   bool inner = false;  // an original inner node of the segment, still to be covered
+  Eigen::Vector3d world = Eigen::Vector3d::Zero();   // its world position ...
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); // ... and the surface normal at π (front angles)
 };
 
 struct FillEdge {
@@ -271,15 +317,18 @@ public:
     std::vector<GVec3> segPos;
     for (size_t i = 0; i < segment.size(); ++i) {
       const int v = segment[i];
-      chain_.push_back({Z.position(v), v, i > 0 && i + 1 < segment.size()});
+      chain_.push_back({Z.position(v), v, i > 0 && i + 1 < segment.size(), cache_.world(Z.position(v)), {}});
       segPos.push_back(Z.position(v));
     }
     cache_.prefetch(segPos);
+    for (ChainNode& c : chain_) c.normal = cache_.at(c.p).normal;
     minG_ = std::numeric_limits<double>::infinity();
     for (const GVec3& p : segPos) minG_ = std::min(minG_, cache_.at(p).field);
     before_ = Z.position(Z.frontPrev(segment.front()));
     after_ = Z.position(Z.frontNext(segment.back()));
     cache_.prefetch({before_, after_});
+    beforeWorld_ = cache_.world(before_);
+    afterWorld_ = cache_.world(after_);
     cosTilt_ = std::cos(opt.maxTiltDeg * M_PI / 180.0);
     // The neighbourhood a fill can reach: new nodes lie within a quad diagonal (< 2 longest struts)
     // of a segment node.
@@ -303,10 +352,14 @@ public:
     for (int v : Z.nodesIn(region)) {
       nbNodes_.push_back(Z.position(v));
       nbNodesD_.push_back(Z.position(v).toDouble());
+      nodeGrid_.insert(Eigen::AlignedBox3d(nbNodesD_.back(), nbNodesD_.back()), (int)nbNodes_.size() - 1);
     }
     for (const auto& e : Z.strutsNear(region)) {
       nbStruts_.push_back({Z.position(e.first), Z.position(e.second)});
       nbStrutsD_.push_back({Z.position(e.first).toDouble(), Z.position(e.second).toDouble()});
+      Eigen::AlignedBox3d sb(nbStrutsD_.back().first, nbStrutsD_.back().first);
+      sb.extend(nbStrutsD_.back().second);
+      strutGrid_.insert(sb, (int)nbStruts_.size() - 1);
     }
     hardLimit_ = 4 * opt.fillBudget;
   }
@@ -356,10 +409,9 @@ private:
     double amin = 360, amax = 0;
     const int n = (int)chain_.size();
     for (int i = 0; i < n; ++i) {
-      const GVec3& prev = i == 0 ? before_ : chain_[i - 1].p;
-      const GVec3& next = i == n - 1 ? after_ : chain_[i + 1].p;
-      const double a = frontAngle(cache_.world(prev), cache_.world(chain_[i].p), cache_.world(next),
-                                  cache_.at(chain_[i].p).normal);
+      const Eigen::Vector3d& prev = i == 0 ? beforeWorld_ : chain_[i - 1].world;
+      const Eigen::Vector3d& next = i == n - 1 ? afterWorld_ : chain_[i + 1].world;
+      const double a = frontAngle(prev, chain_[i].world, next, chain_[i].normal);
       amin = std::min(amin, a);
       amax = std::max(amax, a);
     }
@@ -410,7 +462,8 @@ private:
     // Topology (exact hash lookups) and arrival time of the new nodes.
     std::vector<Candidate> kept;
     std::vector<SurfaceCache::CostRequest> requests;
-    for (int i : adm.placements) {
+    for (size_t t = 0; t < adm.placements.size(); ++t) {
+      const int i = adm.placements[t];
       const Placement& pl = places[i];
       Candidate c;
       c.index = i;
@@ -430,7 +483,7 @@ private:
         if (edgeExists(x.p, x.id, end.p, end.id)) r = PruneReason::Topology;
       }
       for (int j = 2; j <= c.m - 1 - b && r == PruneReason::None; ++j)
-        if (!(cache_.at(c.q[j]).field > minG_)) r = PruneReason::Arrival;
+        if (!(adm.fields[t][j] > minG_)) r = PruneReason::Arrival;
       if (r != PruneReason::None) {
         emit(depth, strut, i, c, NAN, NAN, r);
         continue;
@@ -499,17 +552,22 @@ private:
       const GVec3& a = c.q[j];
       const GVec3& e = c.q[(j + 1) % m];
       const Eigen::Vector3d ad = a.toDouble(), ed = e.toDouble();
-      for (size_t i = 0; i < nbNodes_.size(); ++i)
-        if (nearSegment(nbNodesD_[i], ad, ed) && strictlyInsideSegment(nbNodes_[i], a, e)) return PruneReason::Strut;
+      Eigen::AlignedBox3d sb(ad, ad);
+      sb.extend(ed);
+      if (nodeGrid_.any(sb, [&](int i) {
+            return nearSegment(nbNodesD_[i], ad, ed) && strictlyInsideSegment(nbNodes_[i], a, e);
+          }))
+        return PruneReason::Strut;
       for (const GVec3& f : fresh_)
         if (strictlyInsideSegment(f, a, e)) return PruneReason::Strut;
     }
     for (int j = 2; j <= m - 1 - b; ++j) {
       const Eigen::Vector3d qd = c.q[j].toDouble();
-      for (size_t i = 0; i < nbStruts_.size(); ++i)
-        if (nearSegment(qd, nbStrutsD_[i].first, nbStrutsD_[i].second) &&
-            strictlyInsideSegment(c.q[j], nbStruts_[i].first, nbStruts_[i].second))
-          return PruneReason::Strut;
+      if (strutGrid_.any(Eigen::AlignedBox3d(qd, qd), [&](int i) {
+            return nearSegment(qd, nbStrutsD_[i].first, nbStrutsD_[i].second) &&
+                   strictlyInsideSegment(c.q[j], nbStruts_[i].first, nbStruts_[i].second);
+          }))
+        return PruneReason::Strut;
       for (const FillEdge& e : fillEdges_)
         if (strictlyInsideSegment(c.q[j], e.a, e.b)) return PruneReason::Strut;
     }
@@ -580,7 +638,7 @@ private:
     std::vector<ChainNode> mid;
     for (int j = 2; j <= m - 1 - b; ++j) {
       fresh_.push_back(c.q[j]);
-      mid.push_back({c.q[j], -1, false});
+      mid.push_back({c.q[j], -1, false, cache_.world(c.q[j]), cache_.at(c.q[j]).normal});
     }
     for (int j = 1; j <= m - 1 - b; ++j) {
       const int d = pl.edges[j].direction;
@@ -619,6 +677,7 @@ private:
   long step_;
   double minG_ = 0, cosTilt_ = 0;
   GVec3 before_, after_;
+  Eigen::Vector3d beforeWorld_, afterWorld_;
   std::vector<std::vector<GVec3>> nbPanels_;
   std::vector<Eigen::AlignedBox3d> nbBoxes_;
   std::vector<std::array<Eigen::Vector3d, 4>> nbPanelsD_;
@@ -628,6 +687,7 @@ private:
   std::vector<Eigen::Vector3d> nbNodesD_;
   std::vector<std::pair<GVec3, GVec3>> nbStruts_;
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> nbStrutsD_;
+  CellGrid nodeGrid_{Lattice::instance().longestStrut()}, strutGrid_{Lattice::instance().longestStrut()};
   std::vector<ChainNode> chain_;
   std::vector<PlannedPanel> fill_;
   std::vector<Eigen::AlignedBox3d> fillBoxes_;

@@ -1,7 +1,12 @@
 #include "zome/rationalize.hpp"
 
+#include <Eigen/Geometry>
+
 #include <array>
+#include <atomic>
 #include <chrono>
+#include <exception>
+#include <thread>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -28,6 +33,7 @@ void RationalizeOptions::validate() const {
   if (!(std::isfinite(facesScale) && facesScale > 0)) bad("facesScale", facesScale, "> 0");
   if (!(std::isfinite(facesExponent) && facesExponent >= 1 && facesExponent <= 4))
     bad("facesExponent", facesExponent, "1..4");
+  if (tries < 1 || tries > 16) bad("tries", tries, "1..16");
   if (seedVertex && *seedVertex < 0) bad("seedVertex", (double)*seedVertex, "a vertex index >= 0");
   if (seedVertex && seedPoint) throw OptionsError("seedVertex and seedPoint were both given: choose one");
   if (seedPoint && !seedPoint->allFinite()) throw OptionsError("seedPoint is not a finite point");
@@ -54,6 +60,18 @@ double meshArea(const TriMesh& mesh) {
 namespace {
 
 }  // namespace
+
+Eigen::Matrix3d tryRotation(int k) {
+  // Try 0 keeps the given orientation; the others turn the lattice about a fixed, "generic" axis
+  // by multiples of 0.7 rad (no two tries share a symmetry of the icosahedral node).
+  if (k == 0) return Eigen::Matrix3d::Identity();
+  return Eigen::AngleAxisd(0.7 * k, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+}
+
+double tryScore(const ErrorMetrics& m) {
+  // One percent of coverage is worth 0.04 b0 of mean distance.
+  return m.coverage - 0.25 * m.meanDistance;
+}
 
 RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& options, Observer* observer) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -102,11 +120,62 @@ RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& op
   GrowOptions g = options.grow;
   g.b0World = b0;
   g.start = start;
-  Grower grower(surface, g, observer);
-  grower.run(options.limits);
-  result.model = grower.model();
-  result.stats = grower.stats();
-  result.metrics = measureModel(result.model, input, b0);
+
+  // Tries: the same growth under different global node orientations (try 0: the given one),
+  // each on its own thread; the best model by tryScore() wins. Growth is chaotic — one early fill
+  // decides whether the front passes a feature or leaves a hole — so a second orientation often
+  // recovers what the first lost. Each try is deterministic and the choice compares exact
+  // figures, so the result does not depend on the thread count.
+  struct Try {
+    ZomeModel model;
+    GrowStats stats;
+    ErrorMetrics metrics;
+    std::vector<RepairRecord> repairs;
+    Eigen::Matrix3d rotation;
+  };
+  const int tries = options.tries;
+  std::vector<Try> done(tries);
+  std::vector<std::exception_ptr> errors(tries);
+  auto grow = [&](int k) {
+    try {
+      GrowOptions gk = g;
+      gk.rotation = tryRotation(k) * g.rotation;
+      if (tries > 1) gk.threads = 1;  // the tries are the parallelism
+      Grower grower(surface, gk, k == 0 ? observer : nullptr);
+      grower.run(options.limits);
+      done[k] = {grower.model(), grower.stats(), {}, grower.repairs(), gk.rotation};
+      done[k].metrics = measureModel(done[k].model, input, b0);
+    } catch (...) {
+      errors[k] = std::current_exception();
+    }
+  };
+  if (tries == 1) {
+    grow(0);
+  } else {
+    const int workers = std::max(1, std::min(tries, g.threads > 0 ? g.threads : (int)std::thread::hardware_concurrency()));
+    std::atomic<int> next{0};
+    std::vector<std::thread> pool;
+    for (int w = 0; w < workers; ++w)
+      pool.emplace_back([&] {
+        for (int k; (k = next.fetch_add(1)) < tries;) grow(k);
+      });
+    for (auto& t : pool) t.join();
+  }
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  int chosen = 0;
+  for (int k = 1; k < tries; ++k)
+    if (tryScore(done[k].metrics) > tryScore(done[chosen].metrics)) chosen = k;
+  result.model = std::move(done[chosen].model);
+  result.stats = done[chosen].stats;
+  result.metrics = done[chosen].metrics;
+  g.rotation = done[chosen].rotation;
+  nlohmann::json triesJson = nlohmann::json::array();
+  for (int k = 0; k < tries; ++k)
+    triesJson.push_back({{"faces", done[k].model.panels.size()},
+                         {"coverage", done[k].metrics.coverage},
+                         {"meanDistance", done[k].metrics.meanDistance},
+                         {"score", tryScore(done[k].metrics)}});
 
   const auto t1 = std::chrono::steady_clock::now();
   const double seconds = std::chrono::duration<double>(t1 - t0).count();
@@ -119,8 +188,11 @@ RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& op
   params["timeLimitSeconds"] = options.limits.timeLimitSeconds;
   if (options.seedVertex) params["seedVertex"] = *options.seedVertex;
   if (options.seedPoint) params["seedPoint"] = {options.seedPoint->x(), options.seedPoint->y(), options.seedPoint->z()};
+  params["tries"] = tries;
+  params["rotation"] = nlohmann::json::array();
+  for (int r = 0; r < 3; ++r) params["rotation"].push_back({g.rotation(r, 0), g.rotation(r, 1), g.rotation(r, 2)});
   nlohmann::json repairs = nlohmann::json::array();
-  for (const RepairRecord& r : grower.repairs())
+  for (const RepairRecord& r : done[chosen].repairs)
     repairs.push_back({{"step", r.step},
                        {"where", {r.where.x(), r.where.y(), r.where.z()}},
                        {"radius", r.radius},
@@ -148,6 +220,8 @@ RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& op
   rep["parameters"] = params;
   rep["error"] = result.metrics.toJson();
   rep["engine"] = result.stats.toJson();
+  rep["chosenTry"] = chosen;
+  rep["tries"] = triesJson;
   // Provenance in the model file too (no timings there, so that files are reproducible).
   result.model.extra["parameters"] = params;
   result.model.extra["b0World"] = b0;
