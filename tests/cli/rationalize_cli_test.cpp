@@ -62,7 +62,7 @@ TEST(RationalizeCli, BadOptionsExitWithUsageError) {
         std::string("--scale nan"), std::string("--max-depth 0"), std::string("--threads 0"),
         std::string("--seed 1,2"), std::string("--seed-vertex 1 --seed 0,0,0"), std::string("--time-limit -1"),
         std::string("--set nosuch=1"), std::string("--set maxBranching=2.5"), std::string("--set maxNodeDistance=-1"),
-        std::string("--set maxDepth"), std::string("--set alpha=x"),
+        std::string("--set maxDepth"), std::string("--set alpha=x"), std::string("--tries 0"), std::string("--tries 17"),
         std::string("--scale 0.0001") /* billions of panels: refused up front, not grown for hours */}) {
     const CliRun r = zome("rationalize " + in + out + " " + flags);
     EXPECT_EQ(r.exitCode, 2) << flags << ": " << r.out;

@@ -66,7 +66,11 @@ struct Recorder : Observer {
     EXPECT_FALSE(e.panels.empty());
     EXPECT_EQ(e.panels.size(), e.corners.size());
   }
-  void nodeFinished(const FinishedEvent&) override { ++finishedNodes; }
+  void nodeFinished(const FinishedEvent& e) override {
+    ++finishedNodes;
+    EXPECT_TRUE(std::isfinite(e.rimDistance));  // the analytic surfaces know it
+    EXPECT_GE(e.rimDistance, 0.0);
+  }
   void progress(const ProgressEvent&) override { ++progressEvents; }
   void finished(const ProgressEvent&, const std::string& r) override { reason = r; }
 };
@@ -195,6 +199,9 @@ TEST(Grower, GrowsAValidDiskOnAPlane) {
   EXPECT_EQ(test::validateModel(m), "");
   EXPECT_GT(m.panels.size(), 20u);
   EXPECT_EQ(g.stats().repairs, 0);
+  // The front stops at the rim only: no node is finished as an interior hole.
+  EXPECT_GT(g.stats().finishedBoundary, 0);
+  EXPECT_EQ(g.stats().finishedInterior, 0);
   EXPECT_GT(modelArea(m) / plane.area(), 0.80);
   // Interior panels are flat (flat panels cost nothing); only the rim may tilt within the boundary rule.
   int flat = 0;

@@ -100,7 +100,12 @@ struct FinishedEvent {
   int node = -1;
   GVec3 position;
   bool boundary = true;  ///< true: stopped by the boundary rule; false: given up after retries/repairs
+  /// Distance from π(node) to ∂S along S, world units (+inf if the surface does not know it).
+  /// Boundary finishes farther than kInteriorRimDistance · b0 inside are holes, not the rim.
+  double rimDistance = 0;
 };
+/// Boundary finishes farther than this (in b0) from ∂S count as interior (GrowStats::finishedInterior).
+constexpr double kInteriorRimDistance = 2.0;
 
 /// Periodic progress (at most every GrowOptions::progressInterval seconds, and at the end).
 struct ProgressEvent {

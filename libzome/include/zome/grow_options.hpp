@@ -91,7 +91,7 @@ struct GrowStats {
   int repairs = 0;                ///< deletions performed (the "fixes" of the paper's Table 1)
   int panelsRemoved = 0;          ///< panels deleted by repairs
   int finishedBoundary = 0;       ///< front nodes finished by the boundary rule
-  int finishedInterior = 0;       ///< ... of which farther than 2 b0 from ∂S along S (holes inside)
+  int finishedInterior = 0;       ///< ... of which farther than kInteriorRimDistance (2 b0) from ∂S along S (holes)
   int finishedGivenUp = 0;        ///< front nodes given up after retries / exhausted repairs
   long costEvaluations = 0;       ///< panel costs computed (cache misses)
   long projections = 0;           ///< node projections computed (cache misses)

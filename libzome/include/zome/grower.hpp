@@ -74,7 +74,7 @@ private:
   void finishNodes(const std::vector<int>& nodes, bool boundary);
   bool repair(const std::vector<int>& segment);
   /// Whether a failed fill of the segment with these inner nodes stopped where the model ends.
-  bool atBoundary(const std::vector<int>& inner, const FillResult& r);
+  bool atBoundary(const std::vector<int>& inner, const FillResult& r) const;
 
   const SurfaceQuery& surface_;
   GrowOptions options_;

@@ -194,14 +194,17 @@ void Grower::finishNodes(const std::vector<int>& nodes, bool boundary) {
     if (v < 0 || v >= (int)finished_.size() || finished_[v]) continue;
     finished_[v] = 1;
     ++attempts_[v];
+    const double rim = cache_->at(Z_.position(v)).rimDistance;
     if (boundary) ++stats_.finishedBoundary;
     else ++stats_.finishedGivenUp;
+    if (boundary && rim > kInteriorRimDistance * options_.b0World) ++stats_.finishedInterior;
     if (observer_) {
       FinishedEvent e;
       e.step = stats_.steps;
       e.node = v;
       e.position = Z_.position(v);
       e.boundary = boundary;
+      e.rimDistance = rim;
       observer_->nodeFinished(e);
     }
   }
@@ -287,17 +290,13 @@ void Grower::emitProgress(bool force) {
   observer_->progress(e);
 }
 
-bool Grower::atBoundary(const std::vector<int>& inner, const FillResult& r) {
+bool Grower::atBoundary(const std::vector<int>&, const FillResult& r) const {
   // A candidate was refused for overhanging ∂S or for leaving the band around S: the segment is
   // where the model ends. Near the rim that is the rim; deeper inside it is a hole the lattice
   // cannot cover as one sheet at this scale (a thin part of S, fronts meeting in a slit), counted
   // in GrowStats::finishedInterior. Treating those as deadlocks and repairing them was measured
   // to lose far more than it gains (docs/engine.md).
-  if (r.pruned[(int)PruneReason::Boundary] == 0 && r.pruned[(int)PruneReason::Distance] == 0) return false;
-  constexpr double kRimBand = 2.0;  // b0
-  for (int x : inner)
-    if (cache_->at(Z_.position(x)).rimDistance > kRimBand * options_.b0World) ++stats_.finishedInterior;
-  return true;
+  return r.pruned[(int)PruneReason::Boundary] > 0 || r.pruned[(int)PruneReason::Distance] > 0;
 }
 
 bool Grower::step() {
