@@ -29,6 +29,7 @@ int runCheck(int argc, char** argv) {
     if (*n < 1) throw OptionsError("--max-violations must be at least 1 (got " + std::to_string(*n) + ")");
     options.maxPerKind = (size_t)*n;
   }
+  constexpr double kSheetsWarning = 1.2;
   const std::string path = args.positional()[0];
   const ZomeModel model = io::readModel(path);
   const CheckReport report = checkModel(model, options);
@@ -54,6 +55,11 @@ int runCheck(int argc, char** argv) {
                   metrics->meanDistance, metrics->rmsDistance, metrics->maxDistance, metrics->meanNormalDeviationDeg,
                   metrics->maxNormalDeviationDeg, 100.0 * metrics->coverage, metrics->sheets);
     std::cout << line << "\n";
+    // Not a violation (a measured figure, not an exact property), but a model that lies over the
+    // surface more than once is rarely what was meant.
+    if (metrics->sheets > kSheetsWarning)
+      std::cout << "warning: sheets " << metrics->sheets << " > " << kSheetsWarning
+                << ": the model lies over the surface more than once (grown over itself)\n";
   }
   for (const Violation& v : report.violations) std::cout << "violation: " << v.kind << ": " << v.message << "\n";
   for (const auto& [kind, count] : report.counts)

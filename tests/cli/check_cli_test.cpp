@@ -120,3 +120,19 @@ TEST(CheckCli, SurfaceErrorFigures) {
   EXPECT_NEAR(nlohmann::json::parse(j.out)["surface"]["coverage"].get<double>(), 1.0, 1e-9);
   EXPECT_EQ(check("valid_quad", "--surface /nonexistent/surface.obj").exitCode, 3);
 }
+
+TEST(CheckCli, WarnsWhenTheModelLiesOverTheSurfaceTwice) {
+  // Grown on the shared hemisphere by the engine before its single-sheet rule: a valid Zome disk
+  // that covers the hemisphere 1.6 times (it grew over itself without intersecting).
+  const std::string hemisphere = std::string("\"") + ZOME_SHARED_MESHES + "/hemisphere_disk.obj\"";
+  const CliRun r = check("grown_over_itself", "--surface " + hemisphere);
+  EXPECT_EQ(r.exitCode, 0) << r.out;  // a measured figure, not an exact violation
+  EXPECT_TRUE(hasLine(r.out, "valid")) << r.out;
+  EXPECT_TRUE(hasLine(r.out, "warning: sheets 1.6")) << r.out;
+  const CliRun j = check("grown_over_itself", "--json --surface " + hemisphere);
+  ASSERT_EQ(j.exitCode, 0);
+  EXPECT_NEAR(nlohmann::json::parse(j.out)["surface"]["sheets"].get<double>(), 1.61, 0.02);
+  // A model grown now is one sheet: no warning.
+  const CliRun ok = check("valid_quad");
+  EXPECT_EQ(ok.out.find("warning"), std::string::npos);
+}

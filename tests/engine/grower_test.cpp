@@ -106,19 +106,30 @@ TEST(FrontMesh, OnePanelIsADiskWithAFrontLoop) {
   EXPECT_EQ(Z.slotNeighbour(created[0], d), created[1]);
 }
 
-TEST(OptFill, CoversAConvexNodeOfOneTriangleOnAPlane) {
-  PlaneDisk plane(20.0);
+// One flat triangle on a large plane disk: the smallest front OptFill can work on.
+struct OneTriangleOnAPlane {
+  PlaneDisk plane{20.0};
   GrowOptions o = planeOptions();
-  Transform t;
-  t.scale = o.b0World / Lattice::b0Length();
-  SurfaceCache cache(plane, t, o.b0World, CostOptions{});
+  Transform t = [&] {
+    Transform x;
+    x.scale = o.b0World / Lattice::b0Length();
+    return x;
+  }();
+  SurfaceCache cache{plane, t, o.b0World, CostOptions{}};
   FrontMesh Z;
   std::vector<int> v;
-  Z.addPanel(flatTriangle(), -1, &v);
+  OneTriangleOnAPlane() { Z.addPanel(flatTriangle(), -1, &v); }
+};
+
+TEST(OptFill, CoversAConvexNodeOfOneTriangleOnAPlane) {
+  OneTriangleOnAPlane f;
+  FrontMesh& Z = f.Z;
+  const std::vector<int>& v = f.v;
+  const GrowOptions& o = f.o;
   // Convex segment around v[1]: u0 = v[0] → v[1] → v[2].
   Recorder rec;
   rec.wantCand = true;
-  const FillResult r = optFill(Z, {v[0], v[1], v[2]}, cache, o, &rec);
+  const FillResult r = optFill(Z, {v[0], v[1], v[2]}, f.cache, o, &rec);
   ASSERT_TRUE(r.found);
   EXPECT_GE(r.panels.size(), 1u);
   EXPECT_LE((int)r.panels.size(), o.maxDepth);
@@ -138,17 +149,10 @@ TEST(OptFill, CoversAConvexNodeOfOneTriangleOnAPlane) {
 }
 
 TEST(OptFill, DepthOneCannotCoverA300DegreeNode) {
-  PlaneDisk plane(20.0);
-  GrowOptions o = planeOptions();
-  o.maxDepth = 1;
-  Transform t;
-  t.scale = o.b0World / Lattice::b0Length();
-  SurfaceCache cache(plane, t, o.b0World, CostOptions{});
-  FrontMesh Z;
-  std::vector<int> v;
-  Z.addPanel(flatTriangle(), -1, &v);
+  OneTriangleOnAPlane f;
+  f.o.maxDepth = 1;
   // A single panel cannot close the 1-ring around a node with a 300° uncovered angle.
-  const FillResult r = optFill(Z, {v[0], v[1], v[2]}, cache, o);
+  const FillResult r = optFill(f.Z, {f.v[0], f.v[1], f.v[2]}, f.cache, f.o);
   EXPECT_FALSE(r.found);
 }
 
