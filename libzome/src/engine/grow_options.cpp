@@ -108,7 +108,8 @@ void GrowOptions::set(const std::string& name, double value) {
       this->*f.real = value;
       return;
     }
-    if (!(std::isfinite(value) && value == std::floor(value) && std::fabs(value) < 1e15)) {
+    if (std::isfinite(value) && std::fabs(value) >= 1e15) bad(f.name, value, "an integer below 1e15");
+    if (!(std::isfinite(value) && value == std::floor(value))) {
       std::ostringstream s;
       s << "GrowOptions." << name << " must be an integer, got " << value;
       throw OptionsError(s.str());
