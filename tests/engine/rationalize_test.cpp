@@ -49,7 +49,10 @@ TEST_P(DiskSurfaces, GrowsAValidModelCoveringTheSurface) {
   EXPECT_TRUE(r.model.extra.contains("engine"));
   ASSERT_EQ(r.report["tries"].size(), 2u);
   const int chosen = r.report["chosenTry"].get<int>();
-  for (const auto& t : r.report["tries"]) EXPECT_LE(t["score"].get<double>(), r.report["tries"][chosen]["score"].get<double>());
+  for (const auto& t : r.report["tries"])
+    if (t.contains("score")) {
+      EXPECT_LE(t["score"].get<double>(), r.report["tries"][chosen]["score"].get<double>());
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedMeshes, DiskSurfaces,

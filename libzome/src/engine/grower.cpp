@@ -340,12 +340,9 @@ bool Grower::step() {
     observer_->segmentChosen(e);
   }
   const FillResult r = optFill(Z_, seg, *cache_, options_, observer_, step);
-  auto count = [&](const FillResult& f) {
-    stats_.candidates += f.candidates;
-    for (int i = 0; i < kNumPruneReasons; ++i) stats_.pruned[i] += f.pruned[i];
-    if (f.budgetExhausted) ++stats_.budgetExhausted;
-  };
-  count(r);
+  stats_.candidates += r.candidates;
+  for (int i = 0; i < kNumPruneReasons; ++i) stats_.pruned[i] += r.pruned[i];
+  if (r.budgetExhausted) ++stats_.budgetExhausted;
   const std::vector<int> inner(seg.begin() + 1, seg.end() - 1);
   if (r.found) {
     FillEvent e;

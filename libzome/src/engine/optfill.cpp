@@ -226,7 +226,6 @@ bool footprintsOverlap(const Footprint& a, int na, const Footprint& b, int nb, d
   return !separatedBy(a, na) && !separatedBy(b, nb);
 }
 
-
 namespace {
 
 // Buckets of a uniform grid over lattice doubles, so the strut-through-node tests look only at

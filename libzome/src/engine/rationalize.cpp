@@ -62,8 +62,9 @@ namespace {
 }  // namespace
 
 Eigen::Matrix3d tryRotation(int k) {
-  // Try 0 keeps the given orientation; the others turn the lattice about a fixed, "generic" axis
-  // by multiples of 0.7 rad (no two tries share a symmetry of the icosahedral node).
+  // Try 0 keeps the given orientation; the others turn the lattice about a fixed axis that is no
+  // symmetry axis of the node, by multiples of 0.7 rad (never a multiple of 2π), so no try is a
+  // symmetric image of another.
   if (k == 0) return Eigen::Matrix3d::Identity();
   return Eigen::AngleAxisd(0.7 * k, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
 }
@@ -161,21 +162,33 @@ RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& op
       });
     for (auto& t : pool) t.join();
   }
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
-  int chosen = 0;
-  for (int k = 1; k < tries; ++k)
-    if (tryScore(done[k].metrics) > tryScore(done[chosen].metrics)) chosen = k;
+  // A try that failed (e.g. no panel fits at the start in its orientation) is skipped; only when
+  // every try failed is the first error reported.
+  int chosen = -1;
+  for (int k = 0; k < tries; ++k)
+    if (!errors[k] && (chosen < 0 || tryScore(done[k].metrics) > tryScore(done[chosen].metrics))) chosen = k;
+  if (chosen < 0) std::rethrow_exception(errors[0]);
   result.model = std::move(done[chosen].model);
   result.stats = done[chosen].stats;
   result.metrics = done[chosen].metrics;
   g.rotation = done[chosen].rotation;
   nlohmann::json triesJson = nlohmann::json::array();
   for (int k = 0; k < tries; ++k)
-    triesJson.push_back({{"faces", done[k].model.panels.size()},
-                         {"coverage", done[k].metrics.coverage},
-                         {"meanDistance", done[k].metrics.meanDistance},
-                         {"score", tryScore(done[k].metrics)}});
+    if (errors[k]) {
+      std::string what = "failed";
+      try {
+        std::rethrow_exception(errors[k]);
+      } catch (const std::exception& e) {
+        what = e.what();
+      } catch (...) {
+      }
+      triesJson.push_back({{"error", what}});
+    } else {
+      triesJson.push_back({{"faces", done[k].model.panels.size()},
+                           {"coverage", done[k].metrics.coverage},
+                           {"meanDistance", done[k].metrics.meanDistance},
+                           {"score", tryScore(done[k].metrics)}});
+    }
 
   const auto t1 = std::chrono::steady_clock::now();
   const double seconds = std::chrono::duration<double>(t1 - t0).count();
