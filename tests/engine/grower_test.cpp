@@ -218,7 +218,8 @@ TEST(Grower, GrowsAValidDiskOnAPlane) {
 }
 
 TEST(Grower, GrowsAValidModelOnASphericalCap) {
-  SphericalCap cap(6.0, 0.9);
+  const double R = 6.0, tmax = 0.9;
+  SphericalCap cap(R, tmax);
   GrowOptions o;
   o.b0World = 1.0;
   Grower g(cap, o);
@@ -230,6 +231,21 @@ TEST(Grower, GrowsAValidModelOnASphericalCap) {
   double worst = 0;
   for (const auto& n : m.nodes) worst = std::max(worst, cap.project(m.transform.apply(n)).distance);
   EXPECT_LT(worst, o.maxNodeDistance * o.b0World + 1e-9);
+  // The single-sheet rule: seen from the sphere's centre, the panels cover the cap's solid angle
+  // about once (before the rule the front grew over itself, 1.6 times on the shared hemisphere).
+  const Eigen::Vector3d c(0, 0, -R);
+  auto solid = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& d) {
+    const double la = a.norm(), lb = b.norm(), ld = d.norm();
+    return 2 * std::atan2(a.dot(b.cross(d)), la * lb * ld + a.dot(b) * ld + a.dot(d) * lb + b.dot(d) * la);
+  };
+  double omega = 0;
+  for (const auto& f : m.panels)
+    for (size_t i = 1; i + 1 < f.size(); ++i)
+      omega += solid(m.worldPosition(f[0]) - c, m.worldPosition(f[i]) - c, m.worldPosition(f[i + 1]) - c);
+  const double capOmega = 2 * M_PI * (1 - std::cos(tmax));
+  EXPECT_GT(omega / capOmega, 0.8);
+  EXPECT_LT(omega / capOmega, 1.1);
+  EXPECT_GT(g.stats().pruned[(int)PruneReason::Overlap], 0);
 }
 
 TEST(Grower, DeterministicWhateverTheThreadCount) {
@@ -335,33 +351,6 @@ TEST(Footprints, OverlapOnlyWhenInteriorsOverlap) {
   EXPECT_TRUE(footprintsOverlap(unit, 4, tri, 3, 0.01));
   const Footprint far{Eigen::Vector2d(1.2, 1.2), Eigen::Vector2d(1.2, 2), Eigen::Vector2d(2, 1.2), {}};
   EXPECT_FALSE(footprintsOverlap(unit, 4, far, 3, 0.01));
-}
-
-// The single-sheet rule: seen from the sphere's centre, the panels of a model grown on a cap cover
-// the cap's solid angle about once (before the rule the front grew over itself, 1.6 times on the
-// shared hemisphere).
-TEST(Grower, ModelIsOneSheetOverASphericalCap) {
-  const double R = 6.0, tmax = 0.9;
-  SphericalCap cap(R, tmax);
-  GrowOptions o;
-  o.b0World = 1.0;
-  Grower g(cap, o);
-  g.run();
-  const ZomeModel m = g.model();
-  ASSERT_EQ(test::validateModel(m), "");
-  const Eigen::Vector3d c(0, 0, -R);
-  auto solid = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& d) {
-    const double la = a.norm(), lb = b.norm(), ld = d.norm();
-    return 2 * std::atan2(a.dot(b.cross(d)), la * lb * ld + a.dot(b) * ld + a.dot(d) * lb + b.dot(d) * la);
-  };
-  double omega = 0;
-  for (const auto& f : m.panels)
-    for (size_t i = 1; i + 1 < f.size(); ++i)
-      omega += solid(m.worldPosition(f[0]) - c, m.worldPosition(f[i]) - c, m.worldPosition(f[i + 1]) - c);
-  const double capOmega = 2 * M_PI * (1 - std::cos(tmax));
-  EXPECT_GT(omega / capOmega, 0.8);
-  EXPECT_LT(omega / capOmega, 1.1);
-  EXPECT_GT(g.stats().pruned[(int)PruneReason::Overlap], 0);
 }
 
 TEST(GrowOptions, SetByNameChecksNamesAndIntegers) {

@@ -23,8 +23,6 @@
 
 namespace zome {
 
-struct FillResult;
-
 class SurfaceCache;
 
 /// One deadlock repair, as recorded for reports and the GUI.
@@ -73,8 +71,6 @@ private:
   void emitProgress(bool force);
   void finishNodes(const std::vector<int>& nodes, bool boundary);
   bool repair(const std::vector<int>& segment);
-  /// Whether a failed fill of the segment with these inner nodes stopped where the model ends.
-  bool atBoundary(const std::vector<int>& inner, const FillResult& r) const;
 
   const SurfaceQuery& surface_;
   GrowOptions options_;

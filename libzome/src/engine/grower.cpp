@@ -290,7 +290,8 @@ void Grower::emitProgress(bool force) {
   observer_->progress(e);
 }
 
-bool Grower::atBoundary(const std::vector<int>&, const FillResult& r) const {
+namespace {
+bool stoppedWhereTheModelEnds(const FillResult& r) {
   // A candidate was refused for overhanging ∂S or for leaving the band around S: the segment is
   // where the model ends. Near the rim that is the rim; deeper inside it is a hole the lattice
   // cannot cover as one sheet at this scale (a thin part of S, fronts meeting in a slit), counted
@@ -298,6 +299,7 @@ bool Grower::atBoundary(const std::vector<int>&, const FillResult& r) const {
   // to lose far more than it gains (docs/engine.md).
   return r.pruned[(int)PruneReason::Boundary] > 0 || r.pruned[(int)PruneReason::Distance] > 0;
 }
+}  // namespace
 
 bool Grower::step() {
   if (done_) return false;
@@ -364,7 +366,7 @@ bool Grower::step() {
     }
     for (int x : e.newNodes) push(x);
     if (observer_) observer_->fillCommitted(e);
-  } else if (atBoundary(inner, r)) {
+  } else if (stoppedWhereTheModelEnds(r)) {
     finishNodes(inner, true);
   } else {
     ++stats_.deadlocks;
