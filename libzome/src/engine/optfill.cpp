@@ -496,6 +496,7 @@ private:
       return a.cost != b.cost ? a.cost < b.cost : a.index < b.index;
     });
 
+    const Eigen::Vector3d anchorNormal = cache_.transform().rotation.transpose() * cache_.at(u.p).normal;
     // Pass 3: by increasing cost; bound, exact validity, recursion into at most maxBranching
     // valid candidates per level (the cheapest ones).
     int branches = 0;
@@ -518,7 +519,7 @@ private:
         for (size_t r = ci + 1; r < kept.size(); ++r) ++result_.pruned[(int)PruneReason::Cost];
         return;  // sorted: every later candidate costs at least as much
       }
-      const PruneReason r = validate(c, pl, k);
+      const PruneReason r = validate(c, pl, k, anchorNormal);
       if (r != PruneReason::None) {
         emit(depth, strut, c.index, c, c.cost, partial, r);
         continue;
@@ -529,7 +530,8 @@ private:
     }
   }
 
-  PruneReason validate(const Candidate& c, const Placement& pl, int k) const {
+  // anchorNormal: the surface normal at π(anchor) in lattice axes (the same for the whole level).
+  PruneReason validate(const Candidate& c, const Placement& pl, int k, const Eigen::Vector3d& anchorNormal) const {
     const int m = c.m, b = c.b;
     auto idOf = [&](int j) -> int {  // Z id of corner j if it is a chain node, -1 otherwise
       if (j == 0) return chain_[k].id;
@@ -571,7 +573,7 @@ private:
         if (strictlyInsideSegment(c.q[j], e.a, e.b)) return PruneReason::Strut;
     }
     const std::vector<GVec3> poly(c.q.begin(), c.q.begin() + m);
-    if (overlapsNearbySheet(c)) return PruneReason::Overlap;
+    if (overlapsNearbySheet(c, anchorNormal)) return PruneReason::Overlap;
     // Intersections with the neighbourhood and with the fill itself (exact).
     Eigen::AlignedBox3d box = boxOf(poly);
     box = Eigen::AlignedBox3d(box.min().array() - 1e-6, box.max().array() + 1e-6);
@@ -589,9 +591,7 @@ private:
   // faces away from n (the other side of a thin part of S), are a different part of S and are
   // skipped. This is a test against the surface, in doubles, like the cost; a margin of b0/50
   // lets panels that share an edge or a node touch.
-  bool overlapsNearbySheet(const Candidate& c) const {
-    const Eigen::Matrix3d toLattice = cache_.transform().rotation.transpose();
-    const Eigen::Vector3d n = toLattice * cache_.at(c.q[0]).normal;
+  bool overlapsNearbySheet(const Candidate& c, const Eigen::Vector3d& n) const {
     const Eigen::Vector3d e1 = n.unitOrthogonal(), e2 = n.cross(e1);
     std::array<Eigen::Vector3d, 4> q;
     Footprint a;
