@@ -68,17 +68,21 @@ std::optional<std::string> Args::value(const std::string& name) const {
   return it->second;
 }
 
+double parseNumber(const std::string& text, const std::string& what) {
+  try {
+    size_t used = 0;
+    double d = std::stod(text, &used);
+    if (used != text.size() || !std::isfinite(d)) throw std::invalid_argument("x");
+    return d;
+  } catch (const std::exception&) {
+    throw OptionsError(what + " expects a finite number, got '" + text + "'");
+  }
+}
+
 std::optional<double> Args::number(const std::string& name) const {
   auto v = value(name);
   if (!v) return std::nullopt;
-  try {
-    size_t used = 0;
-    double d = std::stod(*v, &used);
-    if (used != v->size() || !std::isfinite(d)) throw std::invalid_argument("x");
-    return d;
-  } catch (const std::exception&) {
-    throw OptionsError(name + " expects a finite number, got '" + *v + "'");
-  }
+  return parseNumber(*v, name);
 }
 
 std::optional<long long> Args::integer(const std::string& name) const {

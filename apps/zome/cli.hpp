@@ -48,6 +48,9 @@ private:
   bool ok_ = true;
 };
 
+/// The whole of `text` as a finite number; throws zome::OptionsError naming `what` otherwise.
+double parseNumber(const std::string& text, const std::string& what);
+
 /// Prints "zome: error: <msg>" on one line to stderr.
 void error(const std::string& msg);
 

@@ -4,7 +4,6 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -59,6 +58,18 @@ Eigen::Vector3d parsePoint(const std::string& flag, const std::string& text) {
   if (!(in >> p.x() >> c1 >> p.y() >> c2 >> p.z()) || c1 != ',' || c2 != ',' || !in.eof() || !p.allFinite())
     throw OptionsError(flag + " expects three finite numbers X,Y,Z, got '" + text + "'");
   return p;
+}
+
+// --set NAME=VALUE,...: engine parameters by name (GrowOptions::set checks the names).
+void applySettings(const std::string& list, GrowOptions& grow) {
+  std::stringstream in(list);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size())
+      throw OptionsError("--set expects NAME=VALUE items separated by commas, got '" + item + "'");
+    grow.set(item.substr(0, eq), parseNumber(item.substr(eq + 1), "--set " + item.substr(0, eq)));
+  }
 }
 
 }  // namespace
@@ -141,20 +152,7 @@ int runRationalize(int argc, char** argv) {
     if (!(*s > 0)) throw OptionsError("--time-limit must be seconds > 0, got " + *args.value("--time-limit"));
     opt.limits.timeLimitSeconds = *s;
   }
-  if (auto s = args.value("--set")) {
-    std::stringstream list(*s);
-    std::string item;
-    while (std::getline(list, item, ',')) {
-      const auto eq = item.find('=');
-      if (eq == std::string::npos || eq == 0 || eq + 1 == item.size())
-        throw OptionsError("--set expects NAME=VALUE items separated by commas, got '" + item + "'");
-      const std::string value = item.substr(eq + 1);
-      char* end = nullptr;
-      const double v = std::strtod(value.c_str(), &end);
-      if (end == value.c_str() || *end != '\0') throw OptionsError("--set " + item + ": '" + value + "' is not a number");
-      opt.grow.set(item.substr(0, eq), v);
-    }
-  }
+  if (auto s = args.value("--set")) applySettings(*s, opt.grow);
   opt.limits.cancel = &gInterrupted;
   opt.validate();
 
