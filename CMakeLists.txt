@@ -25,8 +25,8 @@ find_package(OpenMesh REQUIRED)   # no version file in Debian's package
 find_package(CGAL REQUIRED)
 find_package(OpenMP)
 
-# Where the shared real-world test surfaces live (outside the repository).
-set(ZOME_SHARED_MESHES "${CMAKE_CURRENT_SOURCE_DIR}/../shared/meshes" CACHE PATH "Folder of shared test surfaces")
+# The bundled real-world surfaces (data/, licences in data/LICENSE.md) used by tests, benchmark and demo.
+set(ZOME_MESHES "${CMAKE_CURRENT_SOURCE_DIR}/data" CACHE PATH "Folder of the bundled test surfaces")
 
 add_subdirectory(libzome)
 add_subdirectory(apps/zome)

@@ -135,9 +135,9 @@ int main(int argc, char** argv) {
   }
   if (!out.empty()) {
     std::ostringstream doc;
-    doc << "# Benchmark (paper Table 1 on the shared surfaces)\n\n"
+    doc << "# Benchmark (paper Table 1 on the bundled surfaces)\n\n"
         << "Reproduce: `cmake --build build/release --target bench` (runs `build/release/bench/zome_bench --meshes "
-           "../shared/meshes --out docs/benchmark.md`).\n"
+           "data --out docs/benchmark.md`).\n"
         << "Default options of `zome rationalize` (two tries in parallel). Wall-clock seconds of the whole pipeline "
            "per model on the 2-core development machine; `fixes` = deadlock repairs; coverage = share of the original surface within b0/2 of the model; sheets = panel area projected onto the surface "
            "/ covered surface area (1 = one sheet; more = the model lies over itself); `valid` = `zome check` verdict.\n\n"

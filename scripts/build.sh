@@ -10,6 +10,12 @@ case "$kind" in
 esac
 generator=()
 command -v ninja >/dev/null && generator=(-G Ninja)
+# ccache (when installed) makes rebuilds and fresh clones on this machine cheap; base_dir lets
+# clones in other folders share its cache.
+if command -v ccache >/dev/null; then
+  flags+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
+fi
 if [ ! -f "$dir/CMakeCache.txt" ]; then
   cmake -S . -B "$dir" "${generator[@]}" "${flags[@]}" >/dev/null
 fi

@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages libzome needs (idempotent; run as root). Nothing else is fetched.
 set -euo pipefail
 PACKAGES=(
-  build-essential cmake ninja-build pkg-config
+  build-essential cmake ninja-build pkg-config ccache
   libopenmesh-dev libcgal-dev libeigen3-dev libgmp-dev libmpfr-dev libboost-dev nlohmann-json3-dev
   qtbase5-dev qtdeclarative5-dev libqt5opengl5-dev libglew-dev
   libgtest-dev libgmock-dev

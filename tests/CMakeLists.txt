@@ -11,7 +11,7 @@ function(zome_stage_tests stage)
   add_executable(test_${stage} ${_src})
   target_link_libraries(test_${stage} PRIVATE libzome GTest::gtest GTest::gtest_main ${ARGN})
   target_compile_definitions(test_${stage} PRIVATE
-    ZOME_SHARED_MESHES="${ZOME_SHARED_MESHES}"
+    ZOME_MESHES="${ZOME_MESHES}"
     ZOME_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     ZOME_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ZOME_CLI="$<TARGET_FILE:zome>")

@@ -124,7 +124,7 @@ TEST(CheckCli, SurfaceErrorFigures) {
 TEST(CheckCli, WarnsWhenTheModelLiesOverTheSurfaceTwice) {
   // Grown on the shared hemisphere by the engine before its single-sheet rule: a valid Zome disk
   // that covers the hemisphere 1.6 times (it grew over itself without intersecting).
-  const std::string hemisphere = std::string("\"") + ZOME_SHARED_MESHES + "/hemisphere_disk.obj\"";
+  const std::string hemisphere = std::string("\"") + ZOME_MESHES + "/hemisphere_disk.obj\"";
   const CliRun r = check("grown_over_itself", "--surface " + hemisphere);
   EXPECT_EQ(r.exitCode, 0) << r.out;  // a measured figure, not an exact violation
   EXPECT_TRUE(hasLine(r.out, "valid")) << r.out;

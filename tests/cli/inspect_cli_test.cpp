@@ -21,7 +21,7 @@ using clitest::CliRun;
 
 CliRun zome(const std::string& args) { return clitest::runZome(args); }
 
-std::string shared(const std::string& name) { return std::string(ZOME_SHARED_MESHES) + "/" + name; }
+std::string shared(const std::string& name) { return std::string(ZOME_MESHES) + "/" + name; }
 std::string broken(const std::string& name) { return std::string(ZOME_TEST_DATA) + "/broken/" + name; }
 
 }  // namespace

@@ -30,7 +30,7 @@ CliRun zome(const std::string& args) {
   return r;
 }
 
-std::string mesh(const std::string& name) { return "\"" + std::string(ZOME_SHARED_MESHES) + "/" + name + "\""; }
+std::string mesh(const std::string& name) { return "\"" + std::string(ZOME_MESHES) + "/" + name + "\""; }
 
 std::string tmp(const std::string& name) {
   return ::testing::TempDir() + "/rationalize_cli_" + name;

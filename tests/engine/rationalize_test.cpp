@@ -13,7 +13,7 @@ using namespace zome;
 
 namespace {
 
-std::string mesh(const std::string& name) { return std::string(ZOME_SHARED_MESHES) + "/" + name; }
+std::string mesh(const std::string& name) { return std::string(ZOME_MESHES) + "/" + name; }
 
 class DiskSurfaces : public ::testing::TestWithParam<const char*> {};
 

@@ -184,7 +184,7 @@ TEST(Inspect, PolygonsCountedAsWritten) {
 }
 
 TEST(Inspect, JsonAndTextOfADisk) {
-  const MeshReport r = inspectSurface(std::string(ZOME_SHARED_MESHES) + "/hemisphere_disk.obj");
+  const MeshReport r = inspectSurface(std::string(ZOME_MESHES) + "/hemisphere_disk.obj");
   ASSERT_TRUE(r.isDisk()) << r.diskProblem();
   const nlohmann::json j = r.toJson();
   EXPECT_EQ(j["format"], "obj");

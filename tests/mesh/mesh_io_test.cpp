@@ -24,7 +24,7 @@ using namespace zome;
 
 namespace {
 
-std::string shared(const std::string& name) { return std::string(ZOME_SHARED_MESHES) + "/" + name; }
+std::string shared(const std::string& name) { return std::string(ZOME_MESHES) + "/" + name; }
 std::string broken(const std::string& name) { return std::string(ZOME_TEST_DATA) + "/broken/" + name; }
 
 /// A scratch folder per test process, removed at exit.

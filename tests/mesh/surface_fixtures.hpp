@@ -110,7 +110,7 @@ inline TriMesh tetrahedron() {
   return m;
 }
 
-inline std::string sharedMesh(const std::string& name) { return std::string(ZOME_SHARED_MESHES) + "/" + name; }
+inline std::string sharedMesh(const std::string& name) { return std::string(ZOME_MESHES) + "/" + name; }
 
 /// Reads a shared surface with OpenMesh; an empty mesh if it cannot be read.
 inline TriMesh loadShared(const std::string& name) {
