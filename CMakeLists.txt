@@ -32,13 +32,21 @@ add_subdirectory(libzome)
 add_subdirectory(apps/zome)
 
 if(ZOME_BUILD_GUI)
-  find_package(Qt5 COMPONENTS Widgets OpenGL QUIET)
+  find_package(Qt5 COMPONENTS Widgets OpenGL Qml QUIET)
   if(Qt5_FOUND)
+    # studio/: plugin interfaces, common objects, viewer, the zome_studio_plugin() function;
+    # then the host and every Plugin-* folder (OpenFlipper's layout: one folder per plugin).
+    add_subdirectory(studio)
+    if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/apps/zome-studio/CMakeLists.txt")
+      add_subdirectory(apps/zome-studio)
+    endif()
     foreach(plugin Plugin-ZomeRationalize Plugin-ZomeSymmetry Plugin-ZomeExport)
       if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${plugin}/CMakeLists.txt")
         add_subdirectory(${plugin})
       endif()
     endforeach()
+  else()
+    message(STATUS "Qt5 (Widgets, OpenGL, Qml) not found: Zome Studio is not built")
   endif()
 endif()
 

@@ -1,0 +1,23 @@
+#include "studio/common/EngineBridge.hh"
+
+#include "studio/common/Job.hh"
+
+namespace studio {
+
+EngineBridge::EngineBridge(QObject* parent) : QObject(parent) {
+  qRegisterMetaType<zome::SegmentEvent>();
+  qRegisterMetaType<zome::CandidateEvent>();
+  qRegisterMetaType<zome::FillEvent>();
+  qRegisterMetaType<zome::DeadlockEvent>();
+  qRegisterMetaType<zome::RepairEvent>();
+  qRegisterMetaType<zome::FinishedEvent>();
+  qRegisterMetaType<zome::ProgressEvent>();
+}
+
+bool EngineBridge::cancelRequested() {
+  if (cancel_) return true;
+  const Job* job = job_;
+  return job && job->cancelRequested();
+}
+
+}  // namespace studio

@@ -1,0 +1,23 @@
+#pragma once
+/// @file SurfaceObject.hh
+/// A freeform surface: the ORIGINAL input mesh as zome::readSurface returned it (vertex i is
+/// vertex i of the file, the index `zome rationalize --seed-vertex` takes).
+#include <vector>
+
+#include "studio/common/BaseObject.hh"
+#include "zome/trimesh.hpp"
+
+namespace studio {
+
+class SurfaceObject : public BaseObject {
+public:
+  DataType dataType() const override { return DATA_SURFACE; }
+
+  zome::TriMesh mesh;
+  /// Per-vertex colours (a colour map set by a plugin); empty = the default surface colour.
+  /// When not empty it has mesh.n_vertices() entries.
+  std::vector<Rgba> vertexColors;
+  bool wireframe = false;  ///< draw the edges over the shaded surface
+};
+
+}  // namespace studio
