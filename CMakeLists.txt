@@ -1,5 +1,9 @@
 cmake_minimum_required(VERSION 3.16)
 project(libzome VERSION 0.1.0 LANGUAGES CXX)
+# Zome Studio follows OpenFlipper's .hh/.cc naming: let AUTOMOC see .hh headers.
+if(POLICY CMP0100)
+  cmake_policy(SET CMP0100 NEW)
+endif()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

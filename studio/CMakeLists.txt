@@ -19,6 +19,8 @@ add_library(studio_common SHARED ${_common_src} ${_common_hdr})
 target_include_directories(studio_common PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(studio_common PUBLIC studio_baseplugin libzome Qt5::Core Qt5::Gui Qt5::Widgets)
 set_target_properties(studio_common PROPERTIES AUTOMOC ON)
+# A missing moc output or libzome symbol must fail here, not when the host loads a plugin.
+target_link_options(studio_common PRIVATE "LINKER:--no-undefined")
 
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/viewer/CMakeLists.txt")
   add_subdirectory(viewer)
