@@ -22,7 +22,8 @@ set_target_properties(studio_common PROPERTIES AUTOMOC ON)
 # A missing moc output or libzome symbol must fail here, not when the host loads a plugin.
 target_link_options(studio_common PRIVATE "LINKER:--no-undefined")
 
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/viewer/CMakeLists.txt")
+option(ZOME_STUDIO_VIEWER "Build the OpenGL viewer (studio/viewer); OFF: the host runs without drawing" ON)
+if(ZOME_STUDIO_VIEWER AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/viewer/CMakeLists.txt")
   add_subdirectory(viewer)
 endif()
 

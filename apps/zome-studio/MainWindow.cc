@@ -1,0 +1,281 @@
+#include "MainWindow.hh"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTextEdit>
+#include <QToolBox>
+
+#include "Core.hh"
+#include "Logger.hh"
+#include "PluginManager.hh"
+#include "studio/common/ObjectStore.hh"
+#include "studio/common/PluginFunctions.hh"
+#include "studio/common/ViewerProxy.hh"
+
+namespace studio {
+
+MainWindow::MainWindow(Core& core, ObjectStore& store, PluginManager& plugins, QWidget* viewer)
+    : core_(core), store_(store), plugins_(plugins), viewer_(viewer) {
+  setWindowTitle(QStringLiteral("Zome Studio"));
+  setObjectName(QStringLiteral("ZomeStudioMainWindow"));
+  setAcceptDrops(true);
+  if (!viewer_) {
+    auto* label = new QLabel(QStringLiteral("Built without the OpenGL viewer (studio/viewer)."));
+    label->setAlignment(Qt::AlignCenter);
+    viewer_ = label;
+  }
+  setCentralWidget(viewer_);
+
+  objectList_ = new QListWidget;
+  auto* objectDock = new QDockWidget(QStringLiteral("Objects"), this);
+  objectDock->setObjectName(QStringLiteral("ObjectDock"));
+  objectDock->setWidget(objectList_);
+  addDockWidget(Qt::LeftDockWidgetArea, objectDock);
+  connect(objectList_, &QListWidget::itemChanged, this, &MainWindow::objectItemChanged);
+
+  toolbox_ = new QToolBox;
+  toolboxDock_ = new QDockWidget(QStringLiteral("Toolboxes"), this);
+  toolboxDock_->setObjectName(QStringLiteral("ToolboxDock"));
+  toolboxDock_->setWidget(toolbox_);
+  addDockWidget(Qt::RightDockWidgetArea, toolboxDock_);
+
+  log_ = new QTextEdit;
+  log_->setReadOnly(true);
+  logDock_ = new QDockWidget(QStringLiteral("Log"), this);
+  logDock_->setObjectName(QStringLiteral("LogDock"));
+  logDock_->setWidget(log_);
+  addDockWidget(Qt::BottomDockWidgetArea, logDock_);
+
+  statusBar()->showMessage(QStringLiteral("Ready"));
+  buildMenus();
+
+  connect(&Logger::instance(), &Logger::messageLogged, this, &MainWindow::appendLog);
+  connect(&store_, &ObjectStore::objectAdded, this, &MainWindow::refreshObjects);
+  connect(&store_, &ObjectStore::objectChanged, this, &MainWindow::refreshObjects);
+  connect(&store_, &ObjectStore::allCleared, this, &MainWindow::refreshObjects);
+  connect(&store_, &ObjectStore::objectRemoved, this, [this](int) { QMetaObject::invokeMethod(this, "refreshObjects", Qt::QueuedConnection); });
+  connect(&plugins_, &PluginManager::toolboxAdded, this, &MainWindow::addToolbox);
+  connect(&plugins_, &PluginManager::statusMessage, this, [this](QString m, int t) { statusBar()->showMessage(m, t); });
+  connect(&plugins_, &PluginManager::jobStarted, this, &MainWindow::jobStarted);
+  connect(&plugins_, &PluginManager::jobStateChanged, this, &MainWindow::jobState);
+  connect(&plugins_, &PluginManager::jobFinished, this, &MainWindow::jobFinished);
+  connect(&plugins_, &PluginManager::pickModeAdded, this, [this](QString mode) {
+    QAction* a = pickMenu_->addAction(mode);
+    connect(a, &QAction::triggered, this, [this, mode] {
+      PluginFunctions::setPickMode(mode.toStdString());
+      PluginFunctions::setActionMode(ActionMode::Picking);
+      plugins_.notifyPickModeChanged(mode.toStdString());
+    });
+  });
+  connect(&core_, &Core::viewerResizeRequested, this, [this](int w, int h) {
+    // The window grows or shrinks by the difference, so the viewer gets exactly w × h.
+    resize(size() + QSize(w, h) - viewer_->size());
+  });
+
+  QSettings settings;
+  restoreGeometry(settings.value("MainWindow/geometry").toByteArray());
+  restoreState(settings.value("MainWindow/state").toByteArray());
+  if (!settings.contains("MainWindow/geometry")) resize(1280, 800);
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(QStringLiteral("&File"));
+  file->addAction(QStringLiteral("&Open..."), this, &MainWindow::open, QKeySequence(Qt::CTRL | Qt::Key_O));
+  file->addAction(QStringLiteral("&Save..."), this, &MainWindow::save, QKeySequence(Qt::CTRL | Qt::Key_S));
+  recentMenu_ = file->addMenu(QStringLiteral("Recent files"));
+  rebuildRecentMenu();
+  file->addAction(QStringLiteral("Snapshot"), this, &MainWindow::snapshot, QKeySequence(Qt::Key_Print));
+  file->addSeparator();
+  file->addAction(QStringLiteral("&Quit"), this, &QWidget::close, QKeySequence::Quit);
+
+  QMenu* view = menuBar()->addMenu(QStringLiteral("&View"));
+  view->addAction(QStringLiteral("View all"), this, [] { PluginFunctions::viewAll(); }, QKeySequence(Qt::Key_Space));
+  view->addAction(QStringLiteral("View home"), this, [] {
+    if (ViewerProxy* v = PluginFunctions::viewer()) v->viewHome();
+  });
+  view->addSeparator();
+  QAction* toolbox = toolboxDock_->toggleViewAction();
+  toolbox->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
+  view->addAction(toolbox);
+  QAction* log = logDock_->toggleViewAction();
+  log->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
+  view->addAction(log);
+
+  pickMenu_ = menuBar()->addMenu(QStringLiteral("&Picking"));
+  pickMenu_->addAction(QStringLiteral("Move (camera)"), this, [] { PluginFunctions::setActionMode(ActionMode::Move); });
+  pickMenu_->addSeparator();
+}
+
+int MainWindow::openFile(const QString& path) {
+  const int id = core_.openFile(path, [this](const QString& error) {
+    QMessageBox::warning(this, QStringLiteral("Zome Studio"), QStringLiteral("Cannot open the file:\n") + error);
+  });
+  if (id > 0) {
+    rememberRecent(QFileInfo(path).absoluteFilePath());
+    if (store_.size() == 1) PluginFunctions::viewAll();
+  }
+  return id;
+}
+
+void MainWindow::open() {
+  QSettings settings;
+  const QString dir = settings.value("Core/File/LastDirectory").toString();
+  const QStringList files = QFileDialog::getOpenFileNames(this, QStringLiteral("Open"), dir, Core::loadFilters());
+  for (const QString& f : files) {
+    settings.setValue("Core/File/LastDirectory", QFileInfo(f).absolutePath());
+    openFile(f);
+  }
+}
+
+int MainWindow::selectedObject() const {
+  QListWidgetItem* item = objectList_->currentItem();
+  if (item) return item->data(Qt::UserRole).toInt();
+  const std::vector<int> ids = store_.ids();
+  return ids.empty() ? -1 : ids.back();
+}
+
+void MainWindow::save() {
+  const int id = selectedObject();
+  if (id < 0) {
+    QMessageBox::information(this, QStringLiteral("Zome Studio"), QStringLiteral("There is no object to save."));
+    return;
+  }
+  const QString filters = core_.saveFilters(id);
+  if (filters.isEmpty()) {
+    QMessageBox::information(this, QStringLiteral("Zome Studio"),
+                             QStringLiteral("No file plugin saves this kind of object."));
+    return;
+  }
+  QString chosenFilter;
+  const QString path = QFileDialog::getSaveFileName(this, QStringLiteral("Save"), QString(), filters, &chosenFilter);
+  if (path.isEmpty()) return;
+  if (!core_.saveObject(id, path))
+    QMessageBox::warning(this, QStringLiteral("Zome Studio"), QStringLiteral("Saving failed; see the log."));
+}
+
+void MainWindow::snapshot() { core_.snapshot(); }
+
+void MainWindow::rememberRecent(const QString& path) {
+  QSettings settings;
+  QStringList recent = settings.value(kRecentFilesKey).toStringList();
+  recent.removeAll(path);
+  recent.prepend(path);
+  while (recent.size() > kMaxRecent) recent.removeLast();
+  settings.setValue(kRecentFilesKey, recent);
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recentMenu_->clear();
+  const QStringList recent = QSettings().value(kRecentFilesKey).toStringList();
+  for (const QString& path : recent)
+    recentMenu_->addAction(path, this, [this, path] { openFile(path); });
+  recentMenu_->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::appendLog(Logtype type, QString source, QString message) {
+  static const char* colours[] = {"#606060", "#000000", "#1a5fb4", "#b5835a", "#c01c28"};  // status out info warn err
+  if (type == LOGSTATUS) statusBar()->showMessage(message, 5000);
+  log_->append(QString("<span style=\"color:%1\">[%2] %3</span>")
+                   .arg(colours[type], source.toHtmlEscaped(), message.toHtmlEscaped()));
+}
+
+void MainWindow::refreshObjects() {
+  refreshing_ = true;
+  const int current = objectList_->currentItem() ? objectList_->currentItem()->data(Qt::UserRole).toInt() : -1;
+  objectList_->clear();
+  for (int id : store_.ids()) {
+    BaseObject* o = store_.get(id);
+    auto* item = new QListWidgetItem(QString("%1  %2 (%3)").arg(id).arg(o->name, o->dataType(DATA_SURFACE) ? "surface" : "model"));
+    item->setData(Qt::UserRole, id);
+    item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+    item->setCheckState(o->visible ? Qt::Checked : Qt::Unchecked);
+    item->setToolTip(o->fileName);
+    objectList_->addItem(item);
+    if (id == current) objectList_->setCurrentItem(item);
+  }
+  refreshing_ = false;
+}
+
+void MainWindow::objectItemChanged(QListWidgetItem* item) {
+  if (refreshing_) return;
+  BaseObject* o = store_.get(item->data(Qt::UserRole).toInt());
+  if (!o) return;
+  const bool visible = item->checkState() == Qt::Checked;
+  if (o->visible == visible) return;
+  o->visible = visible;
+  store_.notifyChanged(o->id());
+}
+
+void MainWindow::addToolbox(QString pluginName, QString name, QWidget* widget) {
+  if (!widget) return;
+  toolbox_->addItem(widget, name.isEmpty() ? pluginName : name);
+}
+
+void MainWindow::jobStarted(QString jobId, QString description, int min, int max) {
+  JobWidgets& job = jobs_[jobId];
+  if (!job.box) {
+    job.box = new QWidget;
+    auto* layout = new QHBoxLayout(job.box);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(new QLabel(description));
+    job.bar = new QProgressBar;
+    job.bar->setMaximumWidth(200);
+    layout->addWidget(job.bar);
+    auto* cancel = new QPushButton(QStringLiteral("Cancel"));
+    layout->addWidget(cancel);
+    connect(cancel, &QPushButton::clicked, this, [this, jobId] { plugins_.notifyJobCanceled(jobId); });
+    statusBar()->addPermanentWidget(job.box);
+  }
+  job.bar->setRange(min, max);
+}
+
+void MainWindow::jobState(QString jobId, int value) {
+  auto it = jobs_.find(jobId);
+  if (it != jobs_.end()) it->second.bar->setValue(value);
+}
+
+void MainWindow::jobFinished(QString jobId) {
+  auto it = jobs_.find(jobId);
+  if (it == jobs_.end()) return;
+  statusBar()->removeWidget(it->second.box);
+  it->second.box->deleteLater();
+  jobs_.erase(it);
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  for (const QUrl& url : event->mimeData()->urls())
+    if (url.isLocalFile()) openFile(url.toLocalFile());
+  event->acceptProposedAction();
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  QSettings settings;
+  settings.setValue("MainWindow/geometry", saveGeometry());
+  settings.setValue("MainWindow/state", saveState());
+  QMainWindow::closeEvent(event);
+}
+
+}  // namespace studio
