@@ -7,3 +7,10 @@ add_custom_target(bench
   DEPENDS zome_bench
   USES_TERMINAL
   COMMENT "Rationalizing every shared disk surface at ~500 and ~1500 faces")
+
+# The viewer's frame rate (docs/benchmark.md, "Viewer frame rate"); only when the studio builds:
+#   xvfb-run -a build/release/bench/zome_studio_fps --model M.zome.json --surface S.obj
+if(TARGET studio_viewer)
+  add_executable(zome_studio_fps zome_studio_fps.cpp)
+  target_link_libraries(zome_studio_fps PRIVATE studio_viewer libzome)
+endif()

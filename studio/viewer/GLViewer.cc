@@ -1,0 +1,380 @@
+#include "GLViewer.hh"
+
+#include <algorithm>
+#include <cmath>
+
+#include <QElapsedTimer>
+#include <QMouseEvent>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
+#include <QOpenGLFunctions>
+#include <QWheelEvent>
+
+#include "studio/common/ObjectStore.hh"
+#include "studio/common/SurfaceObject.hh"
+
+namespace studio {
+
+QSurfaceFormat viewerSurfaceFormat() {
+  QSurfaceFormat f;
+  f.setRenderableType(QSurfaceFormat::OpenGL);
+  f.setVersion(3, 3);
+  f.setProfile(QSurfaceFormat::CoreProfile);
+  f.setDepthBufferSize(24);
+  f.setStencilBufferSize(8);
+  return f;
+}
+
+GLViewer::GLViewer(QWidget* parent) : QOpenGLWidget(parent) {
+  setFormat(viewerSurfaceFormat());
+  setMouseTracking(false);
+  setFocusPolicy(Qt::StrongFocus);
+  setMinimumSize(64, 48);
+  camera_.setViewingDirection(QVector3D(0, 0, -1), QVector3D(0, 1, 0));
+}
+
+GLViewer::~GLViewer() {
+  destroyWidgetRenderer();
+  if (offscreenContext_) {
+    offscreenContext_->makeCurrent(offscreenSurface_.get());
+    offscreenRenderer_.reset();
+    offscreenContext_->doneCurrent();
+  }
+}
+
+void GLViewer::destroyWidgetRenderer() {
+  if (!widgetRenderer_) return;
+  makeCurrent();
+  widgetRenderer_.reset();
+  doneCurrent();
+}
+
+void GLViewer::setObjectStore(ObjectStore* store) {
+  if (store_) disconnect(store_, nullptr, this, nullptr);
+  store_ = store;
+  data_.clear();
+  allDirty_ = true;
+  if (store_) {
+    connect(store_, &ObjectStore::objectAdded, this, [this](int id) {
+      if (store_->size() == 1) viewAllPending_ = true;  // the first object: show it whole
+      markDirty(id);
+    });
+    connect(store_, &ObjectStore::objectChanged, this, [this](int id) { markDirty(id); });
+    connect(store_, &ObjectStore::objectRemoved, this, [this](int id) {
+      data_.erase(id);
+      dirty_.erase(id);
+      update();
+    });
+    connect(store_, &ObjectStore::allCleared, this, [this] {
+      data_.clear();
+      dirty_.clear();
+      update();
+    });
+    connect(store_, &QObject::destroyed, this, [this] {
+      store_ = nullptr;
+      data_.clear();
+    });
+  }
+  update();
+}
+
+void GLViewer::markDirty(int id) {
+  dirty_.insert(id);
+  update();
+}
+
+std::vector<const draw::ObjectData*> GLViewer::visibleObjects() {
+  std::vector<const draw::ObjectData*> out;
+  if (!store_) return out;
+  for (int id : store_->ids()) {
+    const BaseObject* object = store_->get(id);
+    if (!object) continue;
+    auto it = data_.find(id);
+    if (it == data_.end() || allDirty_ || dirty_.count(id)) {
+      std::string warning;
+      auto d = std::make_unique<draw::ObjectData>(draw::objectData(*object, nextGeneration_++, &warning));
+      if (!warning.empty()) lastError_ = QString::fromStdString(warning);
+      it = data_.insert_or_assign(id, std::move(d)).first;
+    }
+    if (object->visible) out.push_back(it->second.get());
+  }
+  dirty_.clear();
+  allDirty_ = false;
+  Bounds b;
+  for (const draw::ObjectData* d : out) b.add(d->bounds);
+  camera_.setSceneBounds(b);
+  if (viewAllPending_ && !b.empty()) {
+    camera_.viewAll(float(width()) / std::max(height(), 1));
+    viewAllPending_ = false;
+  }
+  return out;
+}
+
+Bounds GLViewer::sceneBounds() {
+  visibleObjects();
+  Bounds b;
+  if (!store_) return b;
+  for (int id : store_->ids()) {
+    const BaseObject* object = store_->get(id);
+    auto it = data_.find(id);
+    if (object && object->visible && it != data_.end()) b.add(it->second->bounds);
+  }
+  return b;
+}
+
+void GLViewer::initializeGL() {
+  widgetRenderer_ = std::make_unique<Renderer>();
+  std::string error;
+  if (!widgetRenderer_->initialize(&error)) {
+    lastError_ = QString::fromStdString(error);
+    widgetRenderer_.reset();
+    return;
+  }
+  glInfo_ = QString::fromStdString(Renderer::glDescription());
+  // The widget's context dies with its window (reparenting, closing): free our GL objects first.
+  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] { destroyWidgetRenderer(); },
+          Qt::UniqueConnection);
+}
+
+void GLViewer::paintGL() {
+  if (!widgetRenderer_) return;
+  QElapsedTimer timer;
+  timer.start();
+  const auto objects = visibleObjects();
+  const qreal dpr = devicePixelRatioF();
+  widgetRenderer_->render(objects, camera_, int(width() * dpr), int(height() * dpr), defaultFramebufferObject(),
+                          style_);
+  widgetRenderer_->forgetOthers(objects);
+  context()->functions()->glFinish();  // the frame time covers the GL work, not just its submission
+  lastGlErrors_ = widgetRenderer_->takeGlErrors();
+  emit frameRendered(timer.nsecsElapsed() / 1e6);
+}
+
+Renderer* GLViewer::makeAnyContextCurrent(bool* widgetContext) {
+  *widgetContext = false;
+  if (isValid() && widgetRenderer_) {
+    makeCurrent();
+    *widgetContext = true;
+    return widgetRenderer_.get();
+  }
+  if (!offscreenContext_) {
+    offscreenContext_ = std::make_unique<QOpenGLContext>();
+    offscreenContext_->setFormat(viewerSurfaceFormat());
+    if (!offscreenContext_->create()) {
+      lastError_ = "cannot create an OpenGL context (is there a display? try xvfb-run -a)";
+      offscreenContext_.reset();
+      return nullptr;
+    }
+    offscreenSurface_ = std::make_unique<QOffscreenSurface>();
+    offscreenSurface_->setFormat(offscreenContext_->format());
+    offscreenSurface_->create();
+  }
+  if (!offscreenContext_->makeCurrent(offscreenSurface_.get())) {
+    lastError_ = "cannot make the offscreen OpenGL context current";
+    return nullptr;
+  }
+  if (!offscreenRenderer_) {
+    auto renderer = std::make_unique<Renderer>();
+    std::string error;
+    if (!renderer->initialize(&error)) {
+      lastError_ = QString::fromStdString(error);
+      offscreenContext_->doneCurrent();
+      return nullptr;
+    }
+    offscreenRenderer_ = std::move(renderer);
+    if (glInfo_.isEmpty()) glInfo_ = QString::fromStdString(Renderer::glDescription());
+  }
+  return offscreenRenderer_.get();
+}
+
+void GLViewer::releaseContext(bool widgetContext) {
+  if (widgetContext) doneCurrent();
+  else if (offscreenContext_) offscreenContext_->doneCurrent();
+}
+
+QImage GLViewer::snapshot(int w, int h) {
+  if (w <= 0) w = width();
+  if (h <= 0) h = height();
+  bool widgetContext = false;
+  Renderer* renderer = makeAnyContextCurrent(&widgetContext);
+  if (!renderer) return QImage();
+  QOpenGLFramebufferObjectFormat format;
+  format.setAttachment(QOpenGLFramebufferObject::CombinedDepthStencil);
+  format.setSamples(4);
+  auto fbo = std::make_unique<QOpenGLFramebufferObject>(w, h, format);
+  if (!fbo->isValid()) {
+    format.setSamples(0);
+    fbo = std::make_unique<QOpenGLFramebufferObject>(w, h, format);
+  }
+  QImage image;
+  if (fbo->isValid()) {
+    const auto objects = visibleObjects();
+    renderer->render(objects, camera_, w, h, fbo->handle(), style_);
+    lastGlErrors_ = renderer->takeGlErrors();
+    image = fbo->toImage();  // flipped to raster order (top row first)
+    image = image.convertToFormat(QImage::Format_RGB32);
+  } else {
+    lastError_ = QString("cannot create a %1 x %2 framebuffer").arg(w).arg(h);
+  }
+  fbo.reset();
+  releaseContext(widgetContext);
+  return image;
+}
+
+PickResult GLViewer::pick(const QPoint& point) { return pick(point, PickKind::SurfaceVertex); }
+
+PickResult GLViewer::pick(const QPoint& point, PickKind surfaceKind) {
+  PickResult result;
+  bool widgetContext = false;
+  Renderer* renderer = makeAnyContextCurrent(&widgetContext);
+  if (!renderer) return result;
+  const qreal dpr = widgetContext ? devicePixelRatioF() : 1.0;
+  const auto objects = visibleObjects();
+  const Renderer::Hit hit = renderer->pick(objects, camera_, int(width() * dpr), int(height() * dpr),
+                                           int(point.x() * dpr), int(point.y() * dpr), 4);
+  lastGlErrors_ = renderer->takeGlErrors();
+  releaseContext(widgetContext);
+  if (hit.part == Renderer::Hit::Part::None) return result;
+
+  result.objectId = hit.objectId;
+  result.index = hit.primitive;
+  result.worldPoint = Eigen::Vector3d(hit.worldPoint.x(), hit.worldPoint.y(), hit.worldPoint.z());
+  switch (hit.part) {
+    case Renderer::Hit::Part::ModelBall: result.kind = PickKind::ModelBall; break;
+    case Renderer::Hit::Part::ModelStrut: result.kind = PickKind::ModelStrut; break;
+    case Renderer::Hit::Part::ModelPanel: result.kind = PickKind::ModelPanel; break;
+    case Renderer::Hit::Part::SurfaceTriangle: {
+      const auto it = data_.find(hit.objectId);
+      const SurfaceObject* surface = store_ ? store_->get<SurfaceObject>(hit.objectId) : nullptr;
+      if (it == data_.end() || !surface || hit.primitive < 0 ||
+          size_t(hit.primitive) >= it->second->surface.faceOfTriangle.size())
+        return PickResult();
+      const draw::SurfaceData& s = it->second->surface;
+      if (surfaceKind == PickKind::SurfaceFace) {
+        result.kind = PickKind::SurfaceFace;
+        result.index = s.faceOfTriangle[size_t(hit.primitive)];
+        break;
+      }
+      // The ORIGINAL mesh vertex of the hit face nearest the hit point.
+      result.kind = PickKind::SurfaceVertex;
+      double best = 1e300;
+      for (int k = 0; k < 3; ++k) {
+        const int v = int(s.triangles[3 * size_t(hit.primitive) + size_t(k)]);
+        const auto& p = surface->mesh.point(surface->mesh.vertex_handle(v));
+        const double d = (Eigen::Vector3d(p[0], p[1], p[2]) - result.worldPoint).squaredNorm();
+        if (d < best) best = d, result.index = v;
+      }
+      break;
+    }
+    case Renderer::Hit::Part::None: break;
+  }
+  return result;
+}
+
+void GLViewer::updateView() { update(); }
+
+void GLViewer::viewAll() {
+  visibleObjects();
+  camera_.viewAll(float(width()) / std::max(height(), 1));
+  viewAllPending_ = false;
+  update();
+}
+
+void GLViewer::viewHome() {
+  if (hasHome_) {
+    camera_ = home_;
+  } else {
+    camera_.setViewingDirection(QVector3D(0, 0, -1), QVector3D(0, 1, 0));
+    visibleObjects();
+    camera_.viewAll(float(width()) / std::max(height(), 1));
+  }
+  update();
+}
+
+void GLViewer::setHome() {
+  home_ = camera_;
+  hasHome_ = true;
+}
+
+void GLViewer::setViewingDirection(const QVector3D& direction, const QVector3D& up) {
+  camera_.setViewingDirection(direction, up);
+  update();
+}
+
+void GLViewer::setViewingDirection(const Eigen::Vector3d& direction, const Eigen::Vector3d& up) {
+  setViewingDirection(QVector3D(float(direction.x()), float(direction.y()), float(direction.z())),
+                      QVector3D(float(up.x()), float(up.y()), float(up.z())));
+}
+
+void GLViewer::setView(ViewPreset preset) {
+  // Direction from the eye into the scene and screen up; +y is up in the surfaces' frame.
+  switch (preset) {
+    case ViewPreset::Front: camera_.setViewingDirection({0, 0, -1}, {0, 1, 0}); break;
+    case ViewPreset::Back: camera_.setViewingDirection({0, 0, 1}, {0, 1, 0}); break;
+    case ViewPreset::Left: camera_.setViewingDirection({1, 0, 0}, {0, 1, 0}); break;
+    case ViewPreset::Right: camera_.setViewingDirection({-1, 0, 0}, {0, 1, 0}); break;
+    case ViewPreset::Top: camera_.setViewingDirection({0, -1, 0}, {0, 0, -1}); break;
+    case ViewPreset::Bottom: camera_.setViewingDirection({0, 1, 0}, {0, 0, 1}); break;
+  }
+  viewAll();
+}
+
+void GLViewer::setActionMode(ActionMode mode) {
+  if (mode == actionMode_) return;
+  actionMode_ = mode;
+  drag_ = Drag::None;
+  setCursor(mode == ActionMode::Picking ? Qt::CrossCursor : Qt::ArrowCursor);
+  emit actionModeChanged(mode);
+}
+
+void GLViewer::setPickMode(const std::string& mode) {
+  if (mode == pickMode_) return;
+  pickMode_ = mode;
+  emit pickModeChanged(mode);
+}
+
+void GLViewer::mousePressEvent(QMouseEvent* event) {
+  lastMouse_ = event->pos();
+  const bool picking = actionMode_ == ActionMode::Picking;
+  if (picking) emit mouseEvent(event);
+  const Qt::MouseButton b = event->button();
+  if (b == Qt::MiddleButton || (b == Qt::LeftButton && !picking && (event->modifiers() & Qt::ShiftModifier)))
+    drag_ = Drag::Pan;
+  else if (b == Qt::LeftButton && !picking)
+    drag_ = Drag::Orbit;
+  else if (b == Qt::RightButton && !picking)
+    drag_ = Drag::Zoom;
+  event->accept();
+}
+
+void GLViewer::mouseMoveEvent(QMouseEvent* event) {
+  if (actionMode_ == ActionMode::Picking) emit mouseEvent(event);
+  const QPoint d = event->pos() - lastMouse_;
+  lastMouse_ = event->pos();
+  switch (drag_) {
+    case Drag::Orbit: camera_.orbit(float(d.x()), float(d.y()), height()); break;
+    case Drag::Pan: camera_.pan(float(d.x()), float(d.y()), height()); break;
+    case Drag::Zoom: camera_.zoom(-d.y() / 20.f); break;
+    case Drag::None: return;
+  }
+  update();
+}
+
+void GLViewer::mouseReleaseEvent(QMouseEvent* event) {
+  if (actionMode_ == ActionMode::Picking) emit mouseEvent(event);
+  drag_ = Drag::None;
+}
+
+void GLViewer::mouseDoubleClickEvent(QMouseEvent* event) {
+  if (actionMode_ == ActionMode::Picking) emit mouseEvent(event);
+}
+
+void GLViewer::wheelEvent(QWheelEvent* event) {
+  emit mouseWheelEvent(event);
+  camera_.zoom(event->angleDelta().y() / 120.f);
+  update();
+  event->accept();
+}
+
+}  // namespace studio
