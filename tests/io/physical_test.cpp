@@ -86,3 +86,17 @@ TEST(Physical, FormatsForPeople) {
   EXPECT_EQ(formatMillimetres(463.4), "463 mm");
   EXPECT_EQ(formatMillimetres(1420), "1.42 m");
 }
+
+TEST(Physical, PartsScaleMakesTheChosenRealSize) {
+  const PhysicalSize size = io::physicalSize(zome::fixture::gridModel(3, 2));  // 3 × 2 B0 squares in z = 0
+  const double b0 = io::b0Millimetres();
+  ASSERT_NEAR(size.widthMm(), 3 * b0, 1e-9);
+  // 1 m wide: every length times 1000 / (3 b0); the height follows by the same factor.
+  const double k = io::partsScaleForSize(size, io::SizeAxis::Width, 1.0);
+  EXPECT_NEAR(k, 1000.0 / (3 * b0), 1e-12);
+  EXPECT_NEAR(k * size.heightMm(), 2000.0 / 3, 1e-9);
+  EXPECT_NEAR(io::partsScaleForSize(size, io::SizeAxis::Height, 2 * b0 / 1000.0), 1.0, 1e-12);
+  EXPECT_THROW(io::partsScaleForSize(size, io::SizeAxis::Width, 0), zome::OptionsError);
+  EXPECT_THROW(io::partsScaleForSize(size, io::SizeAxis::Width, std::nan("")), zome::OptionsError);
+  EXPECT_THROW(io::partsScaleForSize(io::PhysicalSize{}, io::SizeAxis::Height, 1.0), zome::OptionsError);
+}

@@ -50,12 +50,13 @@ std::string fmt(double v, const char* f = "%.2f") {
   return buf;
 }
 
-std::string kindDescription(StrutKind k) {
+
+}  // namespace
+
+std::string strutKindDescription(StrutKind k) {
   static const char* lengthNames[] = {"short", "medium", "long"};
   return std::string(colorName(k.color)) + " " + lengthNames[k.length];
 }
-
-}  // namespace
 
 std::vector<ModelStrut> modelStruts(const ZomeModel& model) {
   const Lattice& lat = Lattice::instance();
@@ -134,7 +135,7 @@ std::string partsListCsv(const PartsList& parts) {
   for (int c = 0; c < 3; ++c)
     for (int l = 0; l < kNumLengths; ++l) {
       const StrutKind k{(Color)c, l};
-      out << "strut," << k.name() << "," << strutPartCode(k) << "," << kindDescription(k) << ","
+      out << "strut," << k.name() << "," << strutPartCode(k) << "," << strutKindDescription(k) << ","
           << parts.struts[k.index()] << "," << fmt(strutMillimetres(k)) << "\n";
     }
   for (const PanelCount& p : parts.panels)
@@ -185,12 +186,14 @@ nlohmann::json partsListJson(const PartsList& parts) {
             {"b0", parts.size.b0Mm}}}};
 }
 
+std::string partsListJsonText(const PartsList& parts) { return partsListJson(parts).dump(2) + "\n"; }
+
 void writePartsListCsv(const ZomeModel& model, const std::string& path) {
   writeFileAtomically(path, partsListCsv(partsList(model)));
 }
 
 void writePartsListJson(const ZomeModel& model, const std::string& path) {
-  writeFileAtomically(path, partsListJson(partsList(model)).dump(2) + "\n");
+  writeFileAtomically(path, partsListJsonText(partsList(model)));
 }
 
 void writePartsList(const ZomeModel& model, const std::string& path) {

@@ -79,6 +79,16 @@ PhysicalSize physicalSize(const ZomeModel& model) {
   return size;
 }
 
+double partsScaleForSize(const PhysicalSize& size, SizeAxis axis, double targetMetres) {
+  if (!std::isfinite(targetMetres) || targetMetres <= 0)
+    throw OptionsError("real size must be positive and finite, got " + std::to_string(targetMetres) + " m");
+  const double extentMm = axis == SizeAxis::Width ? size.widthMm() : size.heightMm();
+  if (!(extentMm > 0))
+    throw OptionsError(std::string("the model has no ") + (axis == SizeAxis::Width ? "width (world X" : "height (world Y") +
+                       " extent), so it cannot be scaled to a real " + (axis == SizeAxis::Width ? "width" : "height"));
+  return targetMetres * 1000.0 / extentMm;
+}
+
 double b0WorldForPhysicalSize(double surfaceExtentWorld, double targetMetres) {
   if (!std::isfinite(surfaceExtentWorld) || surfaceExtentWorld <= 0)
     throw OptionsError("surface extent must be positive and finite, got " + std::to_string(surfaceExtentWorld));

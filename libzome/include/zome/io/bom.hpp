@@ -35,6 +35,8 @@ void requireExportable(const ZomeModel& model);
 
 /// Part code of a ball in vZome's parts list: "PZB-BAL-W" (white ball).
 std::string ballPartCode();
+/// A strut kind for people: "blue short", "yellow medium", "red long".
+std::string strutKindDescription(StrutKind kind);
 /// Part code of a strut kind in vZome's parts list: "PST-B0-BLU", "PST-Y2-YEL", "PST-R1-RED".
 std::string strutPartCode(StrutKind kind);
 
@@ -67,6 +69,9 @@ std::string partsListCsv(const PartsList& parts);
 /// JSON document {"format":"zome-parts","version":1,"balls":..,"struts":[..],"panels":[..],
 /// "totals":{..},"dimensions_mm":{..}}.
 nlohmann::json partsListJson(const PartsList& parts);
+
+/// The JSON document as the files hold it (2-space indent, final newline).
+std::string partsListJsonText(const PartsList& parts);
 
 /// Writes the parts list of `model` atomically: JSON if `path` ends in ".json", CSV otherwise.
 /// @throws zome::InputError if the model is not exportable, zome::Error if the file cannot be written.

@@ -58,6 +58,15 @@ struct PhysicalSize {
 /// (rotation applied, scale and translation ignored). An empty model gives a zero box.
 PhysicalSize physicalSize(const ZomeModel& model);
 
+/// The axis a real size is given along (the axis convention above).
+enum class SizeAxis { Width, Height };
+
+/// The factor by which every part length of `size` must be multiplied so that the model measures
+/// `targetMetres` along `axis` when built from parts cut to those lengths (1 = Zometool's parts).
+/// @throws zome::OptionsError if the target is not positive and finite, or the model has no
+///         extent along the axis (e.g. a flat model asked for its height along its normal).
+double partsScaleForSize(const PhysicalSize& size, SizeAxis axis, double targetMetres);
+
 /// The world length b0 must have so that a surface whose extent (along the chosen axis, in
 /// world units) is `surfaceExtentWorld` becomes `targetMetres` long when built from real parts:
 /// surfaceExtentWorld · b0(m) / targetMetres.
