@@ -25,3 +25,8 @@ zome_stage_tests(mesh)
 zome_stage_tests(io)
 zome_stage_tests(engine)
 zome_stage_tests(cli)
+
+# Zome Studio (needs Qt; the host and its plugins are built when Qt5 is found).
+if(TARGET zome-studio AND TARGET studio_common)
+  add_subdirectory(studio)
+endif()

@@ -8,6 +8,7 @@
 
 #include "Logger.hh"
 #include "PluginManager.hh"
+#include "studio/common/PluginFunctions.hh"
 #include "studio/common/SurfaceObject.hh"
 #include "studio/common/ViewerProxy.hh"
 #include "studio/common/ZomeModelObject.hh"
@@ -183,7 +184,7 @@ void Core::resizeViewers(int width, int height) {
 }
 
 void Core::updateView() {
-  if (ViewerProxy* v = viewerFactory_ ? viewerFactory_() : nullptr) v->updateView();
+  PluginFunctions::updateView();  // only a viewer that exists (batch mode makes none for this)
 }
 
 void Core::exitApplication() {

@@ -3,7 +3,8 @@
 /// The Qt side of the engine's zome::Observer: the engine calls the Observer on its worker
 /// thread; the bridge re-emits each event as a Qt signal carrying a copy of the event struct, which
 /// reaches receivers living on the GUI thread as a queued call (AutoConnection across threads),
-/// so plugins draw events on the GUI thread without locks. Cancellation goes the other way:
+/// so plugins draw events on the GUI thread without locks. Connect with a receiver (or context
+/// object) that lives on the GUI thread: a lambda connected without one runs on the worker. Cancellation goes the other way:
 /// requestCancel() (GUI thread) sets an atomic flag that cancelRequested() (worker) reads.
 #include <atomic>
 

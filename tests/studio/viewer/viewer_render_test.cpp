@@ -293,12 +293,27 @@ TEST_F(ViewerTest, LargeModelRendersInstancedWithoutGlErrors) {
   auto m = std::make_unique<studio::ZomeModelObject>();
   m->model = gridModel(80);  // 6400 panels, 6561 balls, 12960 struts
   ASSERT_EQ(zome::io::modelStruts(m->model).size(), 12960u);
+  QElapsedTimer build;
+  build.start();
+  const studio::draw::ModelData data = studio::draw::modelData(m->model, {});
+  std::printf("6400-panel model: draw data built in %.0f ms\n", build.nsecsElapsed() / 1e6);
+  EXPECT_EQ(data.balls.size(), 6561u);
+  EXPECT_EQ(data.struts.size(), 12960u);
+  EXPECT_EQ(data.panelOfVertex.size(), 6400u * 6);
   store.add(std::move(m));
   viewer->setViewingDirection(QVector3D(0.3f, -0.4f, -1.f), QVector3D(0, 1, 0));
   viewer->viewAll();
+  QElapsedTimer first;
+  first.start();
+  QImage img = viewer->snapshot(kW, kH);  // the whole model: squares of a few pixels
+  ASSERT_FALSE(img.isNull());
+  EXPECT_EQ(viewer->lastGlErrors(), 0u);
+  EXPECT_LT(count(img, viewer->style()).background, kW * kH * 3 / 4);
+  std::printf("6400-panel model: first snapshot (draw data, upload, draw) %.0f ms\n", first.nsecsElapsed() / 1e6);
+  viewer->camera().zoom(24);  // close enough that struts and balls are several pixels wide
   QElapsedTimer timer;
   timer.start();
-  const QImage img = viewer->snapshot(kW, kH);
+  img = viewer->snapshot(kW, kH);
   const double ms = timer.nsecsElapsed() / 1e6;
   ASSERT_FALSE(img.isNull());
   save(img, "large");
@@ -306,7 +321,7 @@ TEST_F(ViewerTest, LargeModelRendersInstancedWithoutGlErrors) {
   const Counts n = count(img, viewer->style());
   EXPECT_GT(n.blue, 2000);
   EXPECT_GT(n.white, 500);
-  std::printf("6400-panel model: first snapshot (upload + draw) %.0f ms\n", ms);
+  std::printf("6400-panel model: one snapshot %.0f ms\n", ms);
 }
 
 TEST_F(ViewerTest, ShownWidgetPaintsAndReportsFrameTime) {
@@ -348,13 +363,14 @@ TEST_F(ViewerTest, ViewPresetsLookAlongTheAxes) {
 TEST_F(ViewerTest, PickingModeGivesLeftClicksToPlugins) {
   addSurface("hemisphere_disk.obj");
   viewer->viewAll();
-  QSignalSpy mouse(viewer.get(), &studio::GLViewer::mouseEvent);
+  int mouse = 0;
+  QObject::connect(viewer.get(), &studio::GLViewer::mouseEvent, [&](QMouseEvent*) { ++mouse; });
   const QQuaternion before = viewer->camera().orientation();
   QTest::mousePress(viewer.get(), Qt::LeftButton, {}, QPoint(100, 100));
   QMouseEvent move(QEvent::MouseMove, QPointF(150, 120), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
   QApplication::sendEvent(viewer.get(), &move);
   QTest::mouseRelease(viewer.get(), Qt::LeftButton, {}, QPoint(150, 120));
-  EXPECT_EQ(mouse.count(), 0);  // Move mode: the camera orbits, plugins hear nothing
+  EXPECT_EQ(mouse, 0);  // Move mode: the camera orbits, plugins hear nothing
   EXPECT_FALSE(qFuzzyCompare(before, viewer->camera().orientation()));
 
   viewer->setActionMode(studio::ActionMode::Picking);
@@ -362,6 +378,6 @@ TEST_F(ViewerTest, PickingModeGivesLeftClicksToPlugins) {
   QTest::mousePress(viewer.get(), Qt::LeftButton, {}, QPoint(100, 100));
   QApplication::sendEvent(viewer.get(), &move);
   QTest::mouseRelease(viewer.get(), Qt::LeftButton, {}, QPoint(150, 120));
-  EXPECT_EQ(mouse.count(), 3);
+  EXPECT_EQ(mouse, 3);
   EXPECT_TRUE(qFuzzyCompare(picking, viewer->camera().orientation()));
 }
