@@ -5,6 +5,8 @@
 #include <memory>
 
 #include <QApplication>
+#include <QMouseEvent>
+#include <QWheelEvent>
 #include <QCommandLineParser>
 #include <QFileInfo>
 #include <QSurfaceFormat>
