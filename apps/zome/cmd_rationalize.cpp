@@ -15,6 +15,7 @@
 #include "zome/io/model_json.hpp"
 #include "zome/io/physical.hpp"
 #include "zome/mesh_io.hpp"
+#include "zome/parameters.hpp"
 #include "zome/rationalize.hpp"
 
 namespace zome::cli {
@@ -72,6 +73,28 @@ void applySettings(const std::string& list, GrowOptions& grow) {
   }
 }
 
+// The dedicated flags of the parameter table (--faces, --alpha, ...): their help and ranges come
+// from it; lengths (--height, --width) take a unit.
+bool isLength(const Parameter& p) { return std::string(p.unit) == "m"; }
+
+std::vector<OptionSpec> optionSpecs() {
+  std::vector<OptionSpec> specs = {{"-o", "MODEL", "output model (.zome.json); required"}};
+  for (const Parameter& p : parameters()) {
+    if (!p.cliFlag) continue;
+    std::string help = p.describe();
+    if (isLength(p)) help += ", e.g. 1.4m, 80cm, 30in";
+    specs.push_back({p.cliFlag, isLength(p) ? "LEN" : (p.kind == ParameterKind::Int ? "N" : "X"), help});
+  }
+  specs.push_back({"--seed-vertex", "I", "start at vertex I of the input (default: the harmonic centre)"});
+  specs.push_back({"--seed", "X,Y,Z", "start at the surface point closest to X,Y,Z"});
+  specs.push_back({"--report", "REPORT", "write the report (figures, parameters, error) as JSON"});
+  specs.push_back({"--set", "K=V,...",
+                   "engine parameters by name, e.g. maxNodeDistance=0.5,maxBranching=6 (known: " +
+                       parameterNames(ParameterScope::Grow) + "; docs/engine.md)"});
+  specs.push_back({"--quiet", "", "no progress line"});
+  return specs;
+}
+
 }  // namespace
 
 int runRationalize(int argc, char** argv) {
@@ -82,22 +105,7 @@ int runRationalize(int argc, char** argv) {
             "Grows a Zome model over a disk-topology surface (harmonic advancing front with optimal segment\n"
             "fills, [Zimmer et al. 2014]). Ctrl-C or the time limit still writes a valid partial model.\n"
             "Exit 0 on success, 2 for bad options, 3 for an unusable input, 4 for anything else.",
-            {{"-o", "MODEL", "output model (.zome.json); required"},
-             {"--faces", "N", "approximate number of panels (default 500 when --scale is not given)"},
-             {"--scale", "L", "world length of a b0 strut (instead of --faces)"},
-             {"--height", "LEN", "real height of the built model (world Y extent of the surface), e.g. 1.4m, 80cm, 30in"},
-             {"--width", "LEN", "real width of the built model (world X extent of the surface), e.g. 1.4m, 800mm"},
-             {"--seed-vertex", "I", "start at vertex I of the input (default: the harmonic centre)"},
-             {"--seed", "X,Y,Z", "start at the surface point closest to X,Y,Z"},
-             {"--alpha", "A", "orientation vs closeness weight in [0,1] (default 0.5; the paper's 2/3 is --alpha 0.667)"},
-             {"--max-depth", "D", "maximal panels per segment fill, 1..8 (default 5)"},
-             {"--tries", "K", "grow K times under different node orientations, keep the best (default 2; 1 for a single growth)"},
-             {"--threads", "T", "threads for candidate evaluation (default: all; the result does not depend on it)"},
-             {"--time-limit", "S", "stop after S seconds and write the partial model (default: none)"},
-             {"--report", "REPORT", "write the report (figures, parameters, error) as JSON"},
-             {"--set", "K=V,...", "engine parameters by name, e.g. maxNodeDistance=0.5,maxBranching=6 (see docs/engine.md)"},
-             {"--quiet", "", "no progress line"}},
-            1, 1);
+            optionSpecs(), 1, 1);
   if (args.done()) return kOk;
   if (!args.ok()) return kUsage;
   const std::string input = args.positional()[0];
@@ -113,16 +121,13 @@ int runRationalize(int argc, char** argv) {
     for (const char* f : {"--faces", "--scale", "--height", "--width"}) sizing += args.has(f) ? 1 : 0;
     if (sizing > 1) throw OptionsError("--faces, --scale, --height and --width exclude each other: give one");
   }
-  std::optional<double> heightM, widthM;
-  if (auto h = args.value("--height")) heightM = io::parseLengthMetres(*h, "--height");
-  if (auto w = args.value("--width")) widthM = io::parseLengthMetres(*w, "--width");
-  if (auto n = args.number("--faces")) {
-    if (!(*n >= 1) || *n > 1e7) throw OptionsError("--faces must be a panel count in 1..10000000, got " + *args.value("--faces"));
-    opt.faces = *n;
-  }
-  if (auto l = args.number("--scale")) {
-    if (!(*l > 0)) throw OptionsError("--scale must be a world length > 0, got " + *args.value("--scale"));
-    opt.scale = *l;
+  for (const Parameter& p : parameters()) {
+    if (!p.cliFlag || !args.has(p.cliFlag)) continue;
+    const double v = isLength(p) ? io::parseLengthMetres(*args.value(p.cliFlag), p.cliFlag)
+                     : p.kind == ParameterKind::Int ? (double)*args.integer(p.cliFlag)
+                                                    : *args.number(p.cliFlag);
+    p.check(v, p.cliFlag, /*allowZero=*/false);  // an explicit 0 is no "not given"
+    p.set(opt, v);
   }
   if (args.has("--seed-vertex") && args.has("--seed"))
     throw OptionsError("--seed-vertex and --seed exclude each other: give one");
@@ -131,27 +136,6 @@ int runRationalize(int argc, char** argv) {
     opt.seedVertex = *i;
   }
   if (auto s = args.value("--seed")) opt.seedPoint = parsePoint("--seed", *s);
-  if (auto a = args.number("--alpha")) {
-    if (!(*a >= 0 && *a <= 1)) throw OptionsError("--alpha must be in [0, 1], got " + *args.value("--alpha"));
-    opt.grow.alpha = *a;
-  }
-  if (auto d = args.integer("--max-depth")) {
-    if (*d < 1 || *d > 8) throw OptionsError("--max-depth must be in 1..8, got " + *args.value("--max-depth"));
-    opt.grow.maxDepth = (int)*d;
-  }
-  opt.tries = 2;
-  if (auto k = args.integer("--tries")) {
-    if (*k < 1 || *k > 16) throw OptionsError("--tries must be in 1..16, got " + *args.value("--tries"));
-    opt.tries = (int)*k;
-  }
-  if (auto t = args.integer("--threads")) {
-    if (*t < 1 || *t > 1024) throw OptionsError("--threads must be in 1..1024, got " + *args.value("--threads"));
-    opt.grow.threads = (int)*t;
-  }
-  if (auto s = args.number("--time-limit")) {
-    if (!(*s > 0)) throw OptionsError("--time-limit must be seconds > 0, got " + *args.value("--time-limit"));
-    opt.limits.timeLimitSeconds = *s;
-  }
   if (auto s = args.value("--set")) applySettings(*s, opt.grow);
   opt.limits.cancel = &gInterrupted;
   opt.validate();
@@ -159,23 +143,6 @@ int runRationalize(int argc, char** argv) {
   ReadOptions ro;
   ro.requireDisk = true;
   const TriMesh mesh = readSurface(input, ro);
-  if (heightM || widthM) {
-    // The real size fixes b0: the surface's world extent along Y (height) or X (width).
-    const int axis = heightM ? 1 : 0;
-    double lo = 0, hi = 0;
-    bool first = true;
-    for (auto v : mesh.vertices()) {
-      const double c = mesh.point(v)[axis];
-      if (first || c < lo) lo = c;
-      if (first || c > hi) hi = c;
-      first = false;
-    }
-    const double extent = hi - lo;
-    if (!(extent > 0))
-      throw InputError(std::string("the surface has no extent along world ") + (heightM ? "Y (--height)" : "X (--width)"));
-    opt.scale = io::b0WorldForPhysicalSize(extent, heightM ? *heightM : *widthM);
-    opt.validate();
-  }
 
   ProgressLine progress(args.has("--quiet"));
   gInterrupted.store(false);

@@ -10,6 +10,7 @@
 #include "zome/error.hpp"
 #include "zome/grower.hpp"
 #include "zome/optfill.hpp"
+#include "zome/parameters.hpp"
 #include "zome/panels.hpp"
 #include "zome/repair.hpp"
 
@@ -368,5 +369,7 @@ TEST(GrowOptions, SetByNameChecksNamesAndIntegers) {
   } catch (const OptionsError& e) {
     EXPECT_NE(std::string(e.what()).find("maxNodeDistance"), std::string::npos);  // the known names are listed
   }
-  for (const std::string& name : GrowOptions::settableNames()) EXPECT_TRUE(o.toJson().contains(name)) << name;
+  // Every settable name that changes the model is in toJson (threads and progressInterval do not).
+  for (const std::string& name : GrowOptions::settableNames())
+    EXPECT_EQ(o.toJson().contains(name), parameter(name).inJson) << name;
 }

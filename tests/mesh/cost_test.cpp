@@ -109,15 +109,17 @@ TEST(PanelCost, AlphaSelectsTheTwoEnergies) {
   const double theta = 30.0;
   EXPECT_NEAR(panelCost(plane, square(theta), b0, orient), (1 - std::cos(theta * M_PI / 180)) / 2, 1e-14);
   // Tilted about the edge y = 0: heights sin θ · j/k on the k + 1 grid rows; E_close is their mean square.
-  const int k = 3;
+  const int k = CostOptions{}.samplesPerEdge;
   double mean2 = 0;
   for (int j = 0; j <= k; ++j) mean2 += std::pow(std::sin(theta * M_PI / 180) * j / k, 2);
   mean2 /= (k + 1);
   EXPECT_NEAR(panelCost(plane, square(theta), b0, close), mean2 / (b0 * b0), 1e-14);
-  // The default α = 2/3 mixes them linearly.
+  // The default α (the engine's, 0.5) mixes them linearly.
+  const double a = CostOptions{}.alpha;
+  EXPECT_EQ(a, 0.5);
   const double mixed = panelCost(plane, square(theta, 0.1), b0);
   const double c0 = panelCost(plane, square(theta, 0.1), b0, close), c1 = panelCost(plane, square(theta, 0.1), b0, orient);
-  EXPECT_NEAR(mixed, c0 / 3 + 2 * c1 / 3, 1e-15);
+  EXPECT_NEAR(mixed, (1 - a) * c0 + a * c1, 1e-15);
 }
 
 TEST(PanelCost, FlippedPanelHasFullOrientationEnergy) {

@@ -14,8 +14,12 @@
 namespace zome {
 
 struct CostOptions {
-  double alpha = 2.0 / 3.0;  ///< weight of orientation vs closeness, in [0, 1]; default 2/3 (paper)
-  int samplesPerEdge = 3;    ///< sample density: samples on a regular grid with this many steps per edge (>= 1)
+  /// Weight of orientation vs closeness, in [0, 1]. Default 0.5: the engine's default (GrowOptions::alpha
+  /// reads it, so there is one); the paper's 2/3 was measured farther from S (docs/engine.md).
+  double alpha = 0.5;
+  /// Sample density: samples on a regular grid with this many steps per edge (>= 1). Default 2, the
+  /// engine's (GrowOptions::costSamples reads it).
+  int samplesPerEdge = 2;
   void validate() const;     ///< throws OptionsError naming the field
 };
 

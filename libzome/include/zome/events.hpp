@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "zome/gvec.hpp"
+#include "zome/model.hpp"
 
 namespace zome {
 
@@ -39,6 +40,17 @@ enum class PruneReason {
 };
 const char* pruneReasonName(PruneReason r);  ///< "cost", "arrival", ...
 constexpr int kNumPruneReasons = 12;
+
+/// A growth is about to place its first panel (sent by zome::Growth, before any other event), so
+/// an observer can set up its view: scale, lattice → world map, where the model starts.
+struct StartEvent {
+  int tryIndex = 0;        ///< the try this observer sees (0 unless told otherwise)
+  int tries = 1;           ///< how many tries the run grows (the others in the background)
+  double b0World = 0;      ///< world length of a b0 strut
+  Transform transform;     ///< lattice → world of this try (node 0 of the first panel is its origin)
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();  ///< world start point (on the surface)
+  long seedVertex = -1;    ///< seed vertex of the ORIGINAL input mesh, or -1 (a point or the harmonic centre)
+};
 
 /// A front segment chosen for filling: front nodes u0 … u(n+1); u1 … un are to be covered.
 struct SegmentEvent {
@@ -125,6 +137,7 @@ public:
   /// Polled at consistent states; returning true stops the run there (the model stays valid).
   virtual bool cancelRequested() { return false; }
 
+  virtual void started(const StartEvent&) {}
   virtual void segmentChosen(const SegmentEvent&) {}
   virtual void candidateTried(const CandidateEvent&) {}
   virtual void fillCommitted(const FillEvent&) {}

@@ -1,8 +1,10 @@
 #pragma once
 /// @file grow_options.hpp
 /// Parameters of the growing engine (GrowOptions), limits of one run (RunLimits) and the counters
-/// a run produces (GrowStats). One name and one default per parameter, shared by the CLI flags,
-/// the GUI toolbox and script slots. See docs/engine.md for the reasoning behind each default.
+/// a run produces (GrowStats). One name and one default per parameter (the in-class initializers
+/// below); the parameter table (parameters.hpp) adds each one's range, unit and help, and the CLI
+/// flags, the GUI toolbox and script slots read that table. See docs/engine.md for the reasoning
+/// behind each default.
 #include <array>
 #include <atomic>
 #include <string>
@@ -11,6 +13,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "zome/cost.hpp"
 #include "zome/events.hpp"
 
 namespace zome {
@@ -24,10 +27,10 @@ struct GrowOptions {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   /// Weight of orientation vs closeness energy in the panel cost, [0, 1]. Default 0.5 (the paper's
   /// 2/3 was measured 10-20 % farther from S with the single-sheet rule, docs/engine.md).
-  double alpha = 0.5;
+  double alpha = CostOptions{}.alpha;
   /// Cost sample density (regular grid steps per panel edge, >= 1). Default 2 (6 samples per
   /// triangle, 9 per quad: enough to rank panels; the projections dominate the run time).
-  int costSamples = 2;
+  int costSamples = CostOptions{}.samplesPerEdge;
   /// Maximal number of panels in one segment fill (recursion depth of OptFill), 1..8. Default 5.
   int maxDepth = 5;
   /// Valid candidate panels recursed into per level of a fill, the cheapest first (>= 1). The
@@ -62,14 +65,15 @@ struct GrowOptions {
   /// Minimal seconds between progress events. Default 0.25.
   double progressInterval = 0.25;
 
-  /// Throws OptionsError naming the field, its value and the allowed range.
+  /// Throws OptionsError naming the field, its value and the allowed range (from the parameter table).
   void validate() const;
+  /// b0World, start and every table parameter that changes the model (not threads, progressInterval).
   nlohmann::json toJson() const;
-  /// Sets the numeric parameter named as in toJson() (e.g. "maxNodeDistance") — the one entry
-  /// point for `zome rationalize --set`, GUI fields and script slots. Throws OptionsError for an
-  /// unknown name or a non-integer value of an integer field; ranges are checked by validate().
+  /// Sets the numeric parameter named as in the parameter table (e.g. "maxNodeDistance") — the one
+  /// entry point for `zome rationalize --set`, GUI fields and script slots. Throws OptionsError for
+  /// an unknown name, a non-integer value of an integer field or a value out of range.
   void set(const std::string& name, double value);
-  /// Names accepted by set(), in toJson() order.
+  /// Names accepted by set(), in table order.
   static const std::vector<std::string>& settableNames();
 };
 

@@ -24,6 +24,12 @@ struct RationalizeOptions {
   double faces = 0;
   /// World length of b0 (> 0). 0 = derive it from `faces`. Setting both is an error.
   double scale = 0;
+  /// Real height (world Y extent of the input) of the built model in metres, > 0; 0 = not given.
+  /// Sets b0 through the real b0 strut length (io::b0WorldForPhysicalSize).
+  double heightMetres = 0;
+  /// Real width (world X extent of the input) in metres, > 0; 0 = not given. At most one of faces,
+  /// scale, heightMetres and widthMetres may be given.
+  double widthMetres = 0;
   /// The measured panel count law of the engine: faces ≈ facesScale · (√area / b0)^facesExponent.
   /// The model is one sheet over S (the overlap rule), so the exponent is close to 2; it is a
   /// little less because the search finds larger quads where there is room (finer scales).
@@ -40,14 +46,18 @@ struct RationalizeOptions {
   /// Time limit (seconds, <= 0: none), step limit, cancel flag.
   RunLimits limits;
   /// Independent growths under different global node orientations (tryRotation), run in
-  /// parallel; the best by tryScore() is returned. 1..16. Default 1. With more than one, the
-  /// observer sees try 0 only (live views should grow one try).
-  int tries = 1;
+  /// parallel; the best by tryScore() is returned. 1..16. Default 2 (what `zome rationalize`
+  /// does: a second orientation often recovers what the first lost, on the second core). With
+  /// more than one, the observer sees try 0 only (live views grow one try).
+  int tries = 2;
   /// Remesh a working copy where the input is coarse or irregular. Default true.
   bool allowRemesh = true;
 
-  /// Throws OptionsError naming the field, the value and the allowed range.
+  /// Throws OptionsError naming the field, the value and the allowed range (parameters.hpp).
   void validate() const;
+  /// The run-level parameters as written in reports and model files (beside grow.toJson()): the
+  /// table's run parameters marked inJson, the seed and the real size when given.
+  nlohmann::json toJson() const;
 };
 
 struct RationalizeResult {
@@ -55,12 +65,15 @@ struct RationalizeResult {
   GrowStats stats;
   ErrorMetrics metrics;
   double b0World = 0;
+  int chosenTry = 0;  ///< the try whose model this is (0 = the observed one)
   /// faces, triangles, quads, quad:tri, struts per colour and length, %red/%blue/%yellow, fixes,
   /// time, parameters, error figures against the original input, stop reason.
   nlohmann::json report;
 };
 
-/// Runs the pipeline. A time limit or cancellation still returns a valid (partial) model.
+/// Runs the pipeline: a Session (session.hpp) prepared from `input` and `options`, one growth run
+/// to the end, as `zome rationalize` does. A time limit or cancellation still returns a valid
+/// (partial) model.
 /// @throws InputError if `input` is not a usable disk, OptionsError for bad options.
 RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& options, Observer* observer = nullptr);
 

@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 
 #include "zome/error.hpp"
+#include "zome/parameters.hpp"
 
 namespace zome {
 
@@ -44,93 +45,29 @@ void GrowOptions::validate() const {
   if (!rotation.allFinite() || !(rotation * rotation.transpose()).isApprox(Eigen::Matrix3d::Identity(), 1e-9) ||
       rotation.determinant() < 0)
     bad("rotation", "not a rotation", "a proper rotation matrix");
-  if (!(alpha >= 0 && alpha <= 1)) bad("alpha", alpha, "0..1");
-  if (costSamples < 1 || costSamples > 16) bad("costSamples", costSamples, "1..16");
-  if (maxDepth < 1 || maxDepth > 8) bad("maxDepth", maxDepth, "1..8");
-  if (maxBranching < 1) bad("maxBranching", maxBranching, ">= 1");
-  if (fillBudget < 100) bad("fillBudget", fillBudget, ">= 100");
-  if (!(maxTiltDeg > 0 && maxTiltDeg <= 180)) bad("maxTiltDeg", maxTiltDeg, "(0, 180]");
-  if (!(maxNodeDistance > 0 && std::isfinite(maxNodeDistance))) bad("maxNodeDistance", maxNodeDistance, "> 0");
-  if (!(rimOverhang >= 0 && std::isfinite(rimOverhang))) bad("rimOverhang", rimOverhang, ">= 0");
-  if (maxRepairs < 0) bad("maxRepairs", maxRepairs, ">= 0");
-  if (maxRepairLevel < 1) bad("maxRepairLevel", maxRepairLevel, ">= 1");
-  if (maxAttemptsPerNode < 1) bad("maxAttemptsPerNode", maxAttemptsPerNode, ">= 1");
-  if (maxPanels < 1) bad("maxPanels", maxPanels, ">= 1");
-  if (threads < 0) bad("threads", threads, ">= 0");
-  if (!(progressInterval >= 0 && std::isfinite(progressInterval))) bad("progressInterval", progressInterval, ">= 0");
+  for (const Parameter& p : parameters())
+    if (p.scope == ParameterScope::Grow) p.check(p.get(*this), std::string("GrowOptions.") + p.name);
 }
 
 nlohmann::json GrowOptions::toJson() const {
-  return {{"b0World", b0World},
-          {"start", {start.x(), start.y(), start.z()}},
-          {"alpha", alpha},
-          {"costSamples", costSamples},
-          {"maxDepth", maxDepth},
-          {"maxBranching", maxBranching},
-          {"fillBudget", fillBudget},
-          {"maxTiltDeg", maxTiltDeg},
-          {"maxNodeDistance", maxNodeDistance},
-          {"rimOverhang", rimOverhang},
-          {"maxRepairs", maxRepairs},
-          {"maxRepairLevel", maxRepairLevel},
-          {"maxAttemptsPerNode", maxAttemptsPerNode},
-          {"maxPanels", maxPanels}};
+  nlohmann::json j = {{"b0World", b0World}, {"start", {start.x(), start.y(), start.z()}}};
+  for (const Parameter& p : parameters())
+    if (p.scope == ParameterScope::Grow && p.inJson) j[p.name] = p.json(*this);
+  return j;
 }
 
-namespace {
-// One table for set() and settableNames(): name, pointer to a double field or to an int/long field.
-struct Field {
-  const char* name;
-  double GrowOptions::*real;
-  int GrowOptions::*integer;
-  long GrowOptions::*wide;
-};
-const Field kFields[] = {
-    {"alpha", &GrowOptions::alpha, nullptr, nullptr},
-    {"costSamples", nullptr, &GrowOptions::costSamples, nullptr},
-    {"maxDepth", nullptr, &GrowOptions::maxDepth, nullptr},
-    {"maxBranching", nullptr, &GrowOptions::maxBranching, nullptr},
-    {"fillBudget", nullptr, nullptr, &GrowOptions::fillBudget},
-    {"maxTiltDeg", &GrowOptions::maxTiltDeg, nullptr, nullptr},
-    {"maxNodeDistance", &GrowOptions::maxNodeDistance, nullptr, nullptr},
-    {"rimOverhang", &GrowOptions::rimOverhang, nullptr, nullptr},
-    {"maxRepairs", nullptr, &GrowOptions::maxRepairs, nullptr},
-    {"maxRepairLevel", nullptr, &GrowOptions::maxRepairLevel, nullptr},
-    {"maxAttemptsPerNode", nullptr, &GrowOptions::maxAttemptsPerNode, nullptr},
-    {"maxPanels", nullptr, &GrowOptions::maxPanels, nullptr},
-};
-}  // namespace
-
 void GrowOptions::set(const std::string& name, double value) {
-  for (const Field& f : kFields) {
-    if (name != f.name) continue;
-    if (f.real) {
-      this->*f.real = value;
-      return;
-    }
-    if (std::isfinite(value) && std::fabs(value) >= 1e15) bad(f.name, value, "an integer below 1e15");
-    if (!(std::isfinite(value) && value == std::floor(value))) {
-      std::ostringstream s;
-      s << "GrowOptions." << name << " must be an integer, got " << value;
-      throw OptionsError(s.str());
-    }
-    if (f.integer) {
-      if (std::fabs(value) > 2e9) bad(f.name, value, "an int");
-      this->*f.integer = (int)value;
-    } else {
-      this->*f.wide = (long)value;
-    }
-    return;
-  }
-  std::string names;
-  for (const Field& f : kFields) names += (names.empty() ? "" : ", ") + std::string(f.name);
-  throw OptionsError("unknown engine parameter '" + name + "' (known: " + names + ")");
+  const Parameter* p = findParameter(name);
+  if (!p || p->scope != ParameterScope::Grow)
+    throw OptionsError("unknown engine parameter '" + name + "' (known: " + parameterNames(ParameterScope::Grow) + ")");
+  p->set(*this, value);
 }
 
 const std::vector<std::string>& GrowOptions::settableNames() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n;
-    for (const Field& f : kFields) n.push_back(f.name);
+    for (const Parameter& p : parameters())
+      if (p.scope == ParameterScope::Grow) n.push_back(p.name);
     return n;
   }();
   return names;

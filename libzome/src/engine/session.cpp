@@ -1,0 +1,600 @@
+#include "zome/session.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include "zome/error.hpp"
+#include "zome/grower.hpp"
+#include "zome/io/physical.hpp"
+#include "zome/metrics.hpp"
+#include "zome/parameters.hpp"
+#include "zome/statistics.hpp"
+#include "zome/surface.hpp"
+
+namespace zome {
+
+namespace {
+
+double seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+Eigen::Vector3d vertexPoint(const TriMesh& m, long i) {
+  const auto p = m.point(TriMesh::VertexHandle((int)i));
+  return {p[0], p[1], p[2]};
+}
+
+// b0 from the scale request: an explicit scale, a real height/width (the input's world extent
+// along Y/X becomes that long when built), or the measured panel count law for `faces`.
+double resolveB0(const TriMesh& input, double area, const RationalizeOptions& o) {
+  if (o.scale > 0) return o.scale;
+  if (o.heightMetres > 0 || o.widthMetres > 0) {
+    const int axis = o.heightMetres > 0 ? 1 : 0;
+    double lo = 0, hi = 0;
+    bool first = true;
+    for (auto v : input.vertices()) {
+      const double c = input.point(v)[axis];
+      if (first || c < lo) lo = c;
+      if (first || c > hi) hi = c;
+      first = false;
+    }
+    const double extent = hi - lo;
+    if (!(extent > 0))
+      throw InputError(std::string("the surface has no extent along world ") +
+                       (axis == 1 ? "Y (for a real height)" : "X (for a real width)"));
+    return io::b0WorldForPhysicalSize(extent, axis == 1 ? o.heightMetres : o.widthMetres);
+  }
+  const double faces = o.faces > 0 ? o.faces : 500.0;
+  // faces ≈ facesScale · (√area / b0)^facesExponent (measured on the shared disks, docs/engine.md).
+  return std::sqrt(area) * std::pow(o.facesScale / faces, 1.0 / o.facesExponent);
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+struct Session::Impl {
+  TriMesh input;
+  RationalizeOptions options;  // as prepared (scale fields authoritative); seed fields follow the seed
+  double area = 0, b0 = 0, prepareSeconds = 0;
+  std::unique_ptr<Surface> surface;
+  SeedKind seedKind = SeedKind::Centre;
+  long seedVertex = -1;
+  Eigen::Vector3d seedPoint = Eigen::Vector3d::Zero();
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();
+  long centreVertex = -1;
+  std::atomic<int> unfinishedGrowths{0};
+
+  void requireIdle() const {
+    if (unfinishedGrowths.load() > 0)
+      throw OptionsError("a growth of this session is unfinished: finish or delete it before choosing another seed");
+  }
+  // The same order of operations as the pipeline always had: the field from the seed, then the
+  // start projected onto S (the first node lies on S).
+  void applySeed() {
+    Eigen::Vector3d s;
+    if (seedKind == SeedKind::Vertex) {
+      surface->setStartVertex((int)seedVertex);
+      s = vertexPoint(input, seedVertex);
+    } else if (seedKind == SeedKind::Point) {
+      surface->setStart(seedPoint);
+      s = seedPoint;
+    } else {
+      s = surface->harmonicCentre();
+      surface->setStart(s);
+    }
+    start = surface->project(s).point;
+    options.seedVertex.reset();
+    options.seedPoint.reset();
+    if (seedKind == SeedKind::Vertex) options.seedVertex = seedVertex;
+    if (seedKind == SeedKind::Point) options.seedPoint = seedPoint;
+  }
+};
+
+Session::Session(const TriMesh& input, const RationalizeOptions& options) : impl_(std::make_unique<Impl>()) {
+  const auto t0 = std::chrono::steady_clock::now();
+  options.validate();
+  Impl& m = *impl_;
+  m.input = input;
+  m.options = options;
+  m.area = meshArea(input);
+  if (!(m.area > 0) || !std::isfinite(m.area)) throw InputError("the surface has no area");
+  m.b0 = resolveB0(input, m.area, options);
+  // A scale far too small for the surface would mean millions of panels and hours of growing:
+  // refuse it up front, with the estimate, rather than grow until a limit stops it.
+  const double expectedFaces = options.facesScale * std::pow(std::sqrt(m.area) / m.b0, options.facesExponent);
+  if (!(expectedFaces <= (double)options.grow.maxPanels)) {
+    char msg[256];
+    std::snprintf(msg, sizeof msg,
+                  "the scale is too small for this surface: b0 = %g world units gives about %.3g panels, more than "
+                  "the limit of %d; choose a larger --scale or --height/--width, or fewer --faces",
+                  m.b0, expectedFaces, options.grow.maxPanels);
+    throw OptionsError(msg);
+  }
+  SurfaceOptions so;
+  so.targetEdgeLength = m.b0 / 4;
+  so.allowRemesh = options.allowRemesh;
+  m.surface = std::make_unique<Surface>(input, so);
+  m.centreVertex = nearestVertex(m.surface->harmonicCentre());
+  if (options.seedVertex) {
+    if (*options.seedVertex >= (long)input.n_vertices())
+      throw OptionsError("seedVertex = " + std::to_string(*options.seedVertex) + " is out of range (the surface has " +
+                         std::to_string(input.n_vertices()) + " vertices)");
+    m.seedKind = SeedKind::Vertex;
+    m.seedVertex = *options.seedVertex;
+  } else if (options.seedPoint) {
+    m.seedKind = SeedKind::Point;
+    m.seedPoint = *options.seedPoint;
+  }
+  m.applySeed();
+  m.prepareSeconds = seconds(t0);
+}
+
+Session::~Session() = default;
+
+const TriMesh& Session::input() const { return impl_->input; }
+const Surface& Session::surface() const { return *impl_->surface; }
+double Session::b0World() const { return impl_->b0; }
+double Session::area() const { return impl_->area; }
+double Session::prepareSeconds() const { return impl_->prepareSeconds; }
+const RationalizeOptions& Session::options() const { return impl_->options; }
+
+bool Session::sameScale(const RationalizeOptions& o) const {
+  const RationalizeOptions& s = impl_->options;
+  return o.faces == s.faces && o.scale == s.scale && o.heightMetres == s.heightMetres &&
+         o.widthMetres == s.widthMetres && o.facesScale == s.facesScale && o.facesExponent == s.facesExponent &&
+         o.allowRemesh == s.allowRemesh;
+}
+
+void Session::setSeedVertex(long i) {
+  impl_->requireIdle();
+  if (i < 0 || i >= (long)impl_->input.n_vertices())
+    throw OptionsError("seedVertex = " + std::to_string(i) + " is out of range (the surface has " +
+                       std::to_string(impl_->input.n_vertices()) + " vertices)");
+  impl_->seedKind = SeedKind::Vertex;
+  impl_->seedVertex = i;
+  impl_->applySeed();
+}
+
+void Session::setSeedPoint(const Eigen::Vector3d& p) {
+  impl_->requireIdle();
+  if (!p.allFinite()) throw OptionsError("seedPoint is not a finite point");
+  impl_->seedKind = SeedKind::Point;
+  impl_->seedVertex = -1;
+  impl_->seedPoint = p;
+  impl_->applySeed();
+}
+
+void Session::setSeedCentre() {
+  impl_->requireIdle();
+  impl_->seedKind = SeedKind::Centre;
+  impl_->seedVertex = -1;
+  impl_->applySeed();
+}
+
+SeedKind Session::seedKind() const { return impl_->seedKind; }
+long Session::seedVertex() const { return impl_->seedKind == SeedKind::Vertex ? impl_->seedVertex : -1; }
+std::optional<Eigen::Vector3d> Session::seedPoint() const {
+  if (impl_->seedKind != SeedKind::Point) return std::nullopt;
+  return impl_->seedPoint;
+}
+Eigen::Vector3d Session::startPoint() const { return impl_->start; }
+Eigen::Vector3d Session::harmonicCentre() const { return impl_->surface->harmonicCentre(); }
+long Session::harmonicCentreVertex() const { return impl_->centreVertex; }
+
+long Session::nearestVertex(const Eigen::Vector3d& p) const {
+  if (!p.allFinite()) return -1;
+  long best = -1;
+  double bestD = std::numeric_limits<double>::infinity();
+  for (auto v : impl_->input.vertices()) {
+    const double d = (vertexPoint(impl_->input, v.idx()) - p).squaredNorm();
+    if (d < bestD) best = v.idx(), bestD = d;  // strict: ties keep the lowest index
+  }
+  return best;
+}
+
+std::vector<double> Session::field() const {
+  std::vector<double> g;
+  g.reserve(impl_->input.n_vertices());
+  for (auto v : impl_->input.vertices()) g.push_back(impl_->surface->project(vertexPoint(impl_->input, v.idx())).field);
+  return g;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+struct Growth::Impl {
+  struct Try {
+    std::unique_ptr<Grower> grower;
+    GrowOptions options;
+    ZomeModel model;
+    GrowStats stats;
+    ErrorMetrics metrics;
+    std::vector<RepairRecord> repairs;
+    std::exception_ptr error;
+    bool measured = false;
+  };
+
+  Session::Impl& session;
+  RationalizeOptions options;  // scale and seed of the session, engine/tries/limits of start()
+  GrowOptions g;               // b0World and start filled in, the caller's rotation
+  Observer* user = nullptr;
+  bool live = true;
+  std::chrono::steady_clock::time_point t0;
+  StartEvent startEvent;
+  std::vector<Try> tries;
+  std::atomic<bool> cancel{false};
+  const std::atomic<bool>* externalCancel = nullptr;  // of the current run()/finish()
+  std::vector<std::thread> background;
+  std::atomic<int> backgroundLeft{0};
+  std::mutex waitMutex;
+  std::condition_variable waitDone;
+  std::unique_ptr<Observer> relay;
+  bool observedFailed = false;
+  bool finished = false;
+  bool counted = true;  // still counted in session.unfinishedGrowths
+  RationalizeResult result;
+  int chosen = -1;
+
+  mutable std::mutex snapMutex;
+  GrowthSnapshot snap;
+  std::atomic<long> snapVersion{0};
+  long snapFills = -1, snapRepairs = -1;
+  std::chrono::steady_clock::time_point lastSnap;
+
+  explicit Impl(Session::Impl& s) : session(s) {}
+
+  Grower& observed() { return *tries[0].grower; }
+
+  bool cancelRequested() const {
+    return cancel.load() || (externalCancel && externalCancel->load()) ||
+           (options.limits.cancel && options.limits.cancel->load()) || (user && user->cancelRequested());
+  }
+
+  // Copies the observed model when a fill or repair was committed since the last copy (at most
+  // every `interval` seconds unless forced).
+  void refreshSnapshot(bool force, double interval) {
+    if (!live || observedFailed) return;
+    const Grower& gr = *tries[0].grower;
+    const GrowStats& st = gr.stats();
+    const bool changed = st.fills != snapFills || st.repairs != snapRepairs || gr.done() != snap.done;
+    if (!changed && !force) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (!force && std::chrono::duration<double>(now - lastSnap).count() < interval) return;
+    GrowthSnapshot s;
+    s.model = gr.model();
+    s.stats = st;
+    s.done = gr.done();
+    s.version = snapVersion.load() + 1;
+    {
+      std::lock_guard<std::mutex> lock(snapMutex);
+      snap = std::move(s);
+    }
+    snapVersion.store(snap.version);
+    snapFills = st.fills;
+    snapRepairs = st.repairs;
+    lastSnap = now;
+  }
+
+  double interval = 0.02;
+
+  void growInBackground(int k) {
+    Try& t = tries[k];
+    try {
+      t.grower = std::make_unique<Grower>(*session.surface, t.options, nullptr);
+      RunLimits l = options.limits;
+      l.cancel = &cancel;
+      t.grower->run(l);
+      t.model = t.grower->model();
+      t.stats = t.grower->stats();
+      t.repairs = t.grower->repairs();
+      t.metrics = measureModel(t.model, session.input, session.b0);
+      t.measured = true;
+    } catch (...) {
+      t.error = std::current_exception();
+    }
+    t.grower.reset();  // frees its caches early
+  }
+};
+
+namespace {
+
+// Forwards the observed try's events to the caller's observer, refreshes the snapshot at the
+// consistent states where the grower polls for cancellation, and merges the cancel sources.
+class Relay final : public Observer {
+public:
+  explicit Relay(Growth::Impl& g) : g_(g) {}
+  bool wantsCandidates() const override { return g_.user && g_.user->wantsCandidates(); }
+  bool cancelRequested() override {
+    // Polled between steps, where the model is consistent: the place to refresh the snapshot.
+    g_.refreshSnapshot(false, g_.interval);
+    const bool stop = g_.cancelRequested();
+    if (stop) g_.cancel.store(true);  // the background tries stop too
+    return stop;
+  }
+  void started(const StartEvent& e) override { if (g_.user) g_.user->started(e); }
+  void segmentChosen(const SegmentEvent& e) override { if (g_.user) g_.user->segmentChosen(e); }
+  void candidateTried(const CandidateEvent& e) override { if (g_.user) g_.user->candidateTried(e); }
+  void fillCommitted(const FillEvent& e) override { if (g_.user) g_.user->fillCommitted(e); }
+  void deadlock(const DeadlockEvent& e) override { if (g_.user) g_.user->deadlock(e); }
+  void repaired(const RepairEvent& e) override { if (g_.user) g_.user->repaired(e); }
+  void nodeFinished(const FinishedEvent& e) override { if (g_.user) g_.user->nodeFinished(e); }
+  void progress(const ProgressEvent& e) override { if (g_.user) g_.user->progress(e); }
+  void finished(const ProgressEvent& e, const std::string& reason) override {
+    if (g_.user) g_.user->finished(e, reason);
+  }
+
+private:
+  Growth::Impl& g_;
+};
+
+}  // namespace
+
+std::unique_ptr<Growth> Session::start(const RationalizeOptions& options, Observer* observer, bool liveSnapshot) {
+  options.validate();
+  if (!sameScale(options))
+    throw OptionsError("the scale options (faces, scale, height, width, facesScale, facesExponent, allowRemesh) differ "
+                       "from this session's: prepare a new Session for another scale");
+  auto impl = std::make_unique<Growth::Impl>(*impl_);
+  Growth::Impl& g = *impl;
+  g.t0 = std::chrono::steady_clock::now();
+  g.options = options;
+  g.options.seedVertex = impl_->options.seedVertex;
+  g.options.seedPoint = impl_->options.seedPoint;
+  g.user = observer;
+  g.live = liveSnapshot;
+  g.g = options.grow;
+  g.g.b0World = impl_->b0;
+  g.g.start = impl_->start;
+  g.g.validate();
+
+  // Tries: the same growth under different global node orientations (try 0: the given one). Growth
+  // is chaotic — one early fill decides whether the front passes a feature or leaves a hole — so a
+  // second orientation often recovers what the first lost. Each try is deterministic and the
+  // choice compares exact figures, so the result does not depend on the thread count.
+  const int n = options.tries;
+  g.tries.resize(n);
+  for (int k = 0; k < n; ++k) {
+    GrowOptions& gk = g.tries[k].options;
+    gk = g.g;
+    gk.rotation = tryRotation(k) * g.g.rotation;
+    if (n > 1) gk.threads = 1;  // the tries are the parallelism
+  }
+  g.relay = std::make_unique<Relay>(g);
+  g.tries[0].grower = std::make_unique<Grower>(*impl_->surface, g.tries[0].options, g.relay.get());
+
+  g.startEvent.tryIndex = 0;
+  g.startEvent.tries = n;
+  g.startEvent.b0World = impl_->b0;
+  g.startEvent.transform = g.tries[0].grower->transform();
+  g.startEvent.start = impl_->start;
+  g.startEvent.seedVertex = impl_->seedKind == SeedKind::Vertex ? impl_->seedVertex : -1;
+  if (observer) observer->started(g.startEvent);
+  {
+    GrowthSnapshot s;
+    s.model = g.tries[0].grower->model();
+    s.version = 0;
+    std::lock_guard<std::mutex> lock(g.snapMutex);
+    g.snap = std::move(s);
+  }
+
+  impl_->unfinishedGrowths.fetch_add(1);
+  std::unique_ptr<Growth> growth(new Growth(std::move(impl)));
+  // The other tries grow in the background from now on, on the cores the observed one leaves.
+  if (n > 1) {
+    const int cores = g.g.threads > 0 ? g.g.threads : (int)std::max(1u, std::thread::hardware_concurrency());
+    const int workers = std::max(1, std::min(n - 1, cores - 1));
+    auto next = std::make_shared<std::atomic<int>>(1);
+    g.backgroundLeft.store(n - 1);
+    for (int w = 0; w < workers; ++w)
+      g.background.emplace_back([&g, next, n] {
+        for (int k; (k = next->fetch_add(1)) < n;) {
+          g.growInBackground(k);
+          {
+            std::lock_guard<std::mutex> lock(g.waitMutex);
+            g.backgroundLeft.fetch_sub(1);
+          }
+          g.waitDone.notify_all();
+        }
+      });
+  }
+  return growth;
+}
+
+// ---------------------------------------------------------------------------------------------
+Growth::Growth(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+Growth::~Growth() {
+  impl_->cancel.store(true);
+  for (auto& t : impl_->background)
+    if (t.joinable()) t.join();
+  if (impl_->counted) impl_->session.unfinishedGrowths.fetch_sub(1);
+}
+
+bool Growth::step() {
+  Impl& m = *impl_;
+  if (m.finished || m.observedFailed) return false;
+  bool more = false;
+  try {
+    more = m.observed().step();
+  } catch (...) {
+    if (m.tries.size() == 1) throw;
+    m.tries[0].error = std::current_exception();
+    m.observedFailed = true;
+    return false;
+  }
+  m.refreshSnapshot(false, snapshotInterval);
+  return more;
+}
+
+long Growth::step(long n) {
+  long made = 0;
+  while (made < n && step()) ++made;
+  impl_->refreshSnapshot(true, 0);
+  return made;
+}
+
+void Growth::run(const RunLimits& limits) {
+  Impl& m = *impl_;
+  if (m.finished || m.observedFailed) return;
+  m.interval = snapshotInterval;
+  m.externalCancel = limits.cancel;
+  RunLimits l = limits;
+  l.cancel = &m.cancel;
+  if (m.cancelRequested()) m.cancel.store(true);
+  try {
+    m.observed().run(l);
+  } catch (...) {
+    m.externalCancel = nullptr;
+    if (m.tries.size() == 1) throw;
+    m.tries[0].error = std::current_exception();
+    m.observedFailed = true;
+    return;
+  }
+  m.externalCancel = nullptr;
+  m.refreshSnapshot(true, 0);
+}
+
+const RationalizeResult& Growth::finish() {
+  Impl& m = *impl_;
+  if (m.finished) return m.result;
+  const std::string& why = m.observedFailed ? std::string() : m.observed().stats().stopReason;
+  if (!m.observedFailed && why != "time limit" && why != "cancelled") run(m.options.limits);
+  // Wait for the background tries; a cancel (Ctrl-C in the CLI) reaches them too.
+  {
+    std::unique_lock<std::mutex> lock(m.waitMutex);
+    while (m.backgroundLeft.load() > 0) {
+      m.waitDone.wait_for(lock, std::chrono::milliseconds(50));
+      if (m.cancelRequested()) m.cancel.store(true);
+    }
+  }
+  for (auto& t : m.background) t.join();
+  m.background.clear();
+
+  const int n = (int)m.tries.size();
+  if (!m.observedFailed) {
+    Impl::Try& t = m.tries[0];
+    t.model = t.grower->model();
+    t.stats = t.grower->stats();
+    t.repairs = t.grower->repairs();
+    t.metrics = measureModel(t.model, m.session.input, m.session.b0);
+    t.measured = true;
+  }
+  // A try that failed (e.g. no panel fits at the start in its orientation) is skipped; only when
+  // every try failed is the first error reported.
+  int chosen = -1;
+  for (int k = 0; k < n; ++k)
+    if (!m.tries[k].error && (chosen < 0 || tryScore(m.tries[k].metrics) > tryScore(m.tries[chosen].metrics)))
+      chosen = k;
+  if (chosen < 0) {
+    m.finished = true;
+    std::rethrow_exception(m.tries[0].error);
+  }
+  m.chosen = chosen;
+  Impl::Try& best = m.tries[chosen];
+  RationalizeResult& result = m.result;
+  result.model = best.model;
+  result.stats = best.stats;
+  result.metrics = best.metrics;
+  result.b0World = m.session.b0;
+  result.chosenTry = chosen;
+
+  nlohmann::json triesJson = nlohmann::json::array();
+  for (int k = 0; k < n; ++k)
+    if (m.tries[k].error) {
+      std::string what = "failed";
+      try {
+        std::rethrow_exception(m.tries[k].error);
+      } catch (const std::exception& e) {
+        what = e.what();
+      } catch (...) {
+      }
+      triesJson.push_back({{"error", what}});
+    } else {
+      triesJson.push_back({{"faces", m.tries[k].model.panels.size()},
+                           {"coverage", m.tries[k].metrics.coverage},
+                           {"meanDistance", m.tries[k].metrics.meanDistance},
+                           {"score", tryScore(m.tries[k].metrics)}});
+    }
+
+  const ModelStatistics st = computeStatistics(result.model);
+  nlohmann::json params = m.g.toJson();
+  const nlohmann::json run = m.options.toJson();
+  for (auto it = run.begin(); it != run.end(); ++it) params[it.key()] = it.value();
+  params["rotation"] = nlohmann::json::array();
+  const Eigen::Matrix3d& R = best.options.rotation;
+  for (int r = 0; r < 3; ++r) params["rotation"].push_back({R(r, 0), R(r, 1), R(r, 2)});
+  nlohmann::json repairs = nlohmann::json::array();
+  for (const RepairRecord& r : best.repairs)
+    repairs.push_back({{"step", r.step},
+                       {"where", {r.where.x(), r.where.y(), r.where.z()}},
+                       {"radius", r.radius},
+                       {"level", r.level},
+                       {"panelsRemoved", r.panelsRemoved}});
+  nlohmann::json& rep = result.report;
+  rep["faces"] = st.faces;
+  rep["triangles"] = st.triangles;
+  rep["quads"] = st.quads;
+  rep["quadToTri"] = st.triangles > 0 ? (double)st.quads / (double)st.triangles : 0.0;
+  rep["nodes"] = st.nodes;
+  rep["percentRed"] = st.percentRed;
+  rep["percentBlue"] = st.percentBlue;
+  rep["percentYellow"] = st.percentYellow;
+  rep["statistics"] = st.toJson();
+  rep["fixes"] = result.stats.repairs;
+  rep["repairs"] = repairs;
+  rep["seconds"] = m.session.prepareSeconds + seconds(m.t0);
+  rep["growSeconds"] = result.stats.seconds;
+  rep["stopReason"] = result.stats.stopReason;
+  rep["b0World"] = m.session.b0;
+  rep["surfaceArea"] = m.session.area;
+  rep["remeshed"] = m.session.surface->wasRemeshed();
+  rep["start"] = {m.session.start.x(), m.session.start.y(), m.session.start.z()};
+  rep["parameters"] = params;
+  rep["error"] = result.metrics.toJson();
+  rep["engine"] = result.stats.toJson();
+  rep["chosenTry"] = chosen;
+  rep["tries"] = triesJson;
+  // Provenance in the model file too (no timings there, so that files are reproducible).
+  result.model.extra["parameters"] = params;
+  result.model.extra["b0World"] = m.session.b0;
+
+  m.finished = true;
+  if (m.counted) {
+    m.session.unfinishedGrowths.fetch_sub(1);
+    m.counted = false;
+  }
+  return result;
+}
+
+bool Growth::done() const {
+  const Impl& m = *impl_;
+  return m.finished || m.observedFailed || m.tries[0].grower->done();
+}
+bool Growth::finished() const { return impl_->finished; }
+void Growth::cancel() { impl_->cancel.store(true); }
+
+GrowthSnapshot Growth::snapshot() const {
+  std::lock_guard<std::mutex> lock(impl_->snapMutex);
+  return impl_->snap;
+}
+long Growth::snapshotVersion() const { return impl_->snapVersion.load(); }
+
+const Grower& Growth::grower() const { return *impl_->tries[0].grower; }
+const GrowStats& Growth::stats() const { return impl_->tries[0].grower->stats(); }
+const StartEvent& Growth::startEvent() const { return impl_->startEvent; }
+int Growth::tries() const { return (int)impl_->tries.size(); }
+int Growth::chosenTry() const { return impl_->chosen; }
+const RationalizeResult& Growth::result() const {
+  if (!impl_->finished) throw OptionsError("the growth is not finished: call finish() first");
+  return impl_->result;
+}
+const nlohmann::json& Growth::report() const { return result().report; }
+
+}  // namespace zome

@@ -1,0 +1,241 @@
+// Session and Growth (session.hpp): the surface is prepared once and reused across seeds; a model
+// grown in one go, step by step, or by the CLI is the same; the snapshot another thread reads
+// while the model grows is always a valid model; the start event comes first.
+#include <atomic>
+#include <cmath>
+#include <string>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "cli/run_zome.hpp"
+#include "zome/check.hpp"
+#include "zome/error.hpp"
+#include "zome/io/model_json.hpp"
+#include "zome/mesh_io.hpp"
+#include "zome/session.hpp"
+#include "zome/surface.hpp"
+
+using namespace zome;
+
+namespace {
+
+std::string mesh(const std::string& name) { return std::string(ZOME_MESHES) + "/" + name; }
+
+TriMesh readDisk(const std::string& name) {
+  ReadOptions ro;
+  ro.requireDisk = true;
+  return readSurface(mesh(name), ro);
+}
+
+RationalizeOptions small(double faces, int tries = 1) {
+  RationalizeOptions o;
+  o.faces = faces;
+  o.tries = tries;
+  return o;
+}
+
+void expectSameModel(const ZomeModel& a, const ZomeModel& b, const std::string& what) {
+  EXPECT_TRUE(a.nodes == b.nodes) << what;
+  EXPECT_TRUE(a.panels == b.panels) << what;
+  EXPECT_EQ(a.transform.scale, b.transform.scale) << what;
+  EXPECT_EQ(a.transform.rotation, b.transform.rotation) << what;
+  EXPECT_EQ(a.transform.translation, b.transform.translation) << what;
+  EXPECT_EQ(a.extra.dump(), b.extra.dump()) << what;
+}
+
+// Records the order of events and the start event.
+struct Recorder : Observer {
+  std::vector<std::string> events;
+  StartEvent start;
+  void started(const StartEvent& e) override {
+    events.push_back("started");
+    start = e;
+  }
+  void fillCommitted(const FillEvent& e) override { events.push_back(e.initial ? "initial" : "fill"); }
+  void finished(const ProgressEvent&, const std::string& reason) override { events.push_back("finished " + reason); }
+};
+
+}  // namespace
+
+TEST(Session, ReusesTheSurfaceAcrossSeeds) {
+  const TriMesh input = readDisk("hemisphere_disk.obj");
+  Session s(input, small(60));
+  const Surface* surface = &s.surface();
+  const SurfacePreparation prep = surface->preparation();
+  const std::vector<double> g0 = s.field();
+  ASSERT_EQ(g0.size(), input.n_vertices());
+  EXPECT_EQ(s.seedKind(), SeedKind::Centre);
+  EXPECT_EQ(s.seedVertex(), -1);
+  // At the harmonic centre G is (about) 0, on the rim 1.
+  EXPECT_LT(g0[s.harmonicCentreVertex()], 0.05);
+
+  const long v = 7;
+  s.setSeedVertex(v);
+  EXPECT_EQ(&s.surface(), surface);  // the same prepared surface object ...
+  EXPECT_EQ(s.surface().preparation().workingFaces, prep.workingFaces);  // ... not prepared again
+  const std::vector<double> g1 = s.field();
+  EXPECT_LT(g1[v], 0.05);
+  double differs = 0;
+  for (size_t i = 0; i < g0.size(); ++i) differs = std::max(differs, std::fabs(g0[i] - g1[i]));
+  EXPECT_GT(differs, 0.1);  // the field follows the seed
+  EXPECT_EQ(s.seedVertex(), v);
+  EXPECT_THROW(s.setSeedVertex((long)input.n_vertices()), OptionsError);
+  EXPECT_EQ(s.nearestVertex(Eigen::Vector3d(input.point(TriMesh::VertexHandle(12))[0],
+                                            input.point(TriMesh::VertexHandle(12))[1],
+                                            input.point(TriMesh::VertexHandle(12))[2])),
+            12);
+
+  // The model for this seed equals a fresh rationalize() with the same seed.
+  const RationalizeResult fromSession = s.start(small(60))->finish();
+  RationalizeOptions fresh = small(60);
+  fresh.seedVertex = v;
+  expectSameModel(fromSession.model, rationalize(input, fresh).model, "session vs rationalize");
+  EXPECT_EQ(fromSession.report["parameters"]["seedVertex"].get<long>(), v);
+  s.setSeedCentre();
+  EXPECT_EQ(s.seedKind(), SeedKind::Centre);
+  EXPECT_EQ(s.field(), g0);  // back to the first field, still on the same surface
+}
+
+TEST(Session, NoSeedChangeWhileAGrowthIsUnfinishedAndScaleMustMatch) {
+  const TriMesh input = readDisk("hemisphere_disk.obj");
+  Session s(input, small(40));
+  {
+    auto g = s.start(small(40));
+    g->step(2);
+    EXPECT_THROW(s.setSeedVertex(3), OptionsError);
+  }
+  EXPECT_NO_THROW(s.setSeedVertex(3));  // the growth is gone
+  EXPECT_THROW(s.start(small(80)), OptionsError);  // another scale needs another session
+  RationalizeOptions h;
+  h.heightMetres = 0.2;
+  EXPECT_THROW(s.start(h), OptionsError);
+}
+
+TEST(Session, StepwiseGrowthEqualsOneGoAndTheCli) {
+  const TriMesh input = readDisk("nefertiti_disk.off");
+  const RationalizeOptions o = small(60);
+  Session s(input, o);
+  const RationalizeResult oneGo = s.start(o)->finish();
+
+  auto g = s.start(o);
+  EXPECT_EQ(g->snapshot().model.panels.size(), 0u);  // prepared and empty
+  EXPECT_TRUE(g->step());
+  EXPECT_EQ(g->snapshot().model.panels.size(), 1u);  // the initial panel
+  long made = g->step(5);
+  EXPECT_EQ(made, 5);
+  RunLimits l;
+  l.maxSteps = 12;
+  g->run(l);
+  EXPECT_EQ(g->stats().stopReason, "step limit");
+  while (g->step()) {
+  }
+  EXPECT_TRUE(g->done());
+  const RationalizeResult stepped = g->finish();
+  expectSameModel(stepped.model, oneGo.model, "stepped vs one go");
+  EXPECT_EQ(stepped.stats.stopReason, "done");
+
+  // The CLI writes the same model, byte for byte.
+  const std::string file = (std::filesystem::temp_directory_path() / "session_cli.zome.json").string();
+  const clitest::CliRun r =
+      clitest::runZome("rationalize '" + mesh("nefertiti_disk.off") + "' -o '" + file + "' --faces 60 --tries 1 --quiet");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(clitest::slurpFile(file), io::modelToText(oneGo.model));
+}
+
+TEST(Session, StartEventComesFirst) {
+  const TriMesh input = readDisk("hemisphere_disk.obj");
+  Session s(input, small(40));
+  s.setSeedVertex(5);
+  Recorder rec;
+  auto g = s.start(small(40, 2), &rec);
+  ASSERT_EQ(rec.events.size(), 1u);
+  EXPECT_EQ(rec.events[0], "started");
+  EXPECT_EQ(rec.start.seedVertex, 5);
+  EXPECT_EQ(rec.start.tries, 2);
+  EXPECT_EQ(rec.start.tryIndex, 0);
+  EXPECT_EQ(rec.start.b0World, s.b0World());
+  EXPECT_EQ(rec.start.start, s.startPoint());
+  EXPECT_EQ(rec.start.transform.translation, s.startPoint());
+  const RationalizeResult r = g->finish();
+  ASSERT_GE(rec.events.size(), 3u);
+  EXPECT_EQ(rec.events[1], "initial");
+  EXPECT_EQ(rec.events.back(), "finished done");
+  // The report says which try won, and the model is that try's.
+  EXPECT_EQ(r.report["chosenTry"].get<int>(), g->chosenTry());
+  EXPECT_EQ(r.chosenTry, g->chosenTry());
+  EXPECT_TRUE(r.model.transform.rotation.isApprox(tryRotation(g->chosenTry()), 1e-12));
+  EXPECT_EQ(r.report["tries"].size(), 2u);
+}
+
+TEST(Session, SnapshotFromAnotherThreadIsAlwaysAValidModel) {
+  const TriMesh input = readDisk("nefertiti_disk.off");
+  const RationalizeOptions o = small(100, 2);
+  Session s(input, o);
+  auto g = s.start(o);
+  g->snapshotInterval = 0;  // a copy after every committed fill: the hardest case for the reader
+  std::atomic<bool> stop{false};
+  int checked = 0, invalid = 0;
+  long lastVersion = -1;
+  std::string firstProblem;
+  std::thread reader([&] {
+    while (!stop.load()) {
+      const GrowthSnapshot snap = g->snapshot();
+      if (snap.version == lastVersion) {
+        std::this_thread::yield();
+        continue;
+      }
+      lastVersion = snap.version;
+      if (snap.model.panels.empty()) continue;
+      const CheckReport c = checkModel(snap.model);
+      ++checked;
+      if (!c.ok()) {
+        ++invalid;
+        if (firstProblem.empty()) firstProblem = c.violations.front().message;
+      }
+    }
+  });
+  const RationalizeResult r = g->finish();
+  stop.store(true);
+  reader.join();
+  EXPECT_EQ(invalid, 0) << firstProblem;
+  EXPECT_GE(checked, 3);
+  const GrowthSnapshot last = g->snapshot();
+  EXPECT_TRUE(last.done);
+  EXPECT_EQ(last.stats.stopReason, "done");
+  // The last snapshot is the observed try's final model.
+  if (r.chosenTry == 0) {
+    EXPECT_TRUE(last.model.panels == r.model.panels);
+  }
+}
+
+TEST(Session, CancelStopsAtAValidModel) {
+  const TriMesh input = readDisk("hemisphere_disk.obj");
+  Session s(input, small(200, 2));
+  auto g = s.start(small(200, 2));
+  g->step(4);
+  g->cancel();
+  const RationalizeResult r = g->finish();
+  EXPECT_EQ(r.stats.stopReason, "cancelled");
+  EXPECT_FALSE(r.model.panels.empty());
+  EXPECT_TRUE(checkModel(r.model).ok());
+}
+
+TEST(Session, RealHeightSetsB0) {
+  const TriMesh input = readDisk("hemisphere_disk.obj");
+  RationalizeOptions h;
+  h.heightMetres = 0.2;
+  Session a(input, h);
+  RationalizeOptions w;
+  w.widthMetres = 0.2;
+  Session b(input, w);
+  // b0 / extent = real b0 / target size, whichever axis gives the extent.
+  double lo[2] = {1e9, 1e9}, hi[2] = {-1e9, -1e9};
+  for (auto v : input.vertices())
+    for (int axis = 0; axis < 2; ++axis) {
+      lo[axis] = std::min(lo[axis], (double)input.point(v)[axis]);
+      hi[axis] = std::max(hi[axis], (double)input.point(v)[axis]);
+    }
+  EXPECT_NEAR(a.b0World() / (hi[1] - lo[1]), b.b0World() / (hi[0] - lo[0]), 1e-12);
+  EXPECT_GT(a.b0World(), 0);
+}
