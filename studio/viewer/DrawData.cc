@@ -180,6 +180,38 @@ Mesh ballMesh() {
   return mesh;
 }
 
+Mesh coarseBallMesh() {
+  const zome::Lattice& lat = zome::Lattice::instance();
+  std::vector<Eigen::Vector3d> red;
+  for (const zome::Direction& d : lat.directions())
+    if (d.color == zome::Color::Red) red.push_back(d.unit);
+  Mesh mesh;
+  for (const zome::Direction& d : lat.directions()) {
+    if (d.color != zome::Color::Yellow) continue;
+    // The face around a three-fold axis: the three red axes nearest it, counter-clockwise seen from outside.
+    std::vector<Eigen::Vector3d> corners;
+    for (const Eigen::Vector3d& r : red)
+      if (r.dot(d.unit) > 0.79) corners.push_back(r);  // icosahedron: cos(vertex–face-centre angle) = 0.7947
+    if (corners.size() != 3) continue;
+    if ((corners[1] - corners[0]).cross(corners[2] - corners[0]).dot(d.unit) < 0) std::swap(corners[1], corners[2]);
+    const uint32_t first = uint32_t(mesh.vertices.size() / 6);
+    for (const Eigen::Vector3d& v : corners) {
+      push3(mesh.vertices, 1.2 * v);
+      push3(mesh.vertices, d.unit);
+    }
+    mesh.indices.insert(mesh.indices.end(), {first, first + 1, first + 2});
+  }
+  return mesh;
+}
+
+size_t appendMesh(Mesh& a, const Mesh& b) {
+  const uint32_t base = uint32_t(a.vertices.size() / 6);
+  const size_t offset = a.indices.size();
+  a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
+  for (uint32_t i : b.indices) a.indices.push_back(base + i);
+  return offset;
+}
+
 Mesh cylinderMesh(int sides) {
   Mesh mesh;
   for (int i = 0; i < sides; ++i) {

@@ -98,8 +98,13 @@ struct Mesh {
 };
 /// The Zometool ball (zome::io::ballPolyhedron, lattice units, flat faces).
 Mesh ballMesh();
+/// The ball far away (a few pixels on screen): an icosahedron with its corners on the 12 red
+/// (five-fold) slot axes and its faces normal to the 20 yellow ones, radius 1.2 lattice units.
+Mesh coarseBallMesh();
 /// A unit cylinder along +z from z = 0 to 1 with radius 1 (no caps: the balls hide the ends).
 Mesh cylinderMesh(int sides);
+/// Appends `b` to `a` (indices shifted); returns the index offset where b's indices start.
+size_t appendMesh(Mesh& a, const Mesh& b);
 
 /// Bounds of the arrays (balls with their size).
 Bounds boundsOf(const ObjectData& data);

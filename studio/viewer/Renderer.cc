@@ -105,8 +105,10 @@ struct Renderer::Programs {
 
 // Shared meshes and the pick framebuffer.
 struct Renderer::Gpu {
+  // Each mesh buffer holds two levels of detail: the full one first, then the coarse one.
   GLuint ballVbo = 0, ballEbo = 0, cylVbo = 0, cylEbo = 0, emptyVao = 0;
-  GLsizei ballIndices = 0, cylIndices = 0;
+  GLsizei ballIndices = 0, cylIndices = 0, coarseBallIndices = 0, coarseCylIndices = 0;
+  size_t coarseBallOffset = 0, coarseCylOffset = 0;  // in indices
   GLuint pickFbo = 0, pickColor = 0, pickDepth = 0;
   int pickW = 0, pickH = 0;
   ~Gpu() {
@@ -176,18 +178,28 @@ bool Renderer::initialize(std::string* error) {
   if (!(p.background = link(shaders::backgroundVertex, shaders::backgroundFragment, error))) return false;
 
   gpu_ = std::make_unique<Gpu>();
-  const draw::Mesh ball = draw::ballMesh(), cyl = draw::cylinderMesh(16);
+  draw::Mesh ball = draw::ballMesh(), cyl = draw::cylinderMesh(16);
+  const draw::Mesh coarseBall = draw::coarseBallMesh(), coarseCyl = draw::cylinderMesh(6);
+  gpu_->ballIndices = GLsizei(ball.indices.size());
+  gpu_->cylIndices = GLsizei(cyl.indices.size());
+  gpu_->coarseBallIndices = GLsizei(coarseBall.indices.size());
+  gpu_->coarseCylIndices = GLsizei(coarseCyl.indices.size());
+  gpu_->coarseBallOffset = draw::appendMesh(ball, coarseBall);
+  gpu_->coarseCylOffset = draw::appendMesh(cyl, coarseCyl);
   gpu_->ballVbo = makeBuffer(GL_ARRAY_BUFFER, ball.vertices);
   gpu_->ballEbo = makeBuffer(GL_ELEMENT_ARRAY_BUFFER, ball.indices);
-  gpu_->ballIndices = GLsizei(ball.indices.size());
   gpu_->cylVbo = makeBuffer(GL_ARRAY_BUFFER, cyl.vertices);
   gpu_->cylEbo = makeBuffer(GL_ELEMENT_ARRAY_BUFFER, cyl.indices);
-  gpu_->cylIndices = GLsizei(cyl.indices.size());
   glGenVertexArrays(1, &gpu_->emptyVao);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   checkErrors();
   initialized_ = true;
   return true;
+}
+
+void Renderer::setDetail(const Camera& camera, int h) {
+  eye_ = camera.eye();
+  pixelsPerRadian_ = 0.5f * h / std::tan(0.5f * camera.fovY * 3.14159265f / 180.f);
 }
 
 unsigned Renderer::takeGlErrors() {
@@ -361,15 +373,32 @@ void Renderer::drawOpaque(const std::vector<const draw::ObjectData*>& objects, b
   setMatrix(instProgram, "uProj", proj_);
   for (const draw::ObjectData* d : objects) {
     GpuObject& g = upload(*d);
+    // Level of detail: a model whose nearest ball is only a few pixels wide on screen gets the
+    // coarse ball and six-sided struts (many tiny triangles are what a software rasteriser pays for).
+    bool coarse = false;
+    if (!d->model.balls.empty() && !d->bounds.empty()) {
+      const float unit = QVector3D(d->model.balls[0].matrix[0], d->model.balls[0].matrix[1],
+                                   d->model.balls[0].matrix[2]).length();  // world length of a lattice unit
+      const float nearest = std::max((d->bounds.centre() - eye_).length() - d->bounds.radius(), 1e-6f);
+      coarse = 1.2f * unit / nearest * pixelsPerRadian_ < kCoarseBallPixels;
+    }
     if (g.bVao) {
       if (pickPass) addSlot(instProgram, d->id, Hit::Part::ModelBall, false);
       glBindVertexArray(g.bVao);
-      glDrawElementsInstanced(GL_TRIANGLES, gpu_->ballIndices, GL_UNSIGNED_INT, nullptr, g.balls);
+      if (coarse)
+        glDrawElementsInstanced(GL_TRIANGLES, gpu_->coarseBallIndices, GL_UNSIGNED_INT,
+                                reinterpret_cast<const void*>(gpu_->coarseBallOffset * sizeof(GLuint)), g.balls);
+      else
+        glDrawElementsInstanced(GL_TRIANGLES, gpu_->ballIndices, GL_UNSIGNED_INT, nullptr, g.balls);
     }
     if (g.tVao) {
       if (pickPass) addSlot(instProgram, d->id, Hit::Part::ModelStrut, false);
       glBindVertexArray(g.tVao);
-      glDrawElementsInstanced(GL_TRIANGLES, gpu_->cylIndices, GL_UNSIGNED_INT, nullptr, g.struts);
+      if (coarse)
+        glDrawElementsInstanced(GL_TRIANGLES, gpu_->coarseCylIndices, GL_UNSIGNED_INT,
+                                reinterpret_cast<const void*>(gpu_->coarseCylOffset * sizeof(GLuint)), g.struts);
+      else
+        glDrawElementsInstanced(GL_TRIANGLES, gpu_->cylIndices, GL_UNSIGNED_INT, nullptr, g.struts);
     }
   }
   if (pickPass) {
@@ -392,6 +421,7 @@ void Renderer::render(const std::vector<const draw::ObjectData*>& objects, const
   errors_ = 0;
   std::memcpy(view_, camera.viewMatrix().constData(), sizeof view_);
   std::memcpy(proj_, camera.projectionMatrix(float(w) / std::max(h, 1)).constData(), sizeof proj_);
+  setDetail(camera, h);
   const Programs& p = *programs_;
 
   glBindFramebuffer(GL_FRAMEBUFFER, fbo);
@@ -511,6 +541,7 @@ Renderer::Hit Renderer::pick(const std::vector<const draw::ObjectData*>& objects
   const QMatrix4x4 view = camera.viewMatrix(), proj = camera.projectionMatrix(float(w) / h);
   std::memcpy(view_, view.constData(), sizeof view_);
   std::memcpy(proj_, proj.constData(), sizeof proj_);
+  setDetail(camera, h);
   glViewport(0, 0, w, h);
   glDisable(GL_BLEND);
   glDisable(GL_SCISSOR_TEST);

@@ -63,6 +63,10 @@ private:
   void drawOpaque(const std::vector<const draw::ObjectData*>& objects, bool pickPass,
                   std::vector<std::pair<int, Hit::Part>>* pickSlots);
   void checkErrors();
+  /// Eye and screen scale of the frame being drawn (for the level of detail).
+  void setDetail(const Camera& camera, int viewportHeight);
+  /// Below this radius in pixels, balls and struts are drawn coarse.
+  static constexpr float kCoarseBallPixels = 5.f;
 
   bool initialized_ = false;
   std::unique_ptr<Programs> programs_;
@@ -70,6 +74,8 @@ private:
   std::map<int, std::unique_ptr<GpuObject>> objects_;
   unsigned errors_ = 0;
   float view_[16], proj_[16];
+  QVector3D eye_;
+  float pixelsPerRadian_ = 1.f;
 };
 
 }  // namespace studio
