@@ -133,8 +133,8 @@ void GLViewer::initializeGL() {
   }
   glInfo_ = QString::fromStdString(Renderer::glDescription());
   // The widget's context dies with its window (reparenting, closing): free our GL objects first.
-  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] { destroyWidgetRenderer(); },
-          Qt::UniqueConnection);
+  // (A new context each time: the connection dies with it.)
+  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] { destroyWidgetRenderer(); });
 }
 
 void GLViewer::paintGL() {

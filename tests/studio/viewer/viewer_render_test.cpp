@@ -381,3 +381,27 @@ TEST_F(ViewerTest, PickingModeGivesLeftClicksToPlugins) {
   EXPECT_EQ(mouse, 3);
   EXPECT_TRUE(qFuzzyCompare(picking, viewer->camera().orientation()));
 }
+
+TEST_F(ViewerTest, ReparentingRecreatesTheContextAndKeepsDrawing) {
+  addModel(std::string(ZOME_TEST_DATA) + "/export/grid3x2.zome.json");
+  int frames = 0;
+  QObject::connect(viewer.get(), &studio::GLViewer::frameRendered, [&](double) { ++frames; });
+  viewer->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(viewer.get()));
+  for (int i = 0; i < 50 && frames == 0; ++i) QTest::qWait(20);
+  ASSERT_GT(frames, 0);
+  // Into another window (as a main window's central widget): Qt makes a new context.
+  QWidget window;
+  window.resize(kW, kH);
+  viewer->setParent(&window);
+  viewer->resize(kW, kH);
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  frames = 0;
+  viewer->update();
+  for (int i = 0; i < 50 && frames == 0; ++i) QTest::qWait(20);
+  EXPECT_GT(frames, 0);
+  EXPECT_EQ(viewer->lastGlErrors(), 0u);
+  EXPECT_GT(count(viewer->grabFramebuffer(), viewer->style()).blue, 50);
+  viewer->setParent(nullptr);  // the fixture deletes it
+}
