@@ -17,7 +17,21 @@ file(GLOB _common_hdr CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/common/*.hh
 # one viewer proxy and one set of meta-objects (a static copy per plugin would each have their own).
 add_library(studio_common SHARED ${_common_src} ${_common_hdr})
 target_include_directories(studio_common PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(studio_common PUBLIC studio_baseplugin libzome Qt5::Core Qt5::Gui Qt5::Widgets)
+# The whole of libzome goes into this one shared library, and the host and the plugins take libzome
+# from it (they do not link the static libraries again): one copy of libzome's code and globals in
+# the process, not one per module (which AddressSanitizer reports as ODR violations).
+set(_zome_archives zome_engine zome_io zome_mesh zome_core)
+set(_whole "LINKER:--whole-archive")
+foreach(_a IN LISTS _zome_archives)
+  list(APPEND _whole "$<TARGET_FILE:${_a}>")
+endforeach()
+list(APPEND _whole "LINKER:--no-whole-archive")
+target_link_options(studio_common PRIVATE ${_whole})
+target_link_libraries(studio_common
+  PUBLIC studio_baseplugin Qt5::Core Qt5::Gui Qt5::Widgets
+         Eigen3::Eigen nlohmann_json::nlohmann_json OpenMeshCore OpenMeshTools
+  PRIVATE ${_zome_archives})
+target_include_directories(studio_common PUBLIC "${PROJECT_SOURCE_DIR}/libzome/include")
 set_target_properties(studio_common PROPERTIES AUTOMOC ON)
 # A missing moc output or libzome symbol must fail here, not when the host loads a plugin.
 target_link_options(studio_common PRIVATE "LINKER:--no-undefined")
@@ -33,6 +47,7 @@ endif()
 function(zome_studio_plugin name)
   add_library(${name} MODULE ${ARGN})
   target_link_libraries(${name} PRIVATE studio_common studio_baseplugin)
+  target_link_options(${name} PRIVATE "LINKER:--no-undefined")
   set_target_properties(${name} PROPERTIES
     AUTOMOC ON
     LIBRARY_OUTPUT_DIRECTORY "${ZOME_STUDIO_PLUGIN_DIR}"

@@ -5,6 +5,7 @@
 namespace studio {
 
 EngineBridge::EngineBridge(QObject* parent) : QObject(parent) {
+  qRegisterMetaType<zome::StartEvent>();
   qRegisterMetaType<zome::SegmentEvent>();
   qRegisterMetaType<zome::CandidateEvent>();
   qRegisterMetaType<zome::FillEvent>();

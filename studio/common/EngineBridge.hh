@@ -14,6 +14,7 @@
 
 #include "zome/events.hpp"
 
+Q_DECLARE_METATYPE(zome::StartEvent)
 Q_DECLARE_METATYPE(zome::SegmentEvent)
 Q_DECLARE_METATYPE(zome::CandidateEvent)
 Q_DECLARE_METATYPE(zome::FillEvent)
@@ -45,6 +46,7 @@ public:
   // ---- zome::Observer (worker thread)
   bool wantsCandidates() const override { return wantsCandidates_; }
   bool cancelRequested() override;
+  void started(const zome::StartEvent& e) override { emit startedEvent(e); }
   void segmentChosen(const zome::SegmentEvent& e) override { emit segmentChosenEvent(e); }
   void candidateTried(const zome::CandidateEvent& e) override { emit candidateTriedEvent(e); }
   void fillCommitted(const zome::FillEvent& e) override { emit fillCommittedEvent(e); }
@@ -57,6 +59,8 @@ public:
   }
 
 signals:
+  /// The growth is about to place its first panel (b0, transform, start point, seed vertex).
+  void startedEvent(zome::StartEvent event);
   void segmentChosenEvent(zome::SegmentEvent event);
   void candidateTriedEvent(zome::CandidateEvent event);
   void fillCommittedEvent(zome::FillEvent event);

@@ -141,7 +141,12 @@ TEST(EngineBridge, EventsFromAWorkerArriveQueuedOnTheGuiThread) {
   QThread* gui = QThread::currentThread();
   std::vector<long> steps;
   QString reason;
+  long seed = 0;
   bool allOnGui = true;
+  QObject::connect(&bridge, &EngineBridge::startedEvent, &receiver, [&](zome::StartEvent e) {
+    allOnGui &= QThread::currentThread() == gui;
+    seed = e.seedVertex;
+  });
   QObject::connect(&bridge, &EngineBridge::fillCommittedEvent, &receiver, [&](zome::FillEvent e) {
     allOnGui &= QThread::currentThread() == gui;
     steps.push_back(e.step);
@@ -152,6 +157,9 @@ TEST(EngineBridge, EventsFromAWorkerArriveQueuedOnTheGuiThread) {
   });
   Job job("engine", "fake engine", [&](Job&) {
     zome::Observer& observer = bridge;
+    zome::StartEvent start;
+    start.seedVertex = 17;
+    observer.started(start);
     for (long i = 0; i < 5; ++i) {
       zome::FillEvent fill;
       fill.step = i;
@@ -164,6 +172,7 @@ TEST(EngineBridge, EventsFromAWorkerArriveQueuedOnTheGuiThread) {
   EXPECT_TRUE(allOnGui);
   EXPECT_EQ(steps, (std::vector<long>{0, 1, 2, 3, 4}));
   EXPECT_EQ(reason, "done");
+  EXPECT_EQ(seed, 17);
 }
 
 TEST(EngineBridge, CancelComesFromTheFlagOrTheJob) {
