@@ -405,3 +405,42 @@ TEST_F(ViewerTest, ReparentingRecreatesTheContextAndKeepsDrawing) {
   EXPECT_GT(count(viewer->grabFramebuffer(), viewer->style()).blue, 50);
   viewer->setParent(nullptr);  // the fixture deletes it
 }
+
+TEST_F(ViewerTest, WireframeDrawsDarkEdgesAndPolygonsBlend) {
+  const int id = addSurface("hemisphere_disk.obj");
+  viewer->viewAll();
+  const QImage plain = viewer->snapshot(kW, kH);
+  store.get<studio::SurfaceObject>(id)->wireframe = true;
+  store.notifyChanged(id);
+  const QImage wire = viewer->snapshot(kW, kH);
+  save(wire, "wireframe");
+  // Edge pixels are the dark wire colour where the plain surface was lit.
+  int darkened = 0, brightened = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const int d = qGreen(plain.pixel(x, y)) - qGreen(wire.pixel(x, y));
+      darkened += d > 40;
+      brightened += d < -40;
+    }
+  EXPECT_GT(darkened, 2000);  // 828 faces' edges, one pixel wide
+  EXPECT_EQ(brightened, 0);
+
+  // A translucent red square in front of the surface centre tints it (blended, not opaque).
+  store.get<studio::SurfaceObject>(id)->wireframe = false;
+  const studio::PickResult r = viewer->pick(QPoint(kW / 2, kH / 2));
+  ASSERT_TRUE(r.hit());
+  const QVector3D rq = viewer->camera().right(), uq = viewer->camera().up();
+  const Eigen::Vector3d right(rq.x(), rq.y(), rq.z()), up(uq.x(), uq.y(), uq.z());
+  studio::Overlay overlay;
+  const Eigen::Vector3d c = r.worldPoint - 0.05 * Eigen::Vector3d(viewer->camera().viewDirection().x(),
+                                                                  viewer->camera().viewDirection().y(),
+                                                                  viewer->camera().viewDirection().z());
+  overlay.polygons.push_back({{c - 0.2 * right - 0.2 * up, c + 0.2 * right - 0.2 * up, c + 0.2 * right + 0.2 * up,
+                               c - 0.2 * right + 0.2 * up},
+                              {1.f, 0.f, 0.f, 0.5f}});
+  store.get(id)->overlays["test/square"] = overlay;
+  store.notifyChanged(id);
+  const QRgb before = plain.pixel(kW / 2, kH / 2), after = viewer->snapshot(kW, kH).pixel(kW / 2, kH / 2);
+  EXPECT_NEAR(qRed(after), (qRed(before) + 255) / 2, 6) << std::hex << before << " " << after;
+  EXPECT_NEAR(qGreen(after), qGreen(before) / 2, 6);
+}
