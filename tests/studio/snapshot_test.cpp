@@ -69,3 +69,21 @@ TEST(Snapshot, ModelAndSurfaceUnderXvfb) {
   EXPECT_EQ(QImage(scratch.path("surface.001.png")).size(), QSize(160, 120));
 #endif
 }
+
+TEST(Snapshot, WindowModeRunsScriptsAndExits) {
+#ifndef ZOME_STUDIO_HAVE_VIEWER
+  GTEST_SKIP() << "built without the viewer (ZOME_STUDIO_VIEWER=OFF)";
+#else
+  const QString xvfb = QStandardPaths::findExecutable("xvfb-run");
+  if (xvfb.isEmpty()) GTEST_SKIP() << "xvfb-run is not installed (scripts/setup.sh installs it)";
+  Scratch scratch;
+  const RunResult r =
+      runProgram(xvfb, {"-a", ZOME_STUDIO, "example.zome.json", scratch.addScript("window.ofs")}, scratch.dir(), false);
+  ASSERT_FALSE(r.crashed);
+  EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
+  const QImage shot(scratch.path("window.000.png"));
+  ASSERT_FALSE(shot.isNull()) << r.err.toStdString();
+  EXPECT_EQ(shot.size(), QSize(300, 200));
+  EXPECT_GT(countColours(shot).blue, 100) << "the model's blue struts";
+#endif
+}

@@ -39,6 +39,7 @@ inline RunResult runProgram(const QString& program, const QStringList& args, con
     env.remove("DISPLAY");
   }
   env.insert("ZOME_STUDIO_PLUGIN_PATH", ZOME_STUDIO_PLUGINS);
+  env.insert("XDG_CONFIG_HOME", dir);  // window settings and recent files stay in the scratch folder
   p.setProcessEnvironment(env);
   p.start(program, args);
   RunResult r;
