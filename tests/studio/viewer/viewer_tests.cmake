@@ -21,3 +21,8 @@ else()
   add_test(NAME studio_viewer COMMAND test_studio_viewer)
 endif()
 set_tests_properties(studio_viewer PROPERTIES LABELS studio TIMEOUT 300)
+if(ZOME_SANITIZE)
+  # Qt, X and Mesa keep allocations until exit: the studio's suppressions (libraries only).
+  set_tests_properties(studio_viewer PROPERTIES ENVIRONMENT
+    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/studio/lsan.supp:print_suppressions=0")
+endif()
