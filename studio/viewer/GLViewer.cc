@@ -224,13 +224,20 @@ QImage GLViewer::snapshot(int w, int h) {
 
 PickResult GLViewer::pick(const QPoint& point) { return pick(point, PickKind::SurfaceVertex); }
 
-PickResult GLViewer::pick(const QPoint& point, PickKind surfaceKind) {
+PickResult GLViewer::pick(const QPoint& point, PickKind surfaceKind, DataType types) {
   PickResult result;
   bool widgetContext = false;
   Renderer* renderer = makeAnyContextCurrent(&widgetContext);
   if (!renderer) return result;
   const qreal dpr = widgetContext ? devicePixelRatioF() : 1.0;
-  const auto objects = visibleObjects();
+  auto objects = visibleObjects();
+  if (types != DATA_ALL)
+    objects.erase(std::remove_if(objects.begin(), objects.end(),
+                                 [&](const draw::ObjectData* d) {
+                                   const BaseObject* o = store_ ? store_->get(d->id) : nullptr;
+                                   return !o || !o->dataType(types);
+                                 }),
+                  objects.end());
   const Renderer::Hit hit = renderer->pick(objects, camera_, int(width() * dpr), int(height() * dpr),
                                            int(point.x() * dpr), int(point.y() * dpr), 4);
   lastGlErrors_ = renderer->takeGlErrors();

@@ -22,6 +22,7 @@
 #include "Camera.hh"
 #include "DrawData.hh"
 #include "Renderer.hh"
+#include "studio/common/DataTypes.hh"
 #include "studio/common/Picking.hh"
 #include "studio/common/ViewerProxy.hh"
 
@@ -54,8 +55,9 @@ public:
   /// (the ORIGINAL mesh vertex of the hit face nearest the hit point), a ball, strut or panel of a
   /// model, or None on the background. Also works while the widget is hidden.
   PickResult pick(const QPoint& point) override;
-  /// As pick(point), with `surfaceKind` SurfaceFace to get the face index instead of the vertex.
-  PickResult pick(const QPoint& point, PickKind surfaceKind);
+  /// As pick(point), with `surfaceKind` SurfaceFace to get the face index instead of the vertex,
+  /// and only objects of `types` taking part (e.g. DATA_SURFACE: a seed pick through a model's panels).
+  PickResult pick(const QPoint& point, PickKind surfaceKind, DataType types = DATA_ALL);
   /// The scene rendered offscreen at width × height pixels (0 = the widget's size), 4× multisampled.
   QImage snapshot(int width = 0, int height = 0) override;
 

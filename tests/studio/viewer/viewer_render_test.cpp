@@ -444,3 +444,25 @@ TEST_F(ViewerTest, WireframeDrawsDarkEdgesAndPolygonsBlend) {
   EXPECT_NEAR(qRed(after), (qRed(before) + 255) / 2, 6) << std::hex << before << " " << after;
   EXPECT_NEAR(qGreen(after), qGreen(before) / 2, 6);
 }
+
+TEST_F(ViewerTest, PickCanBeLimitedToSurfacesThroughAModel) {
+  const int sid = addSurface("hemisphere_disk.obj");
+  const int mid = addModel(std::string(ZOME_VIEWER_TEST_DATA) + "/hemisphere_small.zome.json");
+  viewer->viewAll();
+  // The model was grown on this surface at its scale: it lies over the surface around the centre.
+  bool modelInFront = false;
+  for (int dx = -40; dx <= 40 && !modelInFront; dx += 4) {
+    const studio::PickResult any = viewer->pick(QPoint(kW / 2 + dx, kH / 2), studio::PickKind::SurfaceVertex);
+    modelInFront = any.objectId == mid;
+    if (modelInFront) {
+      const studio::PickResult surface =
+          viewer->pick(QPoint(kW / 2 + dx, kH / 2), studio::PickKind::SurfaceVertex, DATA_SURFACE);
+      EXPECT_EQ(surface.objectId, sid);
+      EXPECT_EQ(surface.kind, studio::PickKind::SurfaceVertex);
+      const studio::PickResult model =
+          viewer->pick(QPoint(kW / 2 + dx, kH / 2), studio::PickKind::SurfaceVertex, DATA_ZOME_MODEL);
+      EXPECT_EQ(model.objectId, mid);
+    }
+  }
+  EXPECT_TRUE(modelInFront);
+}
