@@ -8,6 +8,7 @@
 #include <QMetaMethod>
 #include <QPluginLoader>
 #include <QRegularExpression>
+#include <QWidget>
 
 #include "Logger.hh"
 #include "studio/BasePlugin/BaseInterface.hh"
@@ -37,6 +38,11 @@ QStringList filterPatterns(const QString& filter) {
 PluginManager::PluginManager(ObjectStore& store, bool batch, QObject* parent)
     : QObject(parent), store_(store), batch_(batch) {
   qRegisterMetaType<Logtype>("Logtype");
+}
+
+PluginManager::~PluginManager() {
+  for (const QPointer<QWidget>& w : toolboxes_)
+    if (w && !w->parent()) delete w.data();
 }
 
 QStringList PluginManager::pluginFolders() {
@@ -259,8 +265,11 @@ void PluginManager::slotSetSlotDescription(QString slot, QString description, QS
   info->slotDescriptions.push_back({slot, description, parameters, descriptions});
 }
 
-void PluginManager::slotAddToolbox(QString name, QWidget* widget) { emit toolboxAdded(senderName(), name, widget); }
-void PluginManager::slotAddToolbox(QString name, QWidget* widget, QIcon*) { emit toolboxAdded(senderName(), name, widget); }
+void PluginManager::slotAddToolbox(QString name, QWidget* widget) {
+  toolboxes_.emplace_back(widget);
+  emit toolboxAdded(senderName(), name, widget);
+}
+void PluginManager::slotAddToolbox(QString name, QWidget* widget, QIcon*) { slotAddToolbox(name, widget); }
 
 void PluginManager::slotAddPickMode(const std::string& mode) {
   if (std::find(pickModes_.begin(), pickModes_.end(), mode) == pickModes_.end()) pickModes_.push_back(mode);

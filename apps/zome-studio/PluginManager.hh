@@ -44,6 +44,8 @@ class PluginManager : public QObject {
   Q_OBJECT
 public:
   PluginManager(ObjectStore& store, bool batch, QObject* parent = nullptr);
+  /// Deletes the toolbox widgets no window took (batch mode).
+  ~PluginManager() override;
 
   /// Folders searched, in order: $ZOME_STUDIO_PLUGIN_PATH (':'-separated), then <build>/plugins.
   static QStringList pluginFolders();
@@ -117,6 +119,7 @@ private:
   bool batch_;
   std::vector<PluginInfo> plugins_;
   std::vector<std::string> pickModes_;
+  std::vector<QPointer<QWidget>> toolboxes_;  // owned by the window's toolbox dock once shown
 };
 
 }  // namespace studio
