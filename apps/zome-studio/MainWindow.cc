@@ -78,9 +78,8 @@ MainWindow::MainWindow(Core& core, ObjectStore& store, PluginManager& plugins, Q
   connect(&plugins_, &PluginManager::pickModeAdded, this, [this](QString mode) {
     QAction* a = pickMenu_->addAction(mode);
     connect(a, &QAction::triggered, this, [this, mode] {
-      PluginFunctions::setPickMode(mode.toStdString());
+      PluginFunctions::setPickMode(mode.toStdString());  // the viewer tells the plugins (pickModeChanged)
       PluginFunctions::setActionMode(ActionMode::Picking);
-      plugins_.notifyPickModeChanged(mode.toStdString());
     });
   });
   connect(&core_, &Core::viewerResizeRequested, this, [this](int w, int h) {

@@ -101,6 +101,8 @@ int main(int argc, char** argv) {
     QObject::connect(v, &studio::GLViewer::mouseWheelEvent, &plugins,
                      [&plugins, v](QWheelEvent* e) { plugins.sendWheelEvent(e, v->pickMode()); });
     QObject::connect(&plugins, &studio::PluginManager::viewUpdateRequested, v, &studio::GLViewer::updateView);
+    // Every change of the pick mode (menu or PluginFunctions::setPickMode) reaches every plugin.
+    QObject::connect(v, &studio::GLViewer::pickModeChanged, &plugins, &studio::PluginManager::notifyPickModeChanged);
     return v;
   };
   if (!batch) {
