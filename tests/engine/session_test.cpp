@@ -188,6 +188,8 @@ TEST(Session, SnapshotFromAnotherThreadIsAlwaysAValidModel) {
       lastVersion = snap.version;
       if (snap.model.panels.empty()) continue;
       const CheckReport c = checkModel(snap.model);
+      // The front is a closed loop of model nodes.
+      if (snap.front.size() < 3) ++invalid;
       ++checked;
       if (!c.ok()) {
         ++invalid;

@@ -29,6 +29,27 @@ ZomeModel squareModel(double scale, double lift = 0.0, bool flip = false) {
 
 double dilatedSquareArea(double side, double r) { return side * side + 4 * side * r + M_PI * r * r; }
 
+// The distance map of the studio: each surface vertex to the nearest panel point, against the
+// closed form for a square panel (distance to a square in its plane, plus the lift).
+TEST(SurfaceToModelDistances, MatchesTheDistanceToASquare) {
+  const double scale = 0.1, lift = 0.03;
+  const double b0 = scale * Lattice::b0Length();
+  const ZomeModel model = squareModel(scale, lift);
+  const TriMesh plane = testing::gridDisk(16, 4 * b0);
+  const std::vector<double> d = surfaceToModelDistances(plane, model);
+  ASSERT_EQ(d.size(), plane.n_vertices());
+  for (auto v : plane.vertices()) {
+    const auto p = plane.point(v);
+    const double dx = std::max(0.0, std::fabs(p[0]) - b0 / 2), dy = std::max(0.0, std::fabs(p[1]) - b0 / 2);
+    EXPECT_NEAR(d[v.idx()], std::sqrt(dx * dx + dy * dy + lift * lift), 1e-12) << v.idx();
+  }
+  ZomeModel empty;
+  for (double x : surfaceToModelDistances(plane, empty)) EXPECT_TRUE(std::isinf(x));
+  ZomeModel bad = model;
+  bad.panels = {{0, 1, 7}};
+  EXPECT_THROW(surfaceToModelDistances(plane, bad), InputError);
+}
+
 TEST(ErrorMetrics, FlatPanelOnAPlane) {
   const double scale = 0.1;
   const double b0 = scale * Lattice::b0Length();

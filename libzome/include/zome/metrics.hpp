@@ -3,6 +3,8 @@
 /// How well a Zome model approximates the ORIGINAL input surface (the figures of the report and
 /// of `zome check --surface`). Distances are measured from the model to the surface, sampled on
 /// the panels; coverage from the surface to the model. docs/surface.md gives the definitions.
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "zome/model.hpp"
@@ -52,5 +54,11 @@ struct ErrorMetrics {
 ///         the surface has no usable face; OptionsError for b0World <= 0 or invalid options.
 ErrorMetrics measureModel(const ZomeModel& model, const TriMesh& original, double b0World,
                           const MetricsOptions& options = {});
+
+/// Distance (world units) from every vertex of `original` to the nearest point of the model's
+/// panels (quads split in two triangles): the studio's distance-to-model colour map. Every entry
+/// is +inf for a model without panels.
+/// @throws InputError if a panel has other than 3 or 4 corners or refers to a missing node.
+std::vector<double> surfaceToModelDistances(const TriMesh& original, const ZomeModel& model);
 
 }  // namespace zome

@@ -94,6 +94,7 @@ private:
 struct GrowthSnapshot {
   ZomeModel model;      ///< the observed try's model as of the last refresh (valid, checkModel-clean)
   GrowStats stats;      ///< its counters then
+  std::vector<GVec3> front;  ///< the front loop's nodes in front order (lattice; model.transform maps them)
   long version = 0;     ///< increases with every refresh
   bool done = false;    ///< the observed try has nothing left to grow
 };

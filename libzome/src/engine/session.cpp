@@ -270,6 +270,8 @@ struct Growth::Impl {
     GrowthSnapshot s;
     s.model = gr.model();
     s.stats = st;
+    if (gr.state().frontSize() > 0)
+      for (int v : gr.state().frontLoop()) s.front.push_back(gr.state().position(v));
     s.done = gr.done();
     s.version = snapVersion.load() + 1;
     {

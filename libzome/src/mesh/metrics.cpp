@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -205,6 +206,36 @@ ErrorMetrics measureModel(const ZomeModel& model, const TriMesh& original, doubl
   }
   if (m.coverage > 0 && m.surfaceArea > 0) m.sheets = m.projectedArea / (m.coverage * m.surfaceArea);
   return m;
+}
+
+std::vector<double> surfaceToModelDistances(const TriMesh& original, const ZomeModel& model) {
+  const int nNodes = static_cast<int>(model.nodes.size());
+  std::vector<std::array<Eigen::Vector3d, 3>> triangles;
+  for (size_t p = 0; p < model.panels.size(); ++p) {
+    const auto& idx = model.panels[p];
+    if (idx.size() != 3 && idx.size() != 4)
+      throw InputError("model panel " + std::to_string(p) + " has " + std::to_string(idx.size()) +
+                       " corners; panels are triangles or quads");
+    std::vector<Eigen::Vector3d> c;
+    for (int i : idx) {
+      if (i < 0 || i >= nNodes)
+        throw InputError("model panel " + std::to_string(p) + " refers to node " + std::to_string(i) +
+                         " (the model has " + std::to_string(nNodes) + " nodes)");
+      c.push_back(model.worldPosition(i));
+    }
+    triangles.push_back({c[0], c[1], c[2]});
+    if (c.size() == 4) triangles.push_back({c[0], c[2], c[3]});
+  }
+  const long n = static_cast<long>(original.n_vertices());
+  std::vector<double> d(n, std::numeric_limits<double>::infinity());
+  if (triangles.empty()) return d;
+  const detail::TriangleTree tree(triangles);
+  if (tree.empty()) return d;
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static)
+#endif
+  for (long i = 0; i < n; ++i) d[i] = std::sqrt(tree.closest(pos(original, TriMesh::VertexHandle((int)i))).squaredDistance);
+  return d;
 }
 
 }  // namespace zome
