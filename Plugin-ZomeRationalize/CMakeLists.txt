@@ -1,5 +1,7 @@
-# Plugin-ZomeRationalize: Zome Studio plugin (the live-growth toolbox: pick a start vertex, set GrowOptions, watch the Grower's events (segment chosen, fill committed, deadlock, repair), step through fills).
-# Empty target until its issue lands: the plugin will be a thin Qt plugin over libzome
-# (widgets + scriptable slots that fill the same Options structs the CLI uses; no geometry code here).
-add_library(Plugin-ZomeRationalize INTERFACE)
-target_link_libraries(Plugin-ZomeRationalize INTERFACE libzome)
+# Plugin-ZomeRationalize: seed, live growth, steps (docs/studio.md, "The Rationalize plugin").
+# Widgets and script slots only; the engine is libzome's zome::Session / zome::Growth.
+if(COMMAND zome_studio_plugin)
+  zome_studio_plugin(Plugin-ZomeRationalize
+    RationalizePlugin.cc RationalizePlugin.hh
+    RationalizeToolbox.cc RationalizeToolbox.hh)
+endif()

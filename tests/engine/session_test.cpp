@@ -2,6 +2,7 @@
 // grown in one go, step by step, or by the CLI is the same; the snapshot another thread reads
 // while the model grows is always a valid model; the start event comes first.
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <string>
 #include <thread>
@@ -240,4 +241,29 @@ TEST(Session, RealHeightSetsB0) {
     }
   EXPECT_NEAR(a.b0World() / (hi[1] - lo[1]), b.b0World() / (hi[0] - lo[0]), 1e-12);
   EXPECT_GT(a.b0World(), 0);
+}
+
+TEST(Session, PausedStepsAndResumedGrowthEqualsOneGo) {
+  const TriMesh input = readDisk("hemisphere_disk.obj");
+  const RationalizeOptions o = small(40);
+  Session s(input, o);
+  const ZomeModel oneGo = s.start(o)->finish().model;
+  auto g = s.start(o);
+  g->pause();
+  EXPECT_TRUE(g->paused());
+  std::thread driver([&] { g->finish(); });
+  // Paused before the first step: nothing grows until steps are allowed.
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_EQ(g->snapshot().stats.steps, 0);
+  EXPECT_EQ(g->snapshot().model.panels.size(), 0u);
+  g->allowSteps(3);  // the initial panel and two segment fills
+  for (int i = 0; i < 500 && g->snapshot().stats.steps < 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const GrowthSnapshot mid = g->snapshot();
+  EXPECT_EQ(mid.stats.steps, 2);  // GrowStats::steps counts segment attempts, not the initial panel
+  EXPECT_FALSE(mid.done);
+  EXPECT_TRUE(checkModel(mid.model).ok());
+  g->resume();
+  driver.join();
+  expectSameModel(g->result().model, oneGo, "paused, stepped, resumed vs one go");
 }

@@ -30,6 +30,9 @@ class Grower;
 class Surface;
 class Growth;
 
+/// The vertex of `mesh` nearest `p` (lowest index on ties), -1 for a non-finite point or an empty mesh.
+long nearestVertex(const TriMesh& mesh, const Eigen::Vector3d& p);
+
 /// How the start of the growth is chosen.
 enum class SeedKind { Centre, Vertex, Point };
 
@@ -120,6 +123,13 @@ public:
   bool done() const;            ///< the observed try has nothing left to grow (or failed)
   bool finished() const;        ///< finish() has run
   void cancel();                ///< thread-safe: stops run()/finish() and the background tries at their next step
+  /// Thread-safe: run() and finish() wait between two steps of the observed try until resume()
+  /// or cancel() (the background tries go on; paused time counts towards a time limit).
+  void pause();
+  void resume();
+  bool paused() const;
+  /// Thread-safe: while paused, let n more steps of the observed try through (the studio's Step).
+  void allowSteps(long n);
 
   /// Thread-safe copy of the observed try's model, refreshed after committed fills and repairs
   /// (at most every snapshotInterval seconds while growing) and at the end of every call.

@@ -189,16 +189,18 @@ Eigen::Vector3d Session::startPoint() const { return impl_->start; }
 Eigen::Vector3d Session::harmonicCentre() const { return impl_->surface->harmonicCentre(); }
 long Session::harmonicCentreVertex() const { return impl_->centreVertex; }
 
-long Session::nearestVertex(const Eigen::Vector3d& p) const {
+long nearestVertex(const TriMesh& mesh, const Eigen::Vector3d& p) {
   if (!p.allFinite()) return -1;
   long best = -1;
   double bestD = std::numeric_limits<double>::infinity();
-  for (auto v : impl_->input.vertices()) {
-    const double d = (vertexPoint(impl_->input, v.idx()) - p).squaredNorm();
+  for (auto v : mesh.vertices()) {
+    const double d = (vertexPoint(mesh, v.idx()) - p).squaredNorm();
     if (d < bestD) best = v.idx(), bestD = d;  // strict: ties keep the lowest index
   }
   return best;
 }
+
+long Session::nearestVertex(const Eigen::Vector3d& p) const { return zome::nearestVertex(impl_->input, p); }
 
 std::vector<double> Session::field() const {
   std::vector<double> g;
@@ -230,6 +232,10 @@ struct Growth::Impl {
   StartEvent startEvent;
   std::vector<Try> tries;
   std::atomic<bool> cancel{false};
+  std::atomic<bool> paused{false};
+  std::atomic<long> stepsAllowed{0};
+  std::mutex pauseMutex;
+  std::condition_variable pauseChanged;
   const std::atomic<bool>* externalCancel = nullptr;  // of the current run()/finish()
   std::vector<std::thread> background;
   std::atomic<int> backgroundLeft{0};
@@ -286,6 +292,20 @@ struct Growth::Impl {
 
   double interval = 0.02;
 
+  // Between two steps of run()/finish(): wait while paused (a Step lets one through).
+  void waitWhilePaused() {
+    if (!paused.load()) return;
+    refreshSnapshot(false, 0);  // show what the last step did
+    std::unique_lock<std::mutex> lock(pauseMutex);
+    while (paused.load() && !cancelRequested()) {
+      if (stepsAllowed.load() > 0) {
+        --stepsAllowed;
+        return;
+      }
+      pauseChanged.wait_for(lock, std::chrono::milliseconds(20));
+    }
+  }
+
   void growInBackground(int k) {
     Try& t = tries[k];
     try {
@@ -316,6 +336,7 @@ public:
   bool cancelRequested() override {
     // Polled between steps, where the model is consistent: the place to refresh the snapshot.
     g_.refreshSnapshot(false, g_.interval);
+    g_.waitWhilePaused();
     const bool stop = g_.cancelRequested();
     if (stop) g_.cancel.store(true);  // the background tries stop too
     return stop;
@@ -580,7 +601,20 @@ bool Growth::done() const {
   return m.finished || m.observedFailed || m.tries[0].grower->done();
 }
 bool Growth::finished() const { return impl_->finished; }
-void Growth::cancel() { impl_->cancel.store(true); }
+void Growth::cancel() {
+  impl_->cancel.store(true);
+  impl_->pauseChanged.notify_all();
+}
+void Growth::pause() { impl_->paused.store(true); }
+void Growth::resume() {
+  impl_->paused.store(false);
+  impl_->pauseChanged.notify_all();
+}
+bool Growth::paused() const { return impl_->paused.load(); }
+void Growth::allowSteps(long n) {
+  impl_->stepsAllowed.fetch_add(n);
+  impl_->pauseChanged.notify_all();
+}
 
 GrowthSnapshot Growth::snapshot() const {
   std::lock_guard<std::mutex> lock(impl_->snapMutex);

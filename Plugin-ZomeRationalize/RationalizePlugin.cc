@@ -1,0 +1,678 @@
+#include "RationalizePlugin.hh"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMouseEvent>
+
+#include "RationalizeToolbox.hh"
+#include "studio/common/EngineBridge.hh"
+#include "studio/common/Job.hh"
+#include "studio/common/ObjectTypes.hh"
+#include "studio/common/PluginFunctions.hh"
+#include "zome/check.hpp"
+#include "zome/error.hpp"
+#include "zome/io/model_json.hpp"
+#include "zome/metrics.hpp"
+#include "zome/parameters.hpp"
+#include "zome/session.hpp"
+
+namespace {
+
+const char* kSeedMode = "seed";
+const QString kFront = QStringLiteral("rationalize/front");
+const QString kSegment = QStringLiteral("rationalize/segment");
+const QString kSeed = QStringLiteral("rationalize/seed");
+
+// A blue → white → red ramp for colour maps, t in [0, 1].
+studio::Rgba ramp(double t) {
+  t = std::clamp(std::isfinite(t) ? t : 1.0, 0.0, 1.0);
+  if (t < 0.5) return {float(2 * t), float(2 * t), 1.0f, 1.0f};
+  return {1.0f, float(2 - 2 * t), float(2 - 2 * t), 1.0f};
+}
+
+std::vector<studio::Rgba> colourMap(const std::vector<double>& values, double hi) {
+  std::vector<studio::Rgba> c;
+  c.reserve(values.size());
+  for (double v : values) c.push_back(ramp(hi > 0 ? v / hi : 0));
+  return c;
+}
+
+}  // namespace
+
+struct RationalizePlugin::SurfaceState {
+  std::shared_ptr<zome::Session> session;
+  long seed = -1;  // -1: the harmonic centre
+};
+
+struct RationalizePlugin::Run {
+  int surfaceId = -1;
+  std::shared_ptr<zome::Session> session;  // declared first: destroyed after the growth
+  std::unique_ptr<zome::Growth> growth;
+  long shownVersion = -1;  // the snapshot version the model object shows
+};
+
+RationalizePlugin::RationalizePlugin() {
+  options_.tries = (int)zome::parameter("tries").defaultValue();
+  refresh_.setInterval(50);  // 20 Hz: the live view refreshes at least 10 times a second
+  connect(&refresh_, &QTimer::timeout, this, &RationalizePlugin::refreshLive);
+}
+
+RationalizePlugin::~RationalizePlugin() {
+  if (live_) live_->cancel();
+  runs_.clear();
+  surfaces_.clear();
+}
+
+void RationalizePlugin::initializePlugin() {
+  bridge_ = new studio::EngineBridge(this);
+  connect(bridge_, &studio::EngineBridge::segmentChosenEvent, this, [this](zome::SegmentEvent e) {
+    lastSegment_ = std::move(e);
+    haveSegment_ = true;
+  });
+}
+
+void RationalizePlugin::pluginsInitialized() {
+  toolbox_ = new RationalizeToolbox();
+  toolbox_->showOptions(options_);
+  connect(toolbox_, &RationalizeToolbox::parameterChanged, this, [this](QString n, double v) { setParameter(n, v); });
+  connect(toolbox_, &RationalizeToolbox::scaleChanged, this, [this](QString kind, double v) {
+    if (kind == "faces") setFaces((int)std::lround(v));
+    else if (kind == "scale") setScale(v);
+    else if (kind == "height") setHeight(v);
+    else setWidth(v);
+  });
+  connect(toolbox_, &RationalizeToolbox::pickSeedRequested, this, [](bool on) {
+    PluginFunctions::setActionMode(on ? studio::ActionMode::Picking : studio::ActionMode::Move);
+    if (on) PluginFunctions::setPickMode(kSeedMode);
+  });
+  connect(toolbox_, &RationalizeToolbox::centreSeedRequested, this, [this] { setSeedCentre(currentSurface()); });
+  connect(toolbox_, &RationalizeToolbox::showFieldToggled, this, [this](bool on) {
+    if (on) {
+      showField(currentSurface());
+    } else if (auto* s = PluginFunctions::surface(currentSurface())) {
+      s->vertexColors.clear();
+      emit updatedObject(s->id());
+    }
+  });
+  connect(toolbox_, &RationalizeToolbox::showDistanceToggled, this, [this](bool on) {
+    if (on) {
+      showDistance(latestModel());
+    } else if (auto* s = PluginFunctions::surface(currentSurface())) {
+      s->vertexColors.clear();
+      emit updatedObject(s->id());
+    }
+  });
+  connect(toolbox_, &RationalizeToolbox::growRequested, this, [this] { grow(currentSurface()); });
+  connect(toolbox_, &RationalizeToolbox::pauseRequested, this, [this] { pause(); });
+  connect(toolbox_, &RationalizeToolbox::resumeRequested, this, [this] { resume(); });
+  connect(toolbox_, &RationalizeToolbox::stepRequested, this, [this](int n) {
+    // While a live growth is paused a Step lets n steps through; otherwise it steps the latest
+    // unfinished growth (started if there is none).
+    if (live_) {
+      live_->allowSteps(n);
+      return;
+    }
+    int model = latestModel();
+    Run* r = run(model);
+    if (!r || r->growth->finished()) model = start(currentSurface());
+    if (model > 0) step(model, n);
+  });
+  connect(toolbox_, &RationalizeToolbox::cancelRequested, this, [this] { cancel(); });
+  connect(toolbox_, &RationalizeToolbox::resetRequested, this, [this] { reset(); });
+  connect(toolbox_, &RationalizeToolbox::exportRequested, this, [this] {
+    const int model = latestModel();
+    if (model < 0) return fail("export: no grown model");
+    const QString path = QFileDialog::getSaveFileName(toolbox_, "Export the Zome model", QString(),
+                                                      "vZome (*.vZome);;Parts list (*.csv);;Zome model (*.zome.json)");
+    if (!path.isEmpty()) exportModel(model, path);
+  });
+  emit addToolbox(QStringLiteral("Rationalize"), toolbox_);
+  emit addPickMode(kSeedMode);
+
+  // Every script slot, described with the parameter table's words.
+  auto describe = [this](const char* slot, const QString& text, QStringList params = {}, QStringList descr = {}) {
+    emit setSlotDescription(QString::fromLatin1(slot), text, params, descr);
+  };
+  QString names;
+  for (const zome::Parameter& p : zome::parameters()) names += QString("%1%2").arg(names.isEmpty() ? "" : ", ", p.name);
+  describe("setParameter(QString,double)", "Set an engine or run parameter by name (" + names + ")",
+           {"name", "value"}, {"parameter name", "value within the parameter's range"});
+  describe("parameter(QString)", "Current value of a parameter (NaN for an unknown name)", {"name"}, {"parameter name"});
+  describe("setFaces(int)", QString::fromStdString(zome::parameter("faces").describe()), {"faces"}, {"panel count"});
+  describe("setScale(double)", QString::fromStdString(zome::parameter("scale").describe()), {"b0"}, {"world length"});
+  describe("setHeight(double)", QString::fromStdString(zome::parameter("heightMetres").describe()), {"metres"},
+           {"real height in metres"});
+  describe("setWidth(double)", QString::fromStdString(zome::parameter("widthMetres").describe()), {"metres"},
+           {"real width in metres"});
+  describe("setSeedVertex(int,int)", "Seed the growth at a vertex of the ORIGINAL surface (as zome rationalize --seed-vertex)",
+           {"surfaceId", "vertex"}, {"surface object id", "vertex index of the input file"});
+  describe("seedVertex(int)", "The chosen seed vertex, -1 for the harmonic centre", {"surfaceId"}, {"surface object id"});
+  describe("harmonicCentreVertex(int)", "The ORIGINAL vertex nearest the harmonic centre (the default seed)",
+           {"surfaceId"}, {"surface object id"});
+  describe("setSeedCentre(int)", "Seed at the harmonic centre (the default)", {"surfaceId"}, {"surface object id"});
+  describe("showField(int)", "Colour the surface by the harmonic field G of its seed", {"surfaceId"},
+           {"surface object id"});
+  describe("grow(int)", "Grow a model over the surface with the current parameters; returns the model id (-1 on failure)",
+           {"surfaceId"}, {"surface object id"});
+  describe("start(int)", "Prepare an empty growth over the surface; returns the model id", {"surfaceId"},
+           {"surface object id"});
+  describe("step(int,int)", "Make n growth steps (segment fills attempted); returns the fills committed by them",
+           {"modelId", "n"}, {"model object id from start()", "number of steps"});
+  describe("finish(int)", "Grow to the end, wait for the other tries and keep the best", {"modelId"},
+           {"model object id"});
+  describe("pause()", "Pause the live growth (false when none runs)");
+  describe("resume()", "Resume the live growth (false when none runs)");
+  describe("cancel()", "Stop the live growth at a valid partial model (false when none runs)");
+  describe("reset()", "Stop the live growth and forget unfinished growths and overlays");
+  describe("report(int)", "The JSON text zome rationalize --report writes for this model", {"modelId"},
+           {"model object id"});
+  describe("modelJson(int)", "The model as .zome.json text", {"modelId"}, {"model object id"});
+  describe("chosenTry(int)", "Which try won (0 = the one shown live)", {"modelId"}, {"model object id"});
+  describe("showDistance(int)", "Colour the model's surface by its distance to the model", {"modelId"},
+           {"model object id"});
+  describe("exportModel(int,QString)", "Save the model through the export plugins (.vZome, .csv, ...)",
+           {"modelId", "path"}, {"model object id", "output file"});
+}
+
+// ---------------------------------------------------------------------------------------------
+void RationalizePlugin::fail(const QString& message) { emit log(LOGERR, "zomerationalize: " + message); }
+
+RationalizePlugin::SurfaceState* RationalizePlugin::surfaceState(int surfaceId) {
+  if (!PluginFunctions::surface(surfaceId)) {
+    fail(QString("no surface with id %1").arg(surfaceId));
+    return nullptr;
+  }
+  auto& s = surfaces_[surfaceId];
+  if (!s) s = std::make_unique<SurfaceState>();
+  return s.get();
+}
+
+RationalizePlugin::Run* RationalizePlugin::run(int modelId) {
+  auto it = runs_.find(modelId);
+  return it == runs_.end() ? nullptr : it->second.get();
+}
+
+int RationalizePlugin::currentSurface() {
+  if (PluginFunctions::surface(currentSurface_)) return currentSurface_;
+  const std::vector<int> ids = PluginFunctions::objectIds(DATA_SURFACE);
+  return ids.empty() ? -1 : ids.back();
+}
+
+int RationalizePlugin::latestModel() { return runs_.empty() ? -1 : runs_.rbegin()->first; }
+
+bool RationalizePlugin::runJob(const QString& description, const std::function<void(studio::Job&)>& work) {
+  if (job_) {
+    fail("busy: " + job_->description() + " is still running");
+    return false;
+  }
+  auto* job = new studio::Job(QString("zomerationalize-%1").arg(++jobCounter_), description, work, this);
+  job->relayTo(this);
+  job_ = job;
+  bridge_->resetCancel();
+  bridge_->setJob(job);
+  const bool ok = job->waitForFinished();
+  bridge_->setJob(nullptr);
+  const QString error = job->errorText();
+  const bool cancelled = job->state() == studio::Job::State::Cancelled;
+  job_ = nullptr;
+  delete job;  // ended: its thread has returned (a deleteLater could outlive the job registry at exit)
+  if (!ok && !cancelled) fail(description + ": " + error);
+  return ok || cancelled;
+}
+
+void RationalizePlugin::finishUnfinished(const zome::Session* session) {
+  // A session's seed cannot change under an unfinished growth: stop those (their partial models stay).
+  for (auto& [id, r] : runs_)
+    if (r->session.get() == session && !r->growth->finished()) {
+      r->growth->cancel();
+      try {
+        r->growth->finish();
+      } catch (const std::exception& e) {
+        fail(QString("model %1: %2").arg(id).arg(e.what()));
+      }
+      showResult(id);
+    }
+}
+
+std::shared_ptr<zome::Session> RationalizePlugin::prepare(int surfaceId) {
+  SurfaceState* s = surfaceState(surfaceId);
+  if (!s) return nullptr;
+  try {
+    options_.validate();
+  } catch (const std::exception& e) {
+    fail(e.what());
+    return nullptr;
+  }
+  // Another scale needs another session (the surface is prepared for b0); a new seed does not.
+  if (!s->session || !s->session->sameScale(options_)) {
+    const zome::TriMesh& mesh = PluginFunctions::surface(surfaceId)->mesh;
+    std::shared_ptr<zome::Session> made;
+    const zome::RationalizeOptions o = options_;
+    if (!runJob("Preparing the surface", [&](studio::Job&) { made = std::make_shared<zome::Session>(mesh, o); }) ||
+        !made)
+      return nullptr;
+    s->session = made;
+  }
+  zome::Session& session = *s->session;
+  const bool sameSeed = s->seed < 0 ? session.seedKind() == zome::SeedKind::Centre : session.seedVertex() == s->seed;
+  if (!sameSeed) {
+    finishUnfinished(&session);
+    try {
+      if (s->seed < 0) session.setSeedCentre();
+      else session.setSeedVertex(s->seed);
+    } catch (const std::exception& e) {
+      fail(e.what());
+      return nullptr;
+    }
+  }
+  showSeedMarkers(surfaceId);
+  return s->session;
+}
+
+// ---------------------------------------------------------------------------------------------
+bool RationalizePlugin::setParameter(QString name, double value) {
+  try {
+    zome::setParameter(options_, name.toStdString(), value);
+  } catch (const std::exception& e) {
+    fail(e.what());
+    return false;
+  }
+  emit scriptInfo(QString("zomerationalize.setParameter(\"%1\", %2)").arg(name).arg(value));
+  updateToolbox();
+  return true;
+}
+
+double RationalizePlugin::parameter(QString name) {
+  const zome::Parameter* p = zome::findParameter(name.toStdString());
+  if (!p) {
+    fail("unknown parameter '" + name + "' (known: " +
+         QString::fromStdString(zome::parameterNames(zome::ParameterScope::Grow) + ", " +
+                                zome::parameterNames(zome::ParameterScope::Run)) +
+         ")");
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  return p->get(options_);
+}
+
+namespace {
+// One scale request at a time: the others go back to "not given".
+bool setSize(zome::RationalizeOptions& o, const char* name, double value, std::string* error) {
+  zome::RationalizeOptions t = o;
+  t.faces = t.scale = t.heightMetres = t.widthMetres = 0;
+  try {
+    zome::parameter(name).check(value, name, /*allowZero=*/false);
+    zome::setParameter(t, name, value);
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return false;
+  }
+  o = t;
+  return true;
+}
+}  // namespace
+
+bool RationalizePlugin::setFaces(int faces) {
+  std::string error;
+  if (!setSize(options_, "faces", faces, &error)) return fail(QString::fromStdString(error)), false;
+  emit scriptInfo(QString("zomerationalize.setFaces(%1)").arg(faces));
+  updateToolbox();
+  return true;
+}
+
+bool RationalizePlugin::setScale(double b0) {
+  std::string error;
+  if (!setSize(options_, "scale", b0, &error)) return fail(QString::fromStdString(error)), false;
+  emit scriptInfo(QString("zomerationalize.setScale(%1)").arg(b0));
+  updateToolbox();
+  return true;
+}
+
+bool RationalizePlugin::setHeight(double metres) {
+  std::string error;
+  if (!setSize(options_, "heightMetres", metres, &error)) return fail(QString::fromStdString(error)), false;
+  emit scriptInfo(QString("zomerationalize.setHeight(%1)").arg(metres));
+  updateToolbox();
+  return true;
+}
+
+bool RationalizePlugin::setWidth(double metres) {
+  std::string error;
+  if (!setSize(options_, "widthMetres", metres, &error)) return fail(QString::fromStdString(error)), false;
+  emit scriptInfo(QString("zomerationalize.setWidth(%1)").arg(metres));
+  updateToolbox();
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------------
+bool RationalizePlugin::setSeedVertex(int surfaceId, int vertex) {
+  SurfaceState* s = surfaceState(surfaceId);
+  if (!s) return false;
+  const long n = (long)PluginFunctions::surface(surfaceId)->mesh.n_vertices();
+  if (vertex < 0 || vertex >= n) {
+    fail(QString("seed vertex %1 is out of range (the surface has %2 vertices)").arg(vertex).arg(n));
+    return false;
+  }
+  s->seed = vertex;
+  currentSurface_ = surfaceId;
+  emit scriptInfo(QString("zomerationalize.setSeedVertex(%1, %2)").arg(surfaceId).arg(vertex));
+  showSeedMarkers(surfaceId);
+  if (toolbox_) toolbox_->setSeedText(QString("seed: vertex %1").arg(vertex));
+  if (toolbox_ && toolbox_->fieldShown()) showField(surfaceId);
+  return true;
+}
+
+int RationalizePlugin::seedVertex(int surfaceId) {
+  SurfaceState* s = surfaceState(surfaceId);
+  return s ? (int)s->seed : -1;
+}
+
+bool RationalizePlugin::setSeedCentre(int surfaceId) {
+  SurfaceState* s = surfaceState(surfaceId);
+  if (!s) return false;
+  s->seed = -1;
+  emit scriptInfo(QString("zomerationalize.setSeedCentre(%1)").arg(surfaceId));
+  showSeedMarkers(surfaceId);
+  if (toolbox_) toolbox_->setSeedText("seed: harmonic centre");
+  return true;
+}
+
+int RationalizePlugin::harmonicCentreVertex(int surfaceId) {
+  auto session = prepare(surfaceId);
+  return session ? (int)session->harmonicCentreVertex() : -1;
+}
+
+bool RationalizePlugin::showField(int surfaceId) {
+  auto session = prepare(surfaceId);
+  if (!session) return false;
+  std::vector<double> g;
+  if (!runJob("Harmonic field", [&](studio::Job&) { g = session->field(); })) return false;
+  auto* s = PluginFunctions::surface(surfaceId);
+  s->vertexColors = colourMap(g, 1.0);
+  emit updatedObject(surfaceId);
+  emit updateView();
+  return true;
+}
+
+void RationalizePlugin::showSeedMarkers(int surfaceId) {
+  auto* surface = PluginFunctions::surface(surfaceId);
+  SurfaceState* s = surfaces_.count(surfaceId) ? surfaces_[surfaceId].get() : nullptr;
+  if (!surface || !s) return;
+  studio::Overlay& o = surface->overlays[kSeed];
+  o.clear();
+  if (s->session) o.points.push_back({s->session->harmonicCentre(), 9, {0.2f, 0.4f, 1.0f, 1.0f}});
+  if (s->seed >= 0) {
+    const auto p = surface->mesh.point(zome::TriMesh::VertexHandle((int)s->seed));
+    o.points.push_back({Eigen::Vector3d(p[0], p[1], p[2]), 11, {1.0f, 0.15f, 0.1f, 1.0f}});
+  } else if (s->session) {
+    o.points.push_back({s->session->startPoint(), 11, {1.0f, 0.15f, 0.1f, 1.0f}});
+  }
+  emit updatedObject(surfaceId);
+}
+
+void RationalizePlugin::slotMouseEvent(QMouseEvent* event) {
+  if (PluginFunctions::actionMode() != studio::ActionMode::Picking || PluginFunctions::pickMode() != kSeedMode) return;
+  if (event->type() != QEvent::MouseButtonPress || event->button() != Qt::LeftButton) return;
+  const studio::PickResult hit = PluginFunctions::pick(event->pos());
+  auto* surface = hit.hit() ? PluginFunctions::surface(hit.objectId) : nullptr;
+  if (!surface) return;
+  // The seed is a vertex of the ORIGINAL mesh: the picked vertex, or the one nearest the hit point.
+  const long v = hit.kind == studio::PickKind::SurfaceVertex ? hit.index : zome::nearestVertex(surface->mesh, hit.worldPoint);
+  if (v >= 0) setSeedVertex(hit.objectId, (int)v);
+}
+
+void RationalizePlugin::slotPickModeChanged(const std::string& mode) {
+  if (toolbox_) toolbox_->setPicking(mode == kSeedMode && PluginFunctions::actionMode() == studio::ActionMode::Picking);
+}
+
+// ---------------------------------------------------------------------------------------------
+int RationalizePlugin::start(int surfaceId) {
+  auto session = prepare(surfaceId);
+  if (!session) return -1;
+  auto r = std::make_unique<Run>();
+  r->surfaceId = surfaceId;
+  r->session = session;
+  try {
+    r->growth = session->start(options_, bridge_);
+  } catch (const std::exception& e) {
+    fail(e.what());
+    return -1;
+  }
+  zome::ZomeModel empty = r->growth->snapshot().model;
+  const QString surfaceName = PluginFunctions::surface(surfaceId)->name;
+  const int id = PluginFunctions::addZomeModel(std::move(empty), surfaceName + " (Zome)", surfaceId);
+  runs_[id] = std::move(r);
+  currentSurface_ = surfaceId;
+  emit scriptInfo(QString("zomerationalize.start(%1)").arg(surfaceId));
+  return id;
+}
+
+int RationalizePlugin::step(int modelId, int n) {
+  Run* r = run(modelId);
+  if (!r) return fail(QString("no growth with model id %1 (use start())").arg(modelId)), -1;
+  if (r->growth->finished()) return 0;
+  const long before = r->growth->stats().fills;
+  zome::Growth* g = r->growth.get();
+  haveSegment_ = false;
+  if (!runJob(QString("Step %1").arg(n), [g, n](studio::Job&) { g->step((long)n); })) return -1;
+  showSnapshot(*r);
+  emit scriptInfo(QString("zomerationalize.step(%1, %2)").arg(modelId).arg(n));
+  return (int)(r->growth->stats().fills - before);
+}
+
+bool RationalizePlugin::finish(int modelId) {
+  Run* r = run(modelId);
+  if (!r) return fail(QString("no growth with model id %1").arg(modelId)), false;
+  zome::Growth* g = r->growth.get();
+  live_ = g;
+  liveModel_ = modelId;
+  refresh_.start();
+  updateToolbox();
+  const bool ok = runJob("Growing", [g](studio::Job& job) {
+    // Job progress: committed fills of the observed try, read by the host's status bar.
+    (void)job;
+    g->finish();
+  });
+  refresh_.stop();
+  live_ = nullptr;
+  liveModel_ = -1;
+  if (ok && g->finished()) showResult(modelId);
+  updateToolbox();
+  emit scriptInfo(QString("zomerationalize.finish(%1)").arg(modelId));
+  return ok && g->finished();
+}
+
+int RationalizePlugin::grow(int surfaceId) {
+  const int id = start(surfaceId);
+  if (id < 0) return -1;
+  if (!finish(id)) return -1;
+  emit scriptInfo(QString("zomerationalize.grow(%1)").arg(surfaceId));
+  return id;
+}
+
+bool RationalizePlugin::pause() {
+  if (!live_) return false;
+  live_->pause();
+  updateToolbox();
+  return true;
+}
+
+bool RationalizePlugin::resume() {
+  if (!live_) return false;
+  live_->resume();
+  updateToolbox();
+  return true;
+}
+
+bool RationalizePlugin::cancel() {
+  if (!live_) return false;
+  live_->cancel();
+  return true;
+}
+
+bool RationalizePlugin::reset() {
+  if (live_) live_->cancel();
+  for (auto& [id, s] : surfaces_)
+    if (s->session) finishUnfinished(s->session.get());
+  for (int id : PluginFunctions::objectIds(DATA_ALL))
+    if (auto* o = PluginFunctions::getObject(id)) {
+      o->overlays.erase(kFront);
+      o->overlays.erase(kSegment);
+      emit updatedObject(id);
+    }
+  emit updateView();
+  return true;
+}
+
+void RationalizePlugin::canceledJob(QString jobId) {
+  if (job_ && job_->id() == jobId) {
+    job_->cancel();
+    if (live_) live_->cancel();
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+void RationalizePlugin::refreshLive() {
+  Run* r = run(liveModel_);
+  if (!r || !live_) return;
+  showSnapshot(*r);
+}
+
+void RationalizePlugin::showSnapshot(Run& r) {
+  int id = -1;
+  for (auto& [k, v] : runs_)
+    if (v.get() == &r) id = k;
+  auto* object = PluginFunctions::zomeModel(id);
+  if (!object) return;
+  const zome::GrowthSnapshot snap = r.growth->snapshot();
+  if (snap.version == r.shownVersion) return;
+  r.shownVersion = snap.version;
+  object->model = snap.model;
+  // The front (yellow) and the segment being filled (orange, its first strut thick: the active strut).
+  const zome::Transform& t = snap.model.transform;
+  studio::Overlay& front = object->overlays[kFront];
+  front.clear();
+  for (size_t i = 0; i < snap.front.size(); ++i)
+    front.segments.push_back(
+        {t.apply(snap.front[i]), t.apply(snap.front[(i + 1) % snap.front.size()]), 2, {1.0f, 0.85f, 0.1f, 1.0f}});
+  studio::Overlay& seg = object->overlays[kSegment];
+  seg.clear();
+  if (haveSegment_ && !snap.done) {
+    const auto& p = lastSegment_.positions;
+    for (size_t i = 0; i + 1 < p.size(); ++i)
+      seg.segments.push_back({t.apply(p[i]), t.apply(p[i + 1]), i == 0 ? 6.0f : 3.0f, {1.0f, 0.45f, 0.0f, 1.0f}});
+  }
+  if (toolbox_)
+    toolbox_->setStatus(QString("%1: %2 faces, %3 fills, front %4, fixes %5")
+                            .arg(live_ && live_->paused() ? "paused" : (snap.done ? "done" : "growing"))
+                            .arg(snap.model.panels.size())
+                            .arg(snap.stats.fills)
+                            .arg(snap.front.size())
+                            .arg(snap.stats.repairs));
+  emit updatedObject(id);
+  emit updateView();
+}
+
+void RationalizePlugin::showResult(int modelId) {
+  Run* r = run(modelId);
+  auto* object = PluginFunctions::zomeModel(modelId);
+  if (!r || !object || !r->growth->finished()) return;
+  const zome::RationalizeResult& res = r->growth->result();
+  object->model = res.model;
+  object->overlays.erase(kFront);
+  object->overlays.erase(kSegment);
+  const nlohmann::json& rep = res.report;
+  const QString figures =
+      QString("%1 faces (%2 triangles, %3 quads, quad:tri %4), coverage %5 %, mean distance %6 b0, "
+              "sheets %7, %8 fixes, stop: %9; try %10 of %11 won")
+          .arg(rep["faces"].get<long>())
+          .arg(rep["triangles"].get<int>())
+          .arg(rep["quads"].get<int>())
+          .arg(rep["quadToTri"].get<double>(), 0, 'f', 2)
+          .arg(100 * res.metrics.coverage, 0, 'f', 1)
+          .arg(res.metrics.meanDistance, 0, 'f', 3)
+          .arg(res.metrics.sheets, 0, 'f', 2)
+          .arg(rep["fixes"].get<int>())
+          .arg(QString::fromStdString(res.stats.stopReason))
+          .arg(res.chosenTry)
+          .arg(r->growth->tries());
+  if (toolbox_) {
+    toolbox_->setFigures(figures);
+    toolbox_->setStatus("done");
+  }
+  emit log(LOGINFO, "zomerationalize: " + figures);
+  emit updatedObject(modelId);
+  emit updateView();
+  if (toolbox_ && toolbox_->distanceShown()) showDistance(modelId);
+}
+
+QString RationalizePlugin::report(int modelId) {
+  Run* r = run(modelId);
+  if (!r || !r->growth->finished()) return fail(QString("model %1 has no finished growth").arg(modelId)), QString();
+  nlohmann::json rep = r->growth->result().report;
+  rep["check"] = zome::checkModel(r->growth->result().model).toJson();  // as `zome rationalize --report`
+  return QString::fromStdString(rep.dump(2));
+}
+
+QString RationalizePlugin::modelJson(int modelId) {
+  auto* object = PluginFunctions::zomeModel(modelId);
+  if (!object) return fail(QString("no Zome model with id %1").arg(modelId)), QString();
+  return QString::fromStdString(zome::io::modelToText(object->model));
+}
+
+int RationalizePlugin::chosenTry(int modelId) {
+  Run* r = run(modelId);
+  return r && r->growth->finished() ? r->growth->chosenTry() : -1;
+}
+
+bool RationalizePlugin::showDistance(int modelId) {
+  auto* object = PluginFunctions::zomeModel(modelId);
+  Run* r = run(modelId);
+  auto* surface = object ? PluginFunctions::surface(object->sourceSurfaceId) : nullptr;
+  if (!object || !surface) return fail(QString("model %1 has no source surface").arg(modelId)), false;
+  std::vector<double> d;
+  const zome::ZomeModel model = object->model;
+  const zome::TriMesh& mesh = surface->mesh;
+  if (!runJob("Distance to the model", [&](studio::Job&) { d = zome::surfaceToModelDistances(mesh, model); }))
+    return false;
+  // Red at half a b0 or more: where the model leaves the surface uncovered.
+  const double b0 = r ? r->session->b0World() : 1.0;
+  surface->vertexColors = colourMap(d, 0.5 * b0);
+  emit updatedObject(surface->id());
+  emit updateView();
+  return true;
+}
+
+bool RationalizePlugin::exportModel(int modelId, QString path) {
+  if (!PluginFunctions::zomeModel(modelId)) return fail(QString("no Zome model with id %1").arg(modelId)), false;
+  // The host saves through the file plugin whose filters match the extension (Plugin-ZomeExport).
+  emit save(modelId, path);
+  emit scriptInfo(QString("zomerationalize.exportModel(%1, \"%2\")").arg(modelId).arg(path));
+  return QFileInfo::exists(path);
+}
+
+void RationalizePlugin::objectDeleted(int id) {
+  auto it = runs_.find(id);
+  if (it != runs_.end()) {
+    if (live_ == it->second->growth.get()) return;  // the job still drives it; the run ends with it
+    runs_.erase(it);
+  }
+  surfaces_.erase(id);
+}
+
+void RationalizePlugin::slotAllCleared() {
+  if (live_) live_->cancel();
+  if (!live_) {
+    runs_.clear();
+    surfaces_.clear();
+  }
+}
+
+void RationalizePlugin::updateToolbox() {
+  if (!toolbox_) return;
+  toolbox_->showOptions(options_);
+  toolbox_->setGrowing(live_ != nullptr, live_ && live_->paused());
+}

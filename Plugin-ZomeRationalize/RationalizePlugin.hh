@@ -1,0 +1,154 @@
+#pragma once
+/// @file RationalizePlugin.hh
+/// Plugin-ZomeRationalize: pick a seed on a surface, grow a Zome model live, step through fills.
+/// Everything geometric is libzome's (zome::Session / zome::Growth); this plugin turns widgets and
+/// script calls into zome::RationalizeOptions, drives the growth on a studio::Job and shows the
+/// growth's snapshots and events. Buttons call the script slots (one code path).
+#include <atomic>
+#include <map>
+#include <memory>
+#include <string>
+
+#include <QObject>
+#include <QString>
+#include <QStringList>
+#include <QTimer>
+
+#include "studio/BasePlugin/BaseInterface.hh"
+#include "studio/BasePlugin/LoadSaveInterface.hh"
+#include "studio/BasePlugin/LoggingInterface.hh"
+#include "studio/BasePlugin/MouseInterface.hh"
+#include "studio/BasePlugin/PickingInterface.hh"
+#include "studio/BasePlugin/ProcessInterface.hh"
+#include "studio/BasePlugin/ScriptInterface.hh"
+#include "studio/BasePlugin/StatusbarInterface.hh"
+#include "studio/BasePlugin/ToolboxInterface.hh"
+#include "zome/events.hpp"
+#include "zome/rationalize.hpp"
+
+namespace zome {
+class Session;
+class Growth;
+}  // namespace zome
+namespace studio {
+class EngineBridge;
+class Job;
+}  // namespace studio
+class RationalizeToolbox;
+
+class RationalizePlugin : public QObject,
+                          BaseInterface,
+                          ToolboxInterface,
+                          LoggingInterface,
+                          PickingInterface,
+                          MouseInterface,
+                          ProcessInterface,
+                          ScriptInterface,
+                          StatusbarInterface,
+                          LoadSaveInterface {
+  Q_OBJECT
+  Q_INTERFACES(BaseInterface ToolboxInterface LoggingInterface PickingInterface MouseInterface ProcessInterface
+                   ScriptInterface StatusbarInterface LoadSaveInterface)
+  Q_PLUGIN_METADATA(IID "org.libzome.studio.Plugin-ZomeRationalize")
+
+public:
+  RationalizePlugin();
+  ~RationalizePlugin() override;
+  QString name() override { return QStringLiteral("ZomeRationalize"); }
+  QString description() override { return QStringLiteral("Grow a Zome model over a surface: seed, live growth, steps"); }
+
+signals:
+  void updateView() override;
+  void updatedObject(int objectId) override;
+  void setSlotDescription(QString slotName, QString slotDescription, QStringList parameters,
+                          QStringList descriptions) override;
+  void addToolbox(QString name, QWidget* widget) override;
+  void log(Logtype type, QString message) override;
+  void log(QString message) override;
+  void addPickMode(const std::string& mode) override;
+  void startJob(QString jobId, QString description, int min, int max, bool blocking) override;
+  void setJobState(QString jobId, int value) override;
+  void finishJob(QString jobId) override;
+  void scriptInfo(QString functionName) override;
+  void showStatusMessage(QString message, int timeout) override;
+  void save(int id, QString filename) override;
+
+private slots:
+  void initializePlugin() override;
+  void pluginsInitialized() override;
+  void slotMouseEvent(QMouseEvent* event) override;
+  void slotPickModeChanged(const std::string& mode) override;
+  void canceledJob(QString jobId) override;
+  void objectDeleted(int id) override;
+  void slotAllCleared() override;
+
+public slots:
+  void noguiSupported() {}
+  QString version() override { return QStringLiteral("1.0"); }
+
+  // ---- parameters (names of zome::parameters())
+  bool setParameter(QString name, double value);
+  double parameter(QString name);
+  bool setFaces(int faces);
+  bool setScale(double b0);
+  bool setHeight(double metres);
+  bool setWidth(double metres);
+
+  // ---- seed
+  bool setSeedVertex(int surfaceId, int vertex);
+  /// The chosen seed vertex of the surface, -1 for the harmonic centre (the default).
+  int seedVertex(int surfaceId);
+  int harmonicCentreVertex(int surfaceId);
+  bool setSeedCentre(int surfaceId);
+  /// Colour map of G of the current seed on the surface.
+  bool showField(int surfaceId);
+
+  // ---- growth
+  int grow(int surfaceId);
+  int start(int surfaceId);
+  int step(int modelId, int n);
+  bool finish(int modelId);
+  bool pause();
+  bool resume();
+  bool cancel();
+  bool reset();
+
+  // ---- results
+  QString report(int modelId);
+  QString modelJson(int modelId);
+  int chosenTry(int modelId);
+  bool showDistance(int modelId);
+  bool exportModel(int modelId, QString path);
+
+private:
+  struct SurfaceState;
+  struct Run;
+  SurfaceState* surfaceState(int surfaceId);
+  /// The surface's session at the current scale with its seed applied (prepared on a Job).
+  std::shared_ptr<zome::Session> prepare(int surfaceId);
+  Run* run(int modelId);
+  bool runJob(const QString& description, const std::function<void(studio::Job&)>& work);
+  void finishUnfinished(const zome::Session* session);
+  void refreshLive();
+  void showSnapshot(Run& r);
+  void showResult(int modelId);
+  void showSeedMarkers(int surfaceId);
+  void updateToolbox();
+  void fail(const QString& message);
+  int currentSurface();
+  int latestModel();
+
+  zome::RationalizeOptions options_;
+  std::map<int, std::unique_ptr<SurfaceState>> surfaces_;
+  std::map<int, std::unique_ptr<Run>> runs_;
+  RationalizeToolbox* toolbox_ = nullptr;
+  studio::EngineBridge* bridge_ = nullptr;
+  zome::Growth* live_ = nullptr;  // the growth a job is driving now (GUI thread reads)
+  int liveModel_ = -1;
+  studio::Job* job_ = nullptr;
+  QTimer refresh_;
+  int jobCounter_ = 0;
+  int currentSurface_ = -1;
+  zome::SegmentEvent lastSegment_;
+  bool haveSegment_ = false;
+};
