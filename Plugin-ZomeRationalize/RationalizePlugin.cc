@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMouseEvent>
@@ -174,6 +175,8 @@ void RationalizePlugin::pluginsInitialized() {
   describe("chosenTry(int)", "Which try won (0 = the one shown live)", {"modelId"}, {"model object id"});
   describe("showDistance(int)", "Colour the model's surface by its distance to the model", {"modelId"},
            {"model object id"});
+  describe("listSurfaces(QString)", "The surface files (.obj .off .ply .stl) of a folder, sorted", {"folder"},
+           {"folder path"});
   describe("exportModel(int,QString)", "Save the model through the export plugins (.vZome, .csv, ...)",
            {"modelId", "path"}, {"model object id", "output file"});
 }
@@ -652,6 +655,15 @@ bool RationalizePlugin::exportModel(int modelId, QString path) {
   emit save(modelId, path);
   emit scriptInfo(QString("zomerationalize.exportModel(%1, \"%2\")").arg(modelId).arg(path));
   return QFileInfo::exists(path);
+}
+
+QStringList RationalizePlugin::listSurfaces(QString folder) {
+  QDir dir(folder);
+  if (!dir.exists()) return fail("no folder " + folder), QStringList();
+  QStringList files;
+  for (const QString& f : dir.entryList({"*.obj", "*.off", "*.ply", "*.stl"}, QDir::Files, QDir::Name))
+    files << dir.absoluteFilePath(f);
+  return files;
 }
 
 void RationalizePlugin::objectDeleted(int id) {

@@ -119,6 +119,8 @@ public slots:
   int chosenTry(int modelId);
   bool showDistance(int modelId);
   bool exportModel(int modelId, QString path);
+  /// The surface files (.obj .off .ply .stl) of a folder, sorted (scripts have no directory listing).
+  QStringList listSurfaces(QString folder);
 
 private:
   struct SurfaceState;
