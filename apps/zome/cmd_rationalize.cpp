@@ -4,7 +4,9 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -15,7 +17,9 @@
 #include "zome/io/model_json.hpp"
 #include "zome/io/physical.hpp"
 #include "zome/mesh_io.hpp"
+#include "zome/observer_fan.hpp"
 #include "zome/rationalize.hpp"
+#include "zome/trace.hpp"
 
 namespace zome::cli {
 
@@ -72,13 +76,56 @@ void applySettings(const std::string& list, GrowOptions& grow) {
   }
 }
 
+// --trace T.jsonl: one recorder per try, each streaming to its own part file; the chosen try's
+// file becomes T.jsonl (the trace must describe the model that is written), the others go.
+class TraceFiles {
+public:
+  TraceFiles(const std::string& path, int tries) : path_(path) {
+    for (int k = 0; k < tries; ++k) {
+      parts_.push_back(path + (tries == 1 ? std::string() : ".try" + std::to_string(k)) + ".part");
+      files_.push_back(std::make_unique<std::ofstream>(parts_.back(), std::ios::binary | std::ios::trunc));
+      if (!*files_.back()) {
+        discard();
+        throw InputError("--trace: cannot write " + parts_.back());
+      }
+      recorders_.push_back(std::make_unique<TraceRecorder>(files_.back().get(), false));
+    }
+  }
+  ~TraceFiles() { discard(); }
+  TraceRecorder* recorder(int k) { return recorders_[k].get(); }
+  /// Keeps try `chosen`'s trace as the file; throws InputError if a file could not be written.
+  void keep(int chosen) {
+    for (size_t k = 0; k < files_.size(); ++k) {
+      recorders_[k]->flush();
+      files_[k]->close();
+      if (!*files_[k] && (int)k == chosen) throw InputError("--trace: writing " + parts_[k] + " failed (disk full?)");
+    }
+    if (std::rename(parts_[chosen].c_str(), path_.c_str()) != 0)
+      throw InputError("--trace: cannot rename " + parts_[chosen] + " to " + path_);
+    parts_[chosen].clear();
+    discard();
+  }
+
+private:
+  void discard() {
+    for (const std::string& p : parts_)
+      if (!p.empty()) std::remove(p.c_str());
+    parts_.clear();
+  }
+  std::string path_;
+  std::vector<std::string> parts_;
+  std::vector<std::unique_ptr<std::ofstream>> files_;
+  std::vector<std::unique_ptr<TraceRecorder>> recorders_;
+};
+
 }  // namespace
 
 int runRationalize(int argc, char** argv) {
   Args args(argc, argv,
             "zome rationalize INPUT -o MODEL.zome.json [--faces N | --scale L | --height LEN | --width LEN]\n"
             "                 [--seed-vertex I | --seed X,Y,Z]\n"
-            "                 [--alpha A] [--max-depth D] [--tries K] [--threads T] [--time-limit S] [--report REPORT.json]\n\n"
+            "                 [--alpha A] [--max-depth D] [--tries K] [--threads T] [--time-limit S] [--report REPORT.json]\n"
+            "                 [--trace TRACE.jsonl]\n\n"
             "Grows a Zome model over a disk-topology surface (harmonic advancing front with optimal segment\n"
             "fills, [Zimmer et al. 2014]). Ctrl-C or the time limit still writes a valid partial model.\n"
             "Exit 0 on success, 2 for bad options, 3 for an unusable input, 4 for anything else.",
@@ -95,6 +142,8 @@ int runRationalize(int argc, char** argv) {
              {"--threads", "T", "threads for candidate evaluation (default: all; the result does not depend on it)"},
              {"--time-limit", "S", "stop after S seconds and write the partial model (default: none)"},
              {"--report", "REPORT", "write the report (figures, parameters, error) as JSON"},
+             {"--trace", "TRACE", "write the search trace, one JSON line per segment fill and repair (every candidate; "
+                                  "large and slower, see docs/engine.md)"},
              {"--set", "K=V,...", "engine parameters by name, e.g. maxNodeDistance=0.5,maxBranching=6 (see docs/engine.md)"},
              {"--quiet", "", "no progress line"}},
             1, 1);
@@ -178,16 +227,24 @@ int runRationalize(int argc, char** argv) {
   }
 
   ProgressLine progress(args.has("--quiet"));
+  std::unique_ptr<TraceFiles> trace;
+  if (auto t = args.value("--trace")) {
+    if (t->empty()) throw OptionsError("--trace expects a file name");
+    trace = std::make_unique<TraceFiles>(*t, opt.tries);
+    opt.tryObserver = [&trace](int k) -> Observer* { return trace->recorder(k); };
+  }
+  ObserverFan observers({&progress, trace ? trace->recorder(0) : nullptr});
   gInterrupted.store(false);
   auto previous = std::signal(SIGINT, onInterrupt);
   RationalizeResult r;
   try {
-    r = rationalize(mesh, opt, &progress);
+    r = rationalize(mesh, opt, &observers);
   } catch (...) {
     std::signal(SIGINT, previous);
     throw;
   }
   std::signal(SIGINT, previous);
+  if (trace) trace->keep(r.chosenTry);
 
   if (r.model.panels.empty()) {
     error("no panel was grown (" + r.stats.stopReason + "): nothing written");

@@ -6,8 +6,10 @@
 /// coordinates (and node/panel ids of the engine's working state, stable for the whole run) so an
 /// observer never needs to query the engine to draw what happened.
 ///
-/// Candidate-level events (candidateTried) can number millions per run: they are delivered only
-/// when wantsCandidates() returns true, so observers that do not ask pay nothing.
+/// Candidate-level events (candidateTried, fillCompleted) can number millions per run: they are
+/// delivered only when wantsCandidates() returns true, so observers that do not ask pay nothing.
+/// Per step the order is: segmentChosen, candidateTried/fillCompleted…, fillSearched, then
+/// fillCommitted, or deadlock + repaired / repairRefused, and nodeFinished for finished nodes.
 #include <array>
 #include <string>
 #include <vector>
@@ -21,6 +23,14 @@ namespace zome {
 /// Kind of front segment being filled (paper §3.2).
 enum class SegmentKind { Convex, Concave };
 const char* segmentKindName(SegmentKind k);  ///< "convex", "concave"
+
+/// Which rule of §3.2 chose the segment for the popped node v.
+enum class SegmentRule {
+  Convex,               ///< v and both neighbours convex: the convex segment (prev, v, next)
+  ConvexBesideConcave,  ///< v convex beside a concave neighbour: that neighbour's concave segment
+  Concave,              ///< v concave: its concave segment, grown both ways while Σ A < 360°
+};
+const char* segmentRuleName(SegmentRule r);  ///< "convex", "convex-beside-concave", "concave"
 
 /// Why a candidate panel was not extended into a fill.
 enum class PruneReason {
@@ -48,11 +58,27 @@ struct SegmentEvent {
   std::vector<int> nodes;        ///< node ids u0 … u(n+1) in front order
   std::vector<GVec3> positions;  ///< their exact lattice positions
   std::vector<double> angles;    ///< front angle A (degrees) of each node
+  std::vector<double> g;         ///< harmonic field G(π(node)) of each node
+  SegmentRule rule = SegmentRule::Convex;
 };
+
+/// What a pruned candidate collided with (slot, strut, topology, overlap, intersection prunes).
+struct Collision {
+  enum class Kind { None, Panel, Node, Strut };
+  Kind kind = Kind::None;
+  /// Panel: {panel id, -1}; node: {node id, -1}; strut: its two node ids. -1 stands for an
+  /// element of the fill being built (not yet in the model).
+  std::array<int, 2> ids{{-1, -1}};
+  std::vector<GVec3> corners;  ///< the panel's corners, the node, or the strut's two ends
+  long candidate = -1;         ///< for an element of the fill being built: the candidate that placed it
+};
+const char* collisionKindName(Collision::Kind k);  ///< "none", "panel", "node", "strut"
 
 /// One candidate panel examined by OptFill (opt-in, see Observer::wantsCandidates).
 struct CandidateEvent {
   long step = 0;
+  long id = 0;                      ///< unique within the fill, in search order (0, 1, ...)
+  long parent = -1;                 ///< id of the accepted candidate one level up (-1 at depth 0)
   int depth = 0;                    ///< recursion level (0 = first panel of the fill)
   int strut = -1;                   ///< Strut::id() of the active strut the panel is placed on
   int placement = -1;               ///< index into PanelTable::placements(strut)
@@ -61,6 +87,39 @@ struct CandidateEvent {
   double cost = 0;                  ///< panel cost (NaN when not evaluated)
   double fillCost = 0;              ///< cost of the partial fill including this panel
   PruneReason reason = PruneReason::None;
+  Collision collidedWith;           ///< for slot/strut/topology/overlap/intersection prunes
+};
+
+/// A complete fill reached by the search (opt-in with the candidates).
+struct CompletedFillEvent {
+  long step = 0;
+  std::vector<long> candidates;  ///< ids of its panels' candidates, depth 0 first
+  double rawCost = 0;            ///< Σ panel cost
+  double minAngle = 0, maxAngle = 0;  ///< smallest / largest front angle of the new chain (degrees)
+  double penalty = 1;            ///< f(A_min) · f(A_max), the pointy-angle penalty
+  double cost = 0;               ///< rawCost · penalty
+  bool newBest = false;          ///< cheaper than every complete fill before it
+};
+
+/// Why candidates of a fill were counted without being examined one by one ("cut groups").
+enum class CutReason {
+  Cost,       ///< the rest of a level once the (sorted) cost bound was reached
+  Branching,  ///< the rest of a level after maxBranching valid candidates (GrowStats: "budget")
+  Budget,     ///< the search budget (fillBudget) was exhausted
+};
+const char* cutReasonName(CutReason r);  ///< "cost", "branching", "budget"
+constexpr int kNumCutReasons = 3;
+
+/// The search of one segment ended (every step, before fillCommitted / deadlock).
+struct SearchEvent {
+  long step = 0;
+  bool found = false;
+  double cost = 0, rawCost = 0;              ///< of the best fill (when found)
+  long candidates = 0;                       ///< candidates examined
+  std::array<long, kNumPruneReasons> pruned{};  ///< as added to GrowStats::pruned
+  std::array<long, kNumCutReasons> cuts{};   ///< counted in `pruned` but not reported one by one
+  std::vector<long> winner;                  ///< candidate ids of the best fill (opt-in with the candidates)
+  bool budgetExhausted = false;
 };
 
 /// A fill was committed to the model.
@@ -92,6 +151,17 @@ struct RepairEvent {
   int level = 1;                       ///< radius multiplier (1×, 2×, … the longest strut)
   std::vector<int> removedPanels;      ///< ids of the deleted panels
   std::vector<std::vector<GVec3>> removedCorners;  ///< their corners
+  std::vector<int> reopened;           ///< front nodes put back into the queue
+  std::vector<GVec3> reopenedPositions;
+};
+
+/// A deadlock whose repair was refused (the segment's nodes are then given up).
+struct RepairRefusedEvent {
+  long step = 0;
+  std::vector<int> segment;
+  Eigen::Vector3d where = Eigen::Vector3d::Zero();  ///< world centre of the segment
+  int level = 1;                       ///< the level the repair would have had
+  std::string reason;                  ///< "repair limit", "level limit" or "nothing to remove"
 };
 
 /// A front node that cannot be advanced further (the boundary rule or exhausted retries).
@@ -103,6 +173,9 @@ struct FinishedEvent {
   /// Distance from π(node) to ∂S along S, world units (+inf if the surface does not know it).
   /// Boundary finishes farther than kInteriorRimDistance · b0 inside are holes, not the rim.
   double rimDistance = 0;
+  Eigen::Vector3d where = Eigen::Vector3d::Zero();  ///< world position of the node
+  /// A hole left in the model: given up, or stopped farther than kInteriorRimDistance · b0 from ∂S.
+  bool interior = false;
 };
 /// Boundary finishes farther than this (in b0) from ∂S count as interior (GrowStats::finishedInterior).
 constexpr double kInteriorRimDistance = 2.0;
@@ -127,9 +200,14 @@ public:
 
   virtual void segmentChosen(const SegmentEvent&) {}
   virtual void candidateTried(const CandidateEvent&) {}
+  /// A complete fill reached by the search (only with wantsCandidates()).
+  virtual void fillCompleted(const CompletedFillEvent&) {}
+  /// The search of the step's segment ended (every step).
+  virtual void fillSearched(const SearchEvent&) {}
   virtual void fillCommitted(const FillEvent&) {}
   virtual void deadlock(const DeadlockEvent&) {}
   virtual void repaired(const RepairEvent&) {}
+  virtual void repairRefused(const RepairRefusedEvent&) {}
   virtual void nodeFinished(const FinishedEvent&) {}
   virtual void progress(const ProgressEvent&) {}
   /// The run ended; `reason` is "done", "time limit", "step limit" or "cancelled".

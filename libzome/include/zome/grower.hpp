@@ -61,8 +61,9 @@ public:
   const FrontMesh& state() const { return Z_; }
   /// Front angle A(v) in degrees of front node v (see frontAngle).
   double angle(int v);
-  /// The segment (node ids u0 … u(n+1)) that the rules of §3.2 choose for popped front node v, and its kind.
-  std::vector<int> segmentFor(int v, SegmentKind* kind = nullptr);
+  /// The segment (node ids u0 … u(n+1)) that the rules of §3.2 choose for popped front node v,
+  /// its kind and the rule that chose it.
+  std::vector<int> segmentFor(int v, SegmentKind* kind = nullptr, SegmentRule* rule = nullptr);
 
 private:
   void placeInitialPanel();

@@ -126,11 +126,16 @@ struct FillResult {
   std::vector<PlannedPanel> panels;
   long candidates = 0;                                    ///< candidates examined
   std::array<long, kNumPruneReasons> pruned{};
+  /// Candidates counted in `pruned` (as cost or budget) without being examined one by one.
+  std::array<long, kNumCutReasons> cuts{};
+  /// Candidate ids (CandidateEvent::id) of the best fill's panels; only with a candidate observer.
+  std::vector<long> winner;
   bool budgetExhausted = false;
 };
 
 /// Computes the optimal fill of `segment` (node ids u0 … u(n+1), n >= 1) of Z.
-/// @param observer receives candidateTried events when it wants them (may be nullptr).
+/// @param observer receives candidateTried and fillCompleted events when it wants them (may be
+///   nullptr). The result is the same with and without an observer.
 FillResult optFill(const FrontMesh& Z, const std::vector<int>& segment, SurfaceCache& cache,
                    const GrowOptions& options, Observer* observer = nullptr, long step = 0);
 

@@ -4,6 +4,7 @@
 /// copy, projection, harmonic field from the start point), grow the Zome model, and measure it
 /// against the ORIGINAL input. Returns the model and a JSON report.
 #include <atomic>
+#include <functional>
 #include <optional>
 
 #include <Eigen/Core>
@@ -43,6 +44,10 @@ struct RationalizeOptions {
   /// parallel; the best by tryScore() is returned. 1..16. Default 1. With more than one, the
   /// observer sees try 0 only (live views should grow one try).
   int tries = 1;
+  /// Observer of try k >= 1 (asked once per try before it starts, from the try's thread; may
+  /// return nullptr). Try 0 is observed by rationalize()'s `observer`. A trace per try this way
+  /// lets the caller keep the one of the try returned (RationalizeResult::chosenTry).
+  std::function<Observer*(int k)> tryObserver;
   /// Remesh a working copy where the input is coarse or irregular. Default true.
   bool allowRemesh = true;
 
@@ -55,6 +60,7 @@ struct RationalizeResult {
   GrowStats stats;
   ErrorMetrics metrics;
   double b0World = 0;
+  int chosenTry = 0;  ///< the try whose model this is (0 .. tries−1)
   /// faces, triangles, quads, quad:tri, struts per colour and length, %red/%blue/%yellow, fixes,
   /// time, parameters, error figures against the original input, stop reason.
   nlohmann::json report;

@@ -11,6 +11,34 @@ namespace zome {
 
 const char* segmentKindName(SegmentKind k) { return k == SegmentKind::Convex ? "convex" : "concave"; }
 
+const char* segmentRuleName(SegmentRule r) {
+  switch (r) {
+    case SegmentRule::Convex: return "convex";
+    case SegmentRule::ConvexBesideConcave: return "convex-beside-concave";
+    case SegmentRule::Concave: return "concave";
+  }
+  return "?";
+}
+
+const char* collisionKindName(Collision::Kind k) {
+  switch (k) {
+    case Collision::Kind::None: return "none";
+    case Collision::Kind::Panel: return "panel";
+    case Collision::Kind::Node: return "node";
+    case Collision::Kind::Strut: return "strut";
+  }
+  return "?";
+}
+
+const char* cutReasonName(CutReason r) {
+  switch (r) {
+    case CutReason::Cost: return "cost";
+    case CutReason::Branching: return "branching";
+    case CutReason::Budget: return "budget";
+  }
+  return "?";
+}
+
 const char* pruneReasonName(PruneReason r) {
   switch (r) {
     case PruneReason::None: return "none";

@@ -76,7 +76,7 @@ double Grower::angle(int v) {
                     cache_->at(Z_.position(v)).normal);
 }
 
-std::vector<int> Grower::segmentFor(int v, SegmentKind* kind) {
+std::vector<int> Grower::segmentFor(int v, SegmentKind* kind, SegmentRule* rule) {
   const int fs = Z_.frontSize();
   auto isFinished = [&](int x) { return x < (int)finished_.size() && finished_[x]; };
   auto concave = [&](int x) { return !isFinished(x) && angle(x) < 180.0; };
@@ -87,12 +87,15 @@ std::vector<int> Grower::segmentFor(int v, SegmentKind* kind) {
     const bool cp = concave(p), cn = fs > 3 && concave(n);
     if (!cp && !cn) {
       if (kind) *kind = SegmentKind::Convex;
+      if (rule) *rule = SegmentRule::Convex;
       return {p, v, n};
     }
+    if (rule) *rule = SegmentRule::ConvexBesideConcave;
     if (cp && cn) centre = angle(p) <= angle(n) ? p : n;
     else centre = cp ? p : n;
   }
   if (kind) *kind = SegmentKind::Concave;
+  if (rule && av < 180.0) *rule = SegmentRule::Concave;
   // Concave segment around `centre`: grow both ways over concave nodes while Σ A < 360°.
   std::vector<int> inner{centre};
   double sum = angle(centre);
@@ -205,13 +208,14 @@ void Grower::finishNodes(const std::vector<int>& nodes, bool boundary) {
       e.position = Z_.position(v);
       e.boundary = boundary;
       e.rimDistance = rim;
+      e.where = transform_.apply(Z_.position(v).toDouble());
+      e.interior = !boundary || rim > kInteriorRimDistance * options_.b0World;
       observer_->nodeFinished(e);
     }
   }
 }
 
 bool Grower::repair(const std::vector<int>& segment) {
-  if (stats_.repairs >= options_.maxRepairs) return false;
   const double longest = Lattice::instance().longestStrut();
   std::vector<GVec3> centres;
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
@@ -220,6 +224,19 @@ bool Grower::repair(const std::vector<int>& segment) {
     c += Z_.position(v).toDouble();
   }
   c /= (double)segment.size();
+  auto refuse = [&](int level, const char* reason) {
+    if (observer_) {
+      RepairRefusedEvent e;
+      e.step = stats_.steps - 1;
+      e.segment = segment;
+      e.where = transform_.apply(c);
+      e.level = level;
+      e.reason = reason;
+      observer_->repairRefused(e);
+    }
+    return false;
+  };
+  if (stats_.repairs >= options_.maxRepairs) return refuse(1, "repair limit");
   // Tagged places: a problem near an earlier repair gets a larger radius (1×, 2×, … longest strut).
   int level = 1;
   Tag* tag = nullptr;
@@ -229,12 +246,12 @@ bool Grower::repair(const std::vector<int>& segment) {
       break;
     }
   if (tag) level = tag->level + 1;
-  if (level > options_.maxRepairLevel) return false;
+  if (level > options_.maxRepairLevel) return refuse(level, "level limit");
   if (tag) tag->level = level;
   else tags_.push_back({Z_.position(segment[segment.size() / 2]), level});
   const double radius = level * longest;
   const std::vector<RemovedPanel> removed = peelAround(Z_, centres, radius);
-  if (removed.empty()) return false;
+  if (removed.empty()) return refuse(level, "nothing to remove");
   ++stats_.repairs;
   stats_.panelsRemoved += (int)removed.size();
   RepairRecord rec;
@@ -245,6 +262,7 @@ bool Grower::repair(const std::vector<int>& segment) {
   rec.panelsRemoved = (int)removed.size();
   repairs_.push_back(rec);
   // Re-open the front around the hole.
+  std::vector<int> reopened;
   for (const RemovedPanel& r : removed)
     for (const GVec3& p : r.corners) {
       const int v = Z_.findNode(p);
@@ -252,12 +270,14 @@ bool Grower::repair(const std::vector<int>& segment) {
         push(v);
         if (v < (int)finished_.size()) finished_[v] = 0;
         push(v);
+        reopened.push_back(v);
       }
     }
   for (int v : segment)
     if (Z_.onFront(v)) {
       finished_[v] = 0;
       push(v);
+      reopened.push_back(v);
     }
   if (observer_) {
     RepairEvent e;
@@ -270,6 +290,11 @@ bool Grower::repair(const std::vector<int>& segment) {
       e.removedPanels.push_back(r.id);
       e.removedCorners.push_back(r.corners);
     }
+    for (int v : reopened)
+      if (std::find(e.reopened.begin(), e.reopened.end(), v) == e.reopened.end()) {
+        e.reopened.push_back(v);
+        e.reopenedPositions.push_back(Z_.position(v));
+      }
     observer_->repaired(e);
   }
   return true;
@@ -327,17 +352,20 @@ bool Grower::step() {
     return false;
   }
   SegmentKind kind;
-  const std::vector<int> seg = segmentFor(v, &kind);
+  SegmentRule rule;
+  const std::vector<int> seg = segmentFor(v, &kind, &rule);
   const long step = stats_.steps++;
   if (observer_) {
     SegmentEvent e;
     e.step = step;
     e.poppedNode = v;
     e.kind = kind;
+    e.rule = rule;
     e.nodes = seg;
     for (int x : seg) {
       e.positions.push_back(Z_.position(x));
       e.angles.push_back(angle(x));
+      e.g.push_back(cache_->at(Z_.position(x)).field);
     }
     observer_->segmentChosen(e);
   }
@@ -345,6 +373,19 @@ bool Grower::step() {
   stats_.candidates += r.candidates;
   for (int i = 0; i < kNumPruneReasons; ++i) stats_.pruned[i] += r.pruned[i];
   if (r.budgetExhausted) ++stats_.budgetExhausted;
+  if (observer_) {
+    SearchEvent e;
+    e.step = step;
+    e.found = r.found;
+    e.cost = r.found ? r.cost : 0;
+    e.rawCost = r.rawCost;
+    e.candidates = r.candidates;
+    e.pruned = r.pruned;
+    e.cuts = r.cuts;
+    e.winner = r.winner;
+    e.budgetExhausted = r.budgetExhausted;
+    observer_->fillSearched(e);
+  }
   const std::vector<int> inner(seg.begin() + 1, seg.end() - 1);
   if (r.found) {
     FillEvent e;

@@ -276,7 +276,8 @@ struct ChainNode {
 
 struct FillEdge {
   GVec3 a, b;
-  int da, db;  // slot direction at a (towards b) and at b (towards a)
+  int da, db;       // slot direction at a (towards b) and at b (towards a)
+  long owner = -1;  // candidate id of the panel that made it (traces only)
 };
 
 struct Candidate {
@@ -335,6 +336,7 @@ public:
     const double reach = 2.05 * L.longestStrut();
     region = Eigen::AlignedBox3d(region.min().array() - reach, region.max().array() + reach);
     for (int p : Z.panelsNear(region)) {
+      nbPanelIds_.push_back(p);
       nbPanels_.push_back(Z.corners(p));
       nbBoxes_.push_back(Z.panel(p).box);
     }
@@ -349,11 +351,13 @@ public:
     }
     b0Lattice_ = cache_.b0World() / cache_.transform().scale;
     for (int v : Z.nodesIn(region)) {
+      nbNodeIds_.push_back(v);
       nbNodes_.push_back(Z.position(v));
       nbNodesD_.push_back(Z.position(v).toDouble());
       nodeGrid_.insert(Eigen::AlignedBox3d(nbNodesD_.back(), nbNodesD_.back()), (int)nbNodes_.size() - 1);
     }
     for (const auto& e : Z.strutsNear(region)) {
+      nbStrutIds_.push_back({{e.first, e.second}});
       nbStruts_.push_back({Z.position(e.first), Z.position(e.second)});
       nbStrutsD_.push_back({Z.position(e.first).toDouble(), Z.position(e.second).toDouble()});
       Eigen::AlignedBox3d sb(nbStrutsD_.back().first, nbStrutsD_.back().first);
@@ -369,11 +373,15 @@ public:
   }
 
 private:
-  void emit(int depth, int strut, int index, const Candidate& c, double cost, double fillCost, PruneReason r) {
+  // Reports one candidate (with a candidate observer) and returns its id (-1 without one).
+  long emit(int depth, int strut, int index, const Candidate& c, double cost, double fillCost, PruneReason r,
+            Collision* collision = nullptr) {
     if (r != PruneReason::None) ++result_.pruned[(int)r];
-    if (!wantCandidates_) return;
+    if (!wantCandidates_) return -1;
     CandidateEvent e;
     e.step = step_;
+    e.id = nextId_++;
+    e.parent = pathIds_.empty() ? -1 : pathIds_.back();
     e.depth = depth;
     e.strut = strut;
     e.placement = index;
@@ -382,7 +390,62 @@ private:
     e.cost = cost;
     e.fillCost = fillCost;
     e.reason = r;
+    if (collision) e.collidedWith = std::move(*collision);
     obs_->candidateTried(e);
+    return e.id;
+  }
+
+  // `n` candidates counted under `reason` without being examined one by one.
+  void cut(CutReason why, PruneReason reason, long n) {
+    result_.pruned[(int)reason] += n;
+    result_.cuts[(int)why] += n;
+  }
+
+  // What a prune collided with, for the traces (only built with a candidate observer).
+  Collision nodeHit(const GVec3& p, int id) const {
+    Collision c;
+    c.kind = Collision::Kind::Node;
+    c.ids = {{id, -1}};
+    c.corners = {p};
+    if (id < 0)
+      for (size_t i = 0; i < fresh_.size(); ++i)
+        if (fresh_[i] == p) c.candidate = freshOwner_[i];
+    return c;
+  }
+  Collision strutHit(const GVec3& a, int ida, const GVec3& b, int idb, long owner) const {
+    Collision c;
+    c.kind = Collision::Kind::Strut;
+    c.ids = {{ida, idb}};
+    c.corners = {a, b};
+    c.candidate = owner;
+    return c;
+  }
+  Collision fillEdgeHit(const FillEdge& e) const {
+    return strutHit(e.a, Z_.findNode(e.a), e.b, Z_.findNode(e.b), e.owner);
+  }
+  // Panel i of the neighbourhood (i < nbPanels_.size()) or fill panel i − nbPanels_.size().
+  Collision panelHit(size_t i) const {
+    Collision c;
+    c.kind = Collision::Kind::Panel;
+    if (i < nbPanels_.size()) {
+      c.ids = {{nbPanelIds_[i], -1}};
+      c.corners = nbPanels_[i];
+    } else {
+      const size_t f = i - nbPanels_.size();
+      c.corners = fill_[f].corners;
+      if (f < pathIds_.size()) c.candidate = pathIds_[f];
+    }
+    return c;
+  }
+  // The strut that uses slot d of node p (of Z with id `id`, or of the fill).
+  Collision slotHit(const GVec3& p, int id, int d) const {
+    if (id >= 0) {
+      const int nb = Z_.slotNeighbour(id, d);
+      if (nb >= 0) return strutHit(p, id, Z_.position(nb), nb, -1);
+    }
+    for (const FillEdge& e : fillEdges_)
+      if ((e.a == p && e.da == d) || (e.b == p && e.db == d)) return fillEdgeHit(e);
+    return {};
   }
 
   bool isFillNode(const GVec3& p) const { return std::find(fresh_.begin(), fresh_.end(), p) != fresh_.end(); }
@@ -404,6 +467,7 @@ private:
 
   void complete() {
     const double total0 = sum_;
+    const bool newBest = !result_.found;
     // Front angles of the new front nodes (the chain), each in the tangent plane at its projection.
     double amin = 360, amax = 0;
     const int n = (int)chain_.size();
@@ -414,12 +478,27 @@ private:
       amin = std::min(amin, a);
       amax = std::max(amax, a);
     }
-    const double total = total0 * anglePenalty(amin) * anglePenalty(amax);
-    if (!result_.found || total < result_.cost) {
+    const double penalty = anglePenalty(amin) * anglePenalty(amax);
+    const double total = total0 * penalty;
+    const bool better = newBest || total < result_.cost;
+    if (better) {
       result_.found = true;
       result_.cost = total;
       result_.rawCost = total0;
       result_.panels = fill_;
+      if (wantCandidates_) result_.winner = pathIds_;
+    }
+    if (wantCandidates_) {
+      CompletedFillEvent e;
+      e.step = step_;
+      e.candidates = pathIds_;
+      e.rawCost = total0;
+      e.minAngle = amin;
+      e.maxAngle = amax;
+      e.penalty = penalty;
+      e.cost = total;
+      e.newBest = better;
+      obs_->fillCompleted(e);
     }
   }
 
@@ -475,16 +554,25 @@ private:
       c.b = b;
       ++result_.candidates;
       PruneReason r = PruneReason::None;
-      for (int j = 2; j <= c.m - 1 - b && r == PruneReason::None; ++j)
-        if (Z_.findNode(c.q[j]) >= 0 || isFillNode(c.q[j])) r = PruneReason::Topology;
+      Collision hit;
+      for (int j = 2; j <= c.m - 1 - b && r == PruneReason::None; ++j) {
+        const int existing = Z_.findNode(c.q[j]);
+        if (existing >= 0 || isFillNode(c.q[j])) {
+          r = PruneReason::Topology;
+          if (wantCandidates_) hit = nodeHit(c.q[j], existing);
+        }
+      }
       if (r == PruneReason::None && c.m - 1 - b == 1) {  // a single new strut between two existing nodes
         const ChainNode& end = chain_[k + b];
-        if (edgeExists(x.p, x.id, end.p, end.id)) r = PruneReason::Topology;
+        if (edgeExists(x.p, x.id, end.p, end.id)) {
+          r = PruneReason::Topology;
+          if (wantCandidates_) hit = strutHit(x.p, x.id, end.p, end.id, -1);
+        }
       }
       for (int j = 2; j <= c.m - 1 - b && r == PruneReason::None; ++j)
         if (!(adm.fields[t][j] > minG_)) r = PruneReason::Arrival;
       if (r != PruneReason::None) {
-        emit(depth, strut, i, c, NAN, NAN, r);
+        emit(depth, strut, i, c, NAN, NAN, r, hit.kind == Collision::Kind::None ? nullptr : &hit);
         continue;
       }
       kept.push_back(c);
@@ -504,34 +592,40 @@ private:
       const Candidate& c = kept[ci];
       const Placement& pl = places[c.index];
       if (stop_ || branches >= opt_.maxBranching) {
-        for (size_t r = ci; r < kept.size(); ++r) ++result_.pruned[(int)PruneReason::Budget];
+        cut(stop_ ? CutReason::Budget : CutReason::Branching, PruneReason::Budget, (long)(kept.size() - ci));
         return;
       }
       ++expensive_;
       if (expensive_ > hardLimit_ || (expensive_ > opt_.fillBudget && result_.found)) {
         stop_ = true;
         result_.budgetExhausted = true;
+        cut(CutReason::Budget, PruneReason::Budget, 1);
         continue;
       }
       const double partial = sum_ + c.cost;
       if (result_.found && partial >= result_.cost) {
         emit(depth, strut, c.index, c, c.cost, partial, PruneReason::Cost);
-        for (size_t r = ci + 1; r < kept.size(); ++r) ++result_.pruned[(int)PruneReason::Cost];
+        cut(CutReason::Cost, PruneReason::Cost, (long)(kept.size() - ci - 1));
         return;  // sorted: every later candidate costs at least as much
       }
-      const PruneReason r = validate(c, pl, k, anchorNormal);
+      Collision hit;
+      const PruneReason r = validate(c, pl, k, anchorNormal, wantCandidates_ ? &hit : nullptr);
       if (r != PruneReason::None) {
-        emit(depth, strut, c.index, c, c.cost, partial, r);
+        emit(depth, strut, c.index, c, c.cost, partial, r, hit.kind == Collision::Kind::None ? nullptr : &hit);
         continue;
       }
-      emit(depth, strut, c.index, c, c.cost, partial, PruneReason::None);
+      const long id = emit(depth, strut, c.index, c, c.cost, partial, PruneReason::None);
       ++branches;
-      apply(c, pl, k, strut, depth);
+      if (wantCandidates_) pathIds_.push_back(id);
+      apply(c, pl, k, strut, id);
+      if (wantCandidates_) pathIds_.pop_back();
     }
   }
 
   // anchorNormal: the surface normal at π(anchor) in lattice axes (the same for the whole level).
-  PruneReason validate(const Candidate& c, const Placement& pl, int k, const Eigen::Vector3d& anchorNormal) const {
+  // `hit` (may be nullptr) receives what the candidate collided with.
+  PruneReason validate(const Candidate& c, const Placement& pl, int k, const Eigen::Vector3d& anchorNormal,
+                       Collision* hit) const {
     const int m = c.m, b = c.b;
     auto idOf = [&](int j) -> int {  // Z id of corner j if it is a chain node, -1 otherwise
       if (j == 0) return chain_[k].id;
@@ -545,8 +639,14 @@ private:
       const int j1 = (j + 1) % m;
       const int d = pl.edges[j].direction;
       const int o = Lattice::instance().direction(d).opposite;
-      if (preExisting(j) && slotUsed(c.q[j], idOf(j), d)) return PruneReason::Slot;
-      if (preExisting(j1) && slotUsed(c.q[j1], idOf(j1), o)) return PruneReason::Slot;
+      if (preExisting(j) && slotUsed(c.q[j], idOf(j), d)) {
+        if (hit) *hit = slotHit(c.q[j], idOf(j), d);
+        return PruneReason::Slot;
+      }
+      if (preExisting(j1) && slotUsed(c.q[j1], idOf(j1), o)) {
+        if (hit) *hit = slotHit(c.q[j1], idOf(j1), o);
+        return PruneReason::Slot;
+      }
     }
     // Struts through nodes and nodes inside struts.
     for (int j = 1; j <= m - 1 - b; ++j) {
@@ -555,32 +655,58 @@ private:
       const Eigen::Vector3d ad = a.toDouble(), ed = e.toDouble();
       Eigen::AlignedBox3d sb(ad, ad);
       sb.extend(ed);
+      int node = -1;
       if (nodeGrid_.any(sb, [&](int i) {
+            node = i;
             return nearSegment(nbNodesD_[i], ad, ed) && strictlyInsideSegment(nbNodes_[i], a, e);
-          }))
+          })) {
+        if (hit) *hit = nodeHit(nbNodes_[node], nbNodeIds_[node]);
         return PruneReason::Strut;
+      }
       for (const GVec3& f : fresh_)
-        if (strictlyInsideSegment(f, a, e)) return PruneReason::Strut;
+        if (strictlyInsideSegment(f, a, e)) {
+          if (hit) *hit = nodeHit(f, -1);
+          return PruneReason::Strut;
+        }
     }
     for (int j = 2; j <= m - 1 - b; ++j) {
       const Eigen::Vector3d qd = c.q[j].toDouble();
+      int strut = -1;
       if (strutGrid_.any(Eigen::AlignedBox3d(qd, qd), [&](int i) {
+            strut = i;
             return nearSegment(qd, nbStrutsD_[i].first, nbStrutsD_[i].second) &&
                    strictlyInsideSegment(c.q[j], nbStruts_[i].first, nbStruts_[i].second);
-          }))
+          })) {
+        if (hit)
+          *hit = strutHit(nbStruts_[strut].first, nbStrutIds_[strut][0], nbStruts_[strut].second,
+                          nbStrutIds_[strut][1], -1);
         return PruneReason::Strut;
+      }
       for (const FillEdge& e : fillEdges_)
-        if (strictlyInsideSegment(c.q[j], e.a, e.b)) return PruneReason::Strut;
+        if (strictlyInsideSegment(c.q[j], e.a, e.b)) {
+          if (hit) *hit = fillEdgeHit(e);
+          return PruneReason::Strut;
+        }
     }
     const std::vector<GVec3> poly(c.q.begin(), c.q.begin() + m);
-    if (overlapsNearbySheet(c, anchorNormal)) return PruneReason::Overlap;
+    const int under = overlappedPanel(c, anchorNormal);
+    if (under >= 0) {
+      if (hit) *hit = panelHit((size_t)under);
+      return PruneReason::Overlap;
+    }
     // Intersections with the neighbourhood and with the fill itself (exact).
     Eigen::AlignedBox3d box = boxOf(poly);
     box = Eigen::AlignedBox3d(box.min().array() - 1e-6, box.max().array() + 1e-6);
     for (size_t i = 0; i < nbPanels_.size(); ++i)
-      if (nbBoxes_[i].intersects(box) && panelsIntersect(poly, nbPanels_[i])) return PruneReason::Intersection;
+      if (nbBoxes_[i].intersects(box) && panelsIntersect(poly, nbPanels_[i])) {
+        if (hit) *hit = panelHit(i);
+        return PruneReason::Intersection;
+      }
     for (size_t i = 0; i < fill_.size(); ++i)
-      if (fillBoxes_[i].intersects(box) && panelsIntersect(poly, fill_[i].corners)) return PruneReason::Intersection;
+      if (fillBoxes_[i].intersects(box) && panelsIntersect(poly, fill_[i].corners)) {
+        if (hit) *hit = panelHit(nbPanels_.size() + i);
+        return PruneReason::Intersection;
+      }
     return PruneReason::None;
   }
 
@@ -590,8 +716,9 @@ private:
   // than the band the boundary rule allows (2 · maxNodeDistance) along n, or whose surface normal
   // faces away from n (the other side of a thin part of S), are a different part of S and are
   // skipped. This is a test against the surface, in doubles, like the cost; a margin of b0/50
-  // lets panels that share an edge or a node touch.
-  bool overlapsNearbySheet(const Candidate& c, const Eigen::Vector3d& n) const {
+  // lets panels that share an edge or a node touch. Returns the first panel overlapped (index
+  // into nbPanels_, or nbPanels_.size() + index into fill_), -1 for none.
+  int overlappedPanel(const Candidate& c, const Eigen::Vector3d& n) const {
     const Eigen::Vector3d e1 = n.unitOrthogonal(), e2 = n.cross(e1);
     std::array<Eigen::Vector3d, 4> q;
     Footprint a;
@@ -617,17 +744,20 @@ private:
     };
     for (size_t i = 0; i < nbPanelsD_.size(); ++i) {
       if (!nbBoxes_[i].intersects(near) || nbSurfaceNormal_[i].dot(n) <= 0) continue;
-      if (test(nbPanelsD_[i], (int)nbPanels_[i].size())) return true;
+      if (test(nbPanelsD_[i], (int)nbPanels_[i].size())) return (int)i;
     }
-    for (const PlannedPanel& f : fill_) {
+    for (size_t i = 0; i < fill_.size(); ++i) {
+      const PlannedPanel& f = fill_[i];
       std::array<Eigen::Vector3d, 4> p;
       for (size_t j = 0; j < f.corners.size(); ++j) p[j] = f.corners[j].toDouble();
-      if (test(p, (int)f.corners.size())) return true;
+      if (test(p, (int)f.corners.size())) return (int)(nbPanels_.size() + i);
     }
-    return false;
+    return -1;
   }
 
-  void apply(const Candidate& c, const Placement& pl, int k, int strut, int depth) {
+  // Adds candidate `id` (-1 without traces) to the fill, searches on, and takes it back.
+  void apply(const Candidate& c, const Placement& pl, int k, int strut, long id) {
+    const int depth = (int)fill_.size();
     const int m = c.m, b = c.b;
     const std::vector<GVec3> poly(c.q.begin(), c.q.begin() + m);
     // Save state.
@@ -637,11 +767,12 @@ private:
     std::vector<ChainNode> mid;
     for (int j = 2; j <= m - 1 - b; ++j) {
       fresh_.push_back(c.q[j]);
+      freshOwner_.push_back(id);
       mid.push_back({c.q[j], -1, false, cache_.world(c.q[j]), cache_.at(c.q[j]).normal});
     }
     for (int j = 1; j <= m - 1 - b; ++j) {
       const int d = pl.edges[j].direction;
-      fillEdges_.push_back({c.q[j], c.q[(j + 1) % m], d, Lattice::instance().direction(d).opposite});
+      fillEdges_.push_back({c.q[j], c.q[(j + 1) % m], d, Lattice::instance().direction(d).opposite, id});
     }
     std::vector<ChainNode> next(chain_.begin(), chain_.begin() + k);
     next.insert(next.end(), mid.begin(), mid.end());
@@ -665,6 +796,7 @@ private:
     fillBoxes_.pop_back();
     chain_ = savedChain;
     fresh_.resize(freshSize);
+    freshOwner_.resize(freshSize);
     fillEdges_.resize(edgeSize);
   }
 
@@ -677,13 +809,16 @@ private:
   double minG_ = 0, cosTilt_ = 0;
   GVec3 before_, after_;
   Eigen::Vector3d beforeWorld_, afterWorld_;
+  std::vector<int> nbPanelIds_;
   std::vector<std::vector<GVec3>> nbPanels_;
   std::vector<Eigen::AlignedBox3d> nbBoxes_;
   std::vector<std::array<Eigen::Vector3d, 4>> nbPanelsD_;
   std::vector<Eigen::Vector3d> nbSurfaceNormal_;
   double b0Lattice_ = 1;
+  std::vector<int> nbNodeIds_;
   std::vector<GVec3> nbNodes_;
   std::vector<Eigen::Vector3d> nbNodesD_;
+  std::vector<std::array<int, 2>> nbStrutIds_;
   std::vector<std::pair<GVec3, GVec3>> nbStruts_;
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> nbStrutsD_;
   CellGrid nodeGrid_{Lattice::instance().longestStrut()}, strutGrid_{Lattice::instance().longestStrut()};
@@ -691,7 +826,10 @@ private:
   std::vector<PlannedPanel> fill_;
   std::vector<Eigen::AlignedBox3d> fillBoxes_;
   std::vector<GVec3> fresh_;
+  std::vector<long> freshOwner_;  // candidate id that made each fresh_ node (traces only)
   std::vector<FillEdge> fillEdges_;
+  long nextId_ = 0;
+  std::vector<long> pathIds_;  // ids of the accepted candidates on the current path (traces only)
   double sum_ = 0;
   long expensive_ = 0, hardLimit_ = 0;
   bool stop_ = false;

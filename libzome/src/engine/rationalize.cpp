@@ -142,7 +142,8 @@ RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& op
       GrowOptions gk = g;
       gk.rotation = tryRotation(k) * g.rotation;
       if (tries > 1) gk.threads = 1;  // the tries are the parallelism
-      Grower grower(surface, gk, k == 0 ? observer : nullptr);
+      Observer* watcher = k == 0 ? observer : (options.tryObserver ? options.tryObserver(k) : nullptr);
+      Grower grower(surface, gk, watcher);
       grower.run(options.limits);
       done[k] = {grower.model(), grower.stats(), {}, grower.repairs(), gk.rotation};
       done[k].metrics = measureModel(done[k].model, input, b0);
@@ -171,6 +172,7 @@ RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& op
   result.model = std::move(done[chosen].model);
   result.stats = done[chosen].stats;
   result.metrics = done[chosen].metrics;
+  result.chosenTry = chosen;
   g.rotation = done[chosen].rotation;
   nlohmann::json triesJson = nlohmann::json::array();
   for (int k = 0; k < tries; ++k)
