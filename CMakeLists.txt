@@ -1,5 +1,9 @@
 cmake_minimum_required(VERSION 3.16)
 project(libzome VERSION 0.1.0 LANGUAGES CXX)
+# Zome Studio follows OpenFlipper's .hh/.cc naming: let AUTOMOC see .hh headers.
+if(POLICY CMP0100)
+  cmake_policy(SET CMP0100 NEW)
+endif()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -32,13 +36,21 @@ add_subdirectory(libzome)
 add_subdirectory(apps/zome)
 
 if(ZOME_BUILD_GUI)
-  find_package(Qt5 COMPONENTS Widgets OpenGL QUIET)
+  find_package(Qt5 COMPONENTS Widgets OpenGL Qml QUIET)
   if(Qt5_FOUND)
+    # studio/: plugin interfaces, common objects, viewer, the zome_studio_plugin() function;
+    # then the host and every Plugin-* folder (OpenFlipper's layout: one folder per plugin).
+    add_subdirectory(studio)
+    if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/apps/zome-studio/CMakeLists.txt")
+      add_subdirectory(apps/zome-studio)
+    endif()
     foreach(plugin Plugin-ZomeRationalize Plugin-ZomeSymmetry Plugin-ZomeExport)
       if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${plugin}/CMakeLists.txt")
         add_subdirectory(${plugin})
       endif()
     endforeach()
+  else()
+    message(STATUS "Qt5 (Widgets, OpenGL, Qml) not found: Zome Studio is not built")
   endif()
 endif()
 
