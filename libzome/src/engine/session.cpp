@@ -309,7 +309,8 @@ struct Growth::Impl {
   void growInBackground(int k) {
     Try& t = tries[k];
     try {
-      t.grower = std::make_unique<Grower>(*session.surface, t.options, nullptr);
+      Observer* watcher = options.tryObserver ? options.tryObserver(k) : nullptr;  // e.g. a trace per try
+      t.grower = std::make_unique<Grower>(*session.surface, t.options, watcher);
       RunLimits l = options.limits;
       l.cancel = &cancel;
       t.grower->run(l);
