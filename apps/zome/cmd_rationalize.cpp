@@ -60,6 +60,23 @@ Eigen::Vector3d parsePoint(const std::string& flag, const std::string& text) {
   return p;
 }
 
+// --symmetry PX,PY,PZ,NX,NY,NZ: a point of the plane and its normal.
+SymmetryPlane parsePlane(const std::string& text) {
+  std::stringstream in(text);
+  std::string item;
+  std::vector<double> v;
+  while (std::getline(in, item, ',')) v.push_back(parseNumber(item, "--symmetry"));
+  if (v.size() != 6)
+    throw OptionsError("--symmetry expects six numbers PX,PY,PZ,NX,NY,NZ (a point and a normal) or 'auto', got '" + text +
+                       "'");
+  SymmetryPlane p;
+  p.point = {v[0], v[1], v[2]};
+  p.normal = {v[3], v[4], v[5]};
+  if (!(p.normal.norm() > 0)) throw OptionsError("--symmetry: the normal NX,NY,NZ must not be the zero vector");
+  p.normal.normalize();
+  return p;
+}
+
 // --set NAME=VALUE,...: engine parameters by name (GrowOptions::set checks the names).
 void applySettings(const std::string& list, GrowOptions& grow) {
   std::stringstream in(list);
@@ -78,6 +95,7 @@ int runRationalize(int argc, char** argv) {
   Args args(argc, argv,
             "zome rationalize INPUT -o MODEL.zome.json [--faces N | --scale L | --height LEN | --width LEN]\n"
             "                 [--seed-vertex I | --seed X,Y,Z]\n"
+            "                 [--symmetry PX,PY,PZ,NX,NY,NZ | --symmetry auto] [--symmetry-plane-type 1|2|3]\n"
             "                 [--alpha A] [--max-depth D] [--tries K] [--threads T] [--time-limit S] [--report REPORT.json]\n\n"
             "Grows a Zome model over a disk-topology surface (harmonic advancing front with optimal segment\n"
             "fills, [Zimmer et al. 2014]). Ctrl-C or the time limit still writes a valid partial model.\n"
@@ -89,6 +107,12 @@ int runRationalize(int argc, char** argv) {
              {"--width", "LEN", "real width of the built model (world X extent of the surface), e.g. 1.4m, 800mm"},
              {"--seed-vertex", "I", "start at vertex I of the input (default: the harmonic centre)"},
              {"--seed", "X,Y,Z", "start at the surface point closest to X,Y,Z"},
+             {"--symmetry", "PLANE", "symmetry mode: an exactly mirror-symmetric model about the plane through "
+                                     "PX,PY,PZ with normal NX,NY,NZ, or 'auto' to fit it (docs/symmetry.md)"},
+             {"--symmetry-plane-type", "T", "Zome plane type aligned with the symmetry plane (default 1; 2 and 3 "
+                                            "are refused: their mirror is no symmetry of the Zome system)"},
+             {"--symmetry-max-residual", "R", "refuse a surface whose symmetry residual (RMS distance of its mirror "
+                                              "image / bounding-box diagonal) exceeds R (default 0.01)"},
              {"--alpha", "A", "orientation vs closeness weight in [0,1] (default 0.5; the paper's 2/3 is --alpha 0.667)"},
              {"--max-depth", "D", "maximal panels per segment fill, 1..8 (default 5)"},
              {"--tries", "K", "grow K times under different node orientations, keep the best (default 2; 1 for a single growth)"},
@@ -153,6 +177,21 @@ int runRationalize(int argc, char** argv) {
     opt.limits.timeLimitSeconds = *s;
   }
   if (auto s = args.value("--set")) applySettings(*s, opt.grow);
+  if (auto s = args.value("--symmetry")) {
+    opt.symmetry.enabled = true;
+    if (*s != "auto") opt.symmetry.plane = parsePlane(*s);
+  } else if (args.has("--symmetry-plane-type") || args.has("--symmetry-max-residual")) {
+    throw OptionsError("--symmetry-plane-type and --symmetry-max-residual need --symmetry PLANE or --symmetry auto");
+  }
+  if (auto t = args.integer("--symmetry-plane-type")) {
+    if (*t < 1 || *t > 3) throw OptionsError("--symmetry-plane-type must be 1, 2 or 3, got " + *args.value("--symmetry-plane-type"));
+    opt.symmetry.planeType = (int)*t;
+  }
+  if (auto r = args.number("--symmetry-max-residual")) {
+    if (!(*r > 0 && *r <= 1))
+      throw OptionsError("--symmetry-max-residual must be in (0, 1], got " + *args.value("--symmetry-max-residual"));
+    opt.symmetry.maxResidual = *r;
+  }
   opt.limits.cancel = &gInterrupted;
   opt.validate();
 
@@ -215,6 +254,21 @@ int runRationalize(int argc, char** argv) {
                 r.metrics.meanDistance, rep["seconds"].get<double>(),
                 r.stats.stopReason == "done" ? "" : (" (stopped: " + r.stats.stopReason + ")").c_str());
   std::cout << line;
+  if (rep.contains("symmetry")) {
+    const auto& s = rep["symmetry"];
+    const auto& n = s["plane"]["normal"];
+    const auto& p = s["plane"]["point"];
+    std::snprintf(line, sizeof line,
+                  "symmetry: %s plane through (%.4g, %.4g, %.4g), normal (%.4f, %.4f, %.4f), Zome plane type %d, "
+                  "residual %.3g %% of the diagonal; chain %d nodes, distance to the section %.3f b0 mean, %.3f max; "
+                  "mirror-symmetric: %s\n",
+                  s["fitted"].get<bool>() ? "fitted" : "given", p[0].get<double>(), p[1].get<double>(),
+                  p[2].get<double>(), n[0].get<double>(), n[1].get<double>(), n[2].get<double>(),
+                  s["planeType"].get<int>(), 100.0 * s["residual"].get<double>(), s["chainNodes"].get<int>(),
+                  s["chainDistanceMean"].get<double>(), s["chainDistanceMax"].get<double>(),
+                  s["exactlySymmetric"].get<bool>() ? "exactly" : "NO");
+    std::cout << line;
+  }
   const io::PhysicalSize size = io::physicalSize(r.model);
   std::cout << "real size: " << io::formatMillimetres(size.widthMm()) << " wide x "
             << io::formatMillimetres(size.heightMm()) << " high x " << io::formatMillimetres(size.depthMm())

@@ -107,6 +107,16 @@ struct FinishedEvent {
 /// Boundary finishes farther than this (in b0) from ∂S count as interior (GrowStats::finishedInterior).
 constexpr double kInteriorRimDistance = 2.0;
 
+/// Symmetry mode (symmetry.hpp): the mirror plane and the chain of symmetry nodes of the half
+/// model, after the first panel and after every change of the chain.
+struct SymmetryEvent {
+  long step = 0;
+  Eigen::Vector3d planePoint = Eigen::Vector3d::Zero();   ///< world point of Σ (the lattice origin)
+  Eigen::Vector3d planeNormal = Eigen::Vector3d::UnitX(); ///< world unit normal of Σ (the half grows on its side)
+  std::vector<int> chain;          ///< node ids of the chain, in front order
+  std::vector<GVec3> positions;    ///< their exact lattice positions (x = 0)
+};
+
 /// Periodic progress (at most every GrowOptions::progressInterval seconds, and at the end).
 struct ProgressEvent {
   long step = 0;
@@ -131,6 +141,7 @@ public:
   virtual void deadlock(const DeadlockEvent&) {}
   virtual void repaired(const RepairEvent&) {}
   virtual void nodeFinished(const FinishedEvent&) {}
+  virtual void symmetryChain(const SymmetryEvent&) {}
   virtual void progress(const ProgressEvent&) {}
   /// The run ended; `reason` is "done", "time limit", "step limit" or "cancelled".
   virtual void finished(const ProgressEvent&, const std::string& /*reason*/) {}

@@ -59,6 +59,10 @@ struct GrowOptions {
   int maxPanels = 200000;
   /// OpenMP threads for candidate evaluation; 0 = the OpenMP default. The result never depends on it.
   int threads = 0;
+  /// Symmetry mode (symmetry.hpp, docs/symmetry.md): grow the half x ≥ 0 of the lattice only, the
+  /// mirror plane x = 0 through the first node; `rotation` must map the lattice x axis onto the
+  /// normal of Σ and `start` lie on Σ. The half is mirrored by mirrorHalfModel(). Default false.
+  bool symmetric = false;
   /// Minimal seconds between progress events. Default 0.25.
   double progressInterval = 0.25;
 

@@ -65,6 +65,7 @@ public:
   std::vector<int> segmentFor(int v, SegmentKind* kind = nullptr);
 
 private:
+  friend class SymmetricGrowth;  // symmetry mode (src/engine/symmetric_growth.cpp)
   void placeInitialPanel();
   void push(int v);
   int pop();

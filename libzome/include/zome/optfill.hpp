@@ -63,6 +63,11 @@ public:
   };
   const Admissible& admissible(const GVec3& anchor, int strut, const GrowOptions& options);
 
+  /// Symmetry mode (symmetry.hpp): new corners must lie in the half x ≥ 0 of the lattice (off
+  /// the mirror plane x = 0, except the chain that optFillWithNewStrut grows). Default false.
+  void setHalfSpace(bool on) { halfSpace_ = on; }
+  bool halfSpace() const { return halfSpace_; }
+
   long projections() const { return projections_; }
   long costEvaluations() const { return costEvaluations_; }
 
@@ -95,6 +100,7 @@ private:
   std::unordered_map<Key, Admissible, KeyHash> admissible_;
   std::vector<std::array<double, 3>> filters_;  // filter parameters of each admissible_ slice
   long projections_ = 0, costEvaluations_ = 0;
+  bool halfSpace_ = false;
 };
 
 /// Front angle A(v) in degrees, [0, 360): the angle at v on the uncovered side between the front
@@ -133,5 +139,14 @@ struct FillResult {
 /// @param observer receives candidateTried events when it wants them (may be nullptr).
 FillResult optFill(const FrontMesh& Z, const std::vector<int>& segment, SurfaceCache& cache,
                    const GrowOptions& options, Observer* observer = nullptr, long step = 0);
+
+/// Symmetry mode: the fill around a chain end e = segment[1] that also adds the new in-plane strut
+/// e → newEnd (a free lattice point on the mirror plane). segment is (−1, e, next) when newEnd goes
+/// before e in front order, (prev, e, −1) when it goes after; −1 stands for newEnd. The fill covers
+/// e in the half-space (it stays on the front, between two chain struts). The caller checks the
+/// strut itself against Z (free slot, no node or strut in the way).
+FillResult optFillWithNewStrut(const FrontMesh& Z, const std::vector<int>& segment, const GVec3& newEnd,
+                               SurfaceCache& cache, const GrowOptions& options, Observer* observer = nullptr,
+                               long step = 0);
 
 }  // namespace zome

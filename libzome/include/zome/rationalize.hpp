@@ -13,6 +13,7 @@
 #include "zome/grow_options.hpp"
 #include "zome/metrics.hpp"
 #include "zome/model.hpp"
+#include "zome/symmetry.hpp"
 #include "zome/trimesh.hpp"
 
 namespace zome {
@@ -45,6 +46,10 @@ struct RationalizeOptions {
   int tries = 1;
   /// Remesh a working copy where the input is coarse or irregular. Default true.
   bool allowRemesh = true;
+  /// Symmetry mode (docs/symmetry.md): an exactly mirror-symmetric model about a given or fitted
+  /// plane. The start is the point of S ∩ Σ closest to the harmonic centre (or to the seed); the
+  /// tries differ in the rotation about Σ's normal. Default off.
+  SymmetryOptions symmetry;
 
   /// Throws OptionsError naming the field, the value and the allowed range.
   void validate() const;

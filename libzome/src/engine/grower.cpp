@@ -13,6 +13,8 @@
 #include "zome/optfill.hpp"
 #include "zome/panels.hpp"
 #include "zome/repair.hpp"
+#include "zome/symmetry.hpp"
+#include "symmetric_growth.hpp"
 
 namespace zome {
 
@@ -41,6 +43,7 @@ Grower::Grower(const SurfaceQuery& surface, const GrowOptions& options, Observer
   co.alpha = options_.alpha;
   co.samplesPerEdge = options_.costSamples;
   cache_ = std::make_unique<SurfaceCache>(surface_, transform_, options_.b0World, co);
+  cache_->setHalfSpace(options_.symmetric);
 }
 
 Grower::~Grower() = default;
@@ -53,6 +56,8 @@ void Grower::push(int v) {
     attempts_.resize(n, 0);
   }
   if (!Z_.onFront(v) || finished_[v]) return;
+  // Symmetry mode: of the symmetry nodes only the two chain ends are queued.
+  if (options_.symmetric && onMirror(Z_.position(v)) && !SymmetricGrowth::isChainEnd(Z_, v)) return;
   ++version_[v];
   heap_.push_back({cache_->at(Z_.position(v)).field, v, version_[v]});
   std::push_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
@@ -78,7 +83,10 @@ double Grower::angle(int v) {
 
 std::vector<int> Grower::segmentFor(int v, SegmentKind* kind) {
   const int fs = Z_.frontSize();
-  auto isFinished = [&](int x) { return x < (int)finished_.size() && finished_[x]; };
+  // Symmetry nodes stay on the front (the chain): never an inner node of a segment.
+  auto isFinished = [&](int x) {
+    return (x < (int)finished_.size() && finished_[x]) || (options_.symmetric && onMirror(Z_.position(x)));
+  };
   auto concave = [&](int x) { return !isFinished(x) && angle(x) < 180.0; };
   int centre = v;
   const double av = angle(v);
@@ -121,6 +129,7 @@ std::vector<int> Grower::segmentFor(int v, SegmentKind* kind) {
 }
 
 void Grower::placeInitialPanel() {
+  if (options_.symmetric) return SymmetricGrowth::placeInitialPanel(*this);
   const Lattice& L = Lattice::instance();
   const PanelTable& T = PanelTable::instance();
   const GVec3 origin{};
@@ -212,6 +221,7 @@ void Grower::finishNodes(const std::vector<int>& nodes, bool boundary) {
 
 bool Grower::repair(const std::vector<int>& segment) {
   if (stats_.repairs >= options_.maxRepairs) return false;
+  if (options_.symmetric && SymmetricGrowth::repairMayTouchChain(*this, segment)) return false;
   const double longest = Lattice::instance().longestStrut();
   std::vector<GVec3> centres;
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
@@ -325,6 +335,11 @@ bool Grower::step() {
   if (v < 0) {
     done_ = true;
     return false;
+  }
+  if (options_.symmetric && onMirror(Z_.position(v))) {  // a chain end (symmetry mode)
+    SymmetricGrowth::growChainEnd(*this, v);
+    emitProgress(false);
+    return true;
   }
   SegmentKind kind;
   const std::vector<int> seg = segmentFor(v, &kind);

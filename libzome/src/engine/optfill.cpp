@@ -7,6 +7,7 @@
 #include "zome/geometry.hpp"
 #include "zome/intersect.hpp"
 #include "zome/panels.hpp"
+#include "zome/symmetry.hpp"
 
 namespace zome {
 
@@ -169,6 +170,10 @@ const SurfaceCache::Admissible& SurfaceCache::admissible(const GVec3& anchor, in
     const Placement& pl = places[i];
     PruneReason r = PruneReason::None;
     for (int j = 2; j < pl.corners && r == PruneReason::None; ++j) {
+      if (halfSpace_ && mirrorSide(anchor + pl.offset[j]) < 0) {  // symmetry mode: the other half
+        r = PruneReason::Boundary;
+        break;
+      }
       const SurfacePoint& sp = at(anchor + pl.offset[j]);
       if (sp.onBoundary ? !(sp.distance <= opt.rimOverhang * b0World_) : !(sp.distance <= opt.maxNodeDistance * b0World_))
         r = sp.onBoundary ? PruneReason::Boundary : PruneReason::Distance;
@@ -308,23 +313,35 @@ bool nearSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen
 
 class Search {
 public:
+  // newEnd: symmetry mode's new chain node, standing for the segment end given as -1 (see
+  // optFillWithNewStrut); nullptr otherwise.
   Search(const FrontMesh& Z, const std::vector<int>& segment, SurfaceCache& cache, const GrowOptions& opt,
-         Observer* obs, long step)
+         Observer* obs, long step, const GVec3* newEnd = nullptr)
       : Z_(Z), cache_(cache), opt_(opt), obs_(obs), wantCandidates_(obs && obs->wantsCandidates()), step_(step) {
     const Lattice& L = Lattice::instance();
     ZOME_ASSERT(segment.size() >= 3, "a segment has at least one inner node");
+    auto posOf = [&](int v) { return v >= 0 ? Z.position(v) : *newEnd; };
     std::vector<GVec3> segPos;
     for (size_t i = 0; i < segment.size(); ++i) {
       const int v = segment[i];
-      chain_.push_back({Z.position(v), v, i > 0 && i + 1 < segment.size(), cache_.world(Z.position(v)), {}});
-      segPos.push_back(Z.position(v));
+      chain_.push_back({posOf(v), v, i > 0 && i + 1 < segment.size(), cache_.world(posOf(v)), {}});
+      segPos.push_back(posOf(v));
+    }
+    if (newEnd) {
+      // The new strut (chain end → new node) is part of the fill from the start: its slots are
+      // taken and the new node may only be the closure of the fill.
+      const GVec3& s = segment.front() < 0 ? segPos[1] : segPos[segPos.size() - 2];
+      const int d = L.strutFor(*newEnd - s)->direction;
+      fillEdges_.push_back({s, *newEnd, d, L.direction(d).opposite});
+      fresh_.push_back(*newEnd);
     }
     cache_.prefetch(segPos);
     for (ChainNode& c : chain_) c.normal = cache_.at(c.p).normal;
     minG_ = std::numeric_limits<double>::infinity();
     for (const GVec3& p : segPos) minG_ = std::min(minG_, cache_.at(p).field);
-    before_ = Z.position(Z.frontPrev(segment.front()));
-    after_ = Z.position(Z.frontNext(segment.back()));
+    // Beyond a new chain end comes the chain node it hangs from (the front after the fill).
+    before_ = segment.front() >= 0 ? Z.position(Z.frontPrev(segment.front())) : segPos[1];
+    after_ = segment.back() >= 0 ? Z.position(Z.frontNext(segment.back())) : segPos[segPos.size() - 2];
     cache_.prefetch({before_, after_});
     beforeWorld_ = cache_.world(before_);
     afterWorld_ = cache_.world(after_);
@@ -477,6 +494,14 @@ private:
       PruneReason r = PruneReason::None;
       for (int j = 2; j <= c.m - 1 - b && r == PruneReason::None; ++j)
         if (Z_.findNode(c.q[j]) >= 0 || isFillNode(c.q[j])) r = PruneReason::Topology;
+      if (cache_.halfSpace()) {
+        // Symmetry mode: new nodes lie strictly off the mirror plane, and no new strut joins two
+        // symmetry nodes (only the chain ends grow the chain, optFillWithNewStrut).
+        for (int j = 2; j <= c.m - 1 - b && r == PruneReason::None; ++j)
+          if (onMirror(c.q[j])) r = PruneReason::Boundary;
+        for (int j = 1; j <= c.m - 1 - b && r == PruneReason::None; ++j)
+          if (onMirror(c.q[j]) && onMirror(c.q[(j + 1) % c.m])) r = PruneReason::Boundary;
+      }
       if (r == PruneReason::None && c.m - 1 - b == 1) {  // a single new strut between two existing nodes
         const ChainNode& end = chain_[k + b];
         if (edgeExists(x.p, x.id, end.p, end.id)) r = PruneReason::Topology;
@@ -703,6 +728,14 @@ private:
 FillResult optFill(const FrontMesh& Z, const std::vector<int>& segment, SurfaceCache& cache,
                    const GrowOptions& options, Observer* observer, long step) {
   Search search(Z, segment, cache, options, observer, step);
+  return search.run();
+}
+
+FillResult optFillWithNewStrut(const FrontMesh& Z, const std::vector<int>& segment, const GVec3& newEnd,
+                               SurfaceCache& cache, const GrowOptions& options, Observer* observer, long step) {
+  ZOME_ASSERT(segment.size() == 3 && (segment.front() < 0) != (segment.back() < 0),
+              "a chain-end fill is (new, end, neighbour) or (neighbour, end, new)");
+  Search search(Z, segment, cache, options, observer, step, &newEnd);
   return search.run();
 }
 

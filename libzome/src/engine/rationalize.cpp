@@ -37,6 +37,7 @@ void RationalizeOptions::validate() const {
   if (seedVertex && *seedVertex < 0) bad("seedVertex", (double)*seedVertex, "a vertex index >= 0");
   if (seedVertex && seedPoint) throw OptionsError("seedVertex and seedPoint were both given: choose one");
   if (seedPoint && !seedPoint->allFinite()) throw OptionsError("seedPoint is not a finite point");
+  symmetry.validate();
   if (!std::isfinite(limits.timeLimitSeconds) || limits.timeLimitSeconds < 0)
     bad("timeLimitSeconds", limits.timeLimitSeconds, "seconds >= 0 (0 = no limit)");
   // Validate the engine parameters with a placeholder scale (the real one is derived later).
@@ -117,6 +118,14 @@ RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& op
     surface.setStart(start);
   }
   start = surface.project(start).point;  // the first node lies on S
+  // Symmetry mode: Σ (given or fitted), refused when S is not symmetric about it; the start moves
+  // to S ∩ Σ and the tries turn the lattice about Σ's normal only.
+  std::optional<SymmetrySetup> sym;
+  if (options.symmetry.enabled) {
+    sym = prepareSymmetry(input, surface, options.symmetry, start, options.tries);
+    start = sym->start;
+    surface.setStart(start);
+  }
 
   GrowOptions g = options.grow;
   g.b0World = b0;
@@ -140,11 +149,13 @@ RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& op
   auto grow = [&](int k) {
     try {
       GrowOptions gk = g;
-      gk.rotation = tryRotation(k) * g.rotation;
+      gk.rotation = sym ? sym->rotation(k) : tryRotation(k) * g.rotation;
+      gk.symmetric = sym.has_value();
       if (tries > 1) gk.threads = 1;  // the tries are the parallelism
       Grower grower(surface, gk, k == 0 ? observer : nullptr);
       grower.run(options.limits);
-      done[k] = {grower.model(), grower.stats(), {}, grower.repairs(), gk.rotation};
+      done[k] = {sym ? mirrorHalfModel(grower.model()) : grower.model(), grower.stats(), {}, grower.repairs(),
+                 gk.rotation};
       done[k].metrics = measureModel(done[k].model, input, b0);
     } catch (...) {
       errors[k] = std::current_exception();
@@ -235,6 +246,10 @@ RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& op
   rep["engine"] = result.stats.toJson();
   rep["chosenTry"] = chosen;
   rep["tries"] = triesJson;
+  if (sym) {
+    rep["symmetry"] = sym->report(result.model, b0);
+    result.model.extra["symmetry"] = rep["symmetry"];
+  }
   // Provenance in the model file too (no timings there, so that files are reproducible).
   result.model.extra["parameters"] = params;
   result.model.extra["b0World"] = b0;
