@@ -124,21 +124,32 @@ SymmetryFit fitSymmetryPlane(const TriMesh& mesh, const SurfaceQuery& surface) {
   int evaluations = 0;
   auto residualOf = [&](const SymmetryPlane& p) {
     ++evaluations;
-    return symmetryResidual(mesh, surface, p, 600);
+    return symmetryResidual(mesh, surface, p, 300);
   };
+  std::array<SymmetryPlane, 3> start;
+  std::array<double, 3> startResidual;
   for (int axis = 0; axis < 3; ++axis) {
     Eigen::Vector3d n = eig.eigenvectors().col(axis).normalized();
     // A deterministic sign: the largest coordinate positive.
     int big = 0;
     n.cwiseAbs().maxCoeff(&big);
     if (n[big] < 0) n = -n;
-    SymmetryPlane p{c, n};
-    double r = residualOf(p);
+    start[axis] = {c, n};
+    startResidual[axis] = residualOf(start[axis]);
+  }
+  const double bestStart = *std::min_element(startResidual.begin(), startResidual.end());
+  for (int axis = 0; axis < 3; ++axis) {
+    // Candidates far worse than the best one are not refined (a principal plane of a nearly
+    // symmetric surface starts close to its mirror plane).
+    if (startResidual[axis] > 3.0 * bestStart + 1e-3) continue;
+    SymmetryPlane p = start[axis];
+    const Eigen::Vector3d n = p.normal;
+    double r = startResidual[axis];
     // Pattern search: tilt the normal about two axes ⟂ n, shift along n; halve the steps when no
     // move improves.
     const Eigen::Vector3d e1 = n.unitOrthogonal();
-    double angle = 0.1, shift = 0.02 * diag;
-    for (int round = 0; round < 60 && angle > 2e-4; ++round) {
+    double angle = 0.05, shift = 0.01 * diag;
+    for (int round = 0; round < 40 && angle > 1e-3; ++round) {
       bool moved = false;
       const Eigen::Vector3d u1 = p.normal.cross(e1).normalized().cross(p.normal).normalized();
       const Eigen::Vector3d u2 = p.normal.cross(u1).normalized();
