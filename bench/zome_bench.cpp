@@ -17,15 +17,18 @@
 #include "zome/io/atomic_file.hpp"
 #include "zome/mesh_io.hpp"
 #include "zome/rationalize.hpp"
+#include "zome/symmetry.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
 void usage() {
-  std::cout << "usage: zome_bench --meshes DIR [--faces N,N,...] [--only NAME] [--threads T] [--out FILE.md]\n"
+  std::cout << "usage: zome_bench --meshes DIR [--faces N,N,...] [--only NAME] [--threads T] [--symmetric] [--out FILE.md]\n"
                "  Rationalizes every disk surface (*.obj *.off *.ply *.stl whose name contains 'disk') in DIR\n"
-               "  at each face count (default 500,1500) and prints a Markdown table; --out also writes it.\n";
+               "  at each face count (default 500,1500) and prints a Markdown table; --out also writes it.\n"
+               "  --symmetric: each run also in symmetry mode (fitted plane, docs/symmetry.md), as a row 'NAME S1'\n"
+               "  beside the free row; its 'valid' cell says whether the model is also exactly mirror-symmetric.\n";
 }
 
 std::vector<double> parseList(const std::string& s) {
@@ -42,6 +45,7 @@ int main(int argc, char** argv) {
   std::string meshes, out, only;
   std::vector<double> faces = {500, 1500};
   int threads = 0;
+  bool symmetric = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -57,6 +61,7 @@ int main(int argc, char** argv) {
       else if (a == "--out") out = next();
       else if (a == "--only") only = next();
       else if (a == "--threads") threads = std::stoi(next());
+      else if (a == "--symmetric") symmetric = true;
       else if (a == "--help" || a == "-h") { usage(); return 0; }
       else { std::cerr << "zome_bench: unknown option " << a << "\n"; return 2; }
     } catch (const std::logic_error&) {  // stod/stoi on a malformed number
@@ -95,9 +100,11 @@ int main(int argc, char** argv) {
     g.met += ok ? 1 : 0;
   };
   for (const fs::path& file : files) {
-    for (double target : faces) {
+    for (int run = 0; run < (symmetric ? 2 : 1) * (int)faces.size(); ++run) {
+      const double target = faces[run / (symmetric ? 2 : 1)];
+      const bool sym = symmetric && run % 2 == 1;
       std::ostringstream row;
-      row << "| " << file.stem().string() << " | " << target << " | ";
+      row << "| " << file.stem().string() << (sym ? " S1" : "") << " | " << target << " | ";
       try {
         const auto t0 = std::chrono::steady_clock::now();
         zome::ReadOptions ro;
@@ -107,6 +114,7 @@ int main(int argc, char** argv) {
         opt.faces = target;
         opt.grow.threads = threads;
         opt.tries = 2;  // as `zome rationalize` (two orientations on the two cores)
+        opt.symmetry.enabled = sym;
         const zome::RationalizeResult r = zome::rationalize(mesh, opt);
         const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const zome::CheckReport check = zome::checkModel(r.model);
@@ -115,9 +123,9 @@ int main(int argc, char** argv) {
         std::snprintf(buf, sizeof buf, "%zu | %.2f | %.0f | %.0f | %.0f | %.1f | %d | %.1f %% | %.2f | %.3f | %.3f | %s |",
                       s.faces, s.quadTriRatio, s.percentRed, s.percentBlue, s.percentYellow, secs, r.stats.repairs,
                       100 * r.metrics.coverage, r.metrics.sheets, r.metrics.meanDistance, r.metrics.maxDistance,
-                      check.ok() ? "yes" : "NO");
+                      !check.ok() ? "NO" : !sym ? "yes" : zome::nodeSetIsMirrorSymmetric(r.model) ? "yes, symmetric" : "NOT symmetric");
         row << buf;
-        if (!check.ok()) ++failures;
+        if (!check.ok() || (sym && !zome::nodeSetIsMirrorSymmetric(r.model))) ++failures;
         if (target <= 700) count(gTime500, secs <= 10);
         if (target >= 1200 && target <= 1800) count(gTime1500, secs <= 30);
         count(gCoverage, r.metrics.coverage >= 0.95);
