@@ -15,6 +15,7 @@
 #include "zome/mesh_io.hpp"
 #include "zome/planes.hpp"
 #include "zome/rationalize.hpp"
+#include "zome/session.hpp"
 #include "zome/surface.hpp"
 #include "zome/symmetry.hpp"
 
@@ -233,4 +234,43 @@ TEST(SymmetryErrors, APlaneThatMissesTheSurfaceAndPlaneTypesTwoAndThreeAreRefuse
   opt.symmetry.planeType = 1;
   opt.symmetry.plane = SymmetryPlane{{0, 0, 0}, {0, 0, 0}};
   EXPECT_THROW(rationalize(input, opt), OptionsError);
+}
+
+namespace {
+struct ChainWatcher : Observer {
+  int events = 0;
+  size_t lastChain = 0;
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  void symmetryChain(const SymmetryEvent& e) override {
+    ++events;
+    lastChain = e.chain.size();
+    normal = e.planeNormal;
+    for (const GVec3& p : e.positions) EXPECT_TRUE(onMirror(p));
+  }
+};
+}  // namespace
+
+TEST(SymmetrySession, LiveGrowthShowsTheMirroredModelAndReportsTheChain) {
+  // The studio's path: a Session, a Growth stepped by hand, snapshots read meanwhile.
+  RationalizeOptions opt;
+  opt.faces = 60;
+  opt.tries = 1;
+  opt.symmetry.enabled = true;
+  opt.symmetry.plane = SymmetryPlane{{0, 0, 0}, {1, 0, 0}};
+  Session session(readDisk("hemisphere_disk.obj"), opt);
+  EXPECT_NEAR(session.startPoint().x(), 0, 1e-9);  // the start lies on Σ
+  ChainWatcher watch;
+  auto growth = session.start(opt, &watch);
+  growth->step(15);
+  const GrowthSnapshot snap = growth->snapshot();
+  ASSERT_FALSE(snap.model.panels.empty());
+  EXPECT_TRUE(nodeSetIsMirrorSymmetric(snap.model));
+  EXPECT_TRUE(checkModel(snap.model).ok());
+  EXPECT_GE(watch.events, 1);
+  EXPECT_GE(watch.lastChain, 2u);
+  EXPECT_NEAR((watch.normal - Eigen::Vector3d::UnitX()).norm(), 0, 1e-12);
+  const RationalizeResult& r = growth->finish();
+  EXPECT_TRUE(checkModel(r.model).ok());
+  EXPECT_TRUE(nodeSetIsMirrorSymmetric(r.model));
+  EXPECT_TRUE(r.report.contains("symmetry"));
 }
