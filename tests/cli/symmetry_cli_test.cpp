@@ -40,13 +40,16 @@ TEST(SymmetryCli, GivenPlaneGivesAValidExactlySymmetricModel) {
   EXPECT_TRUE(s["exactlySymmetric"].get<bool>());
 }
 
-TEST(SymmetryCli, AutoOnASymmetricFaceGivesAValidModel) {
-  const std::string model = tmp("suzanne.zome.json");
-  const auto r = runZome("rationalize " + mesh("suzanne_face_disk.obj") + " -o '" + model +
-                         "' --faces 80 --tries 1 --quiet --symmetry auto");
-  ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
-  EXPECT_NE(r.out.find("symmetry: fitted plane"), std::string::npos) << r.out;
-  EXPECT_EQ(runZome("check '" + model + "'").exitCode, 0);
+TEST(SymmetryCli, AutoOnTheSymmetricBustsGivesValidSymmetricModels) {
+  for (const char* surface : {"suzanne_face_disk.obj", "nefertiti_disk.off"}) {
+    const std::string model = tmp(std::string(surface) + ".zome.json");
+    const auto r = runZome("rationalize " + mesh(surface) + " -o '" + model +
+                           "' --faces 80 --tries 1 --quiet --symmetry auto");
+    ASSERT_EQ(r.exitCode, 0) << surface << ": " << r.err << r.out;
+    EXPECT_NE(r.out.find("symmetry: fitted plane"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("mirror-symmetric: exactly"), std::string::npos) << r.out;
+    EXPECT_EQ(runZome("check '" + model + "'").exitCode, 0) << surface;
+  }
 }
 
 TEST(SymmetryCli, RefusalsAreOneLineErrors) {
