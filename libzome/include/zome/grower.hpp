@@ -66,6 +66,7 @@ public:
   std::vector<int> segmentFor(int v, SegmentKind* kind = nullptr, SegmentRule* rule = nullptr);
 
 private:
+  friend class SymmetricGrowth;  // symmetry mode (src/engine/symmetric_growth.cpp)
   void placeInitialPanel();
   void push(int v);
   int pop();
