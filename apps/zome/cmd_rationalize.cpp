@@ -4,7 +4,9 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -15,8 +17,10 @@
 #include "zome/io/model_json.hpp"
 #include "zome/io/physical.hpp"
 #include "zome/mesh_io.hpp"
+#include "zome/observer_fan.hpp"
 #include "zome/parameters.hpp"
 #include "zome/rationalize.hpp"
+#include "zome/trace.hpp"
 
 namespace zome::cli {
 
@@ -61,6 +65,23 @@ Eigen::Vector3d parsePoint(const std::string& flag, const std::string& text) {
   return p;
 }
 
+// --symmetry PX,PY,PZ,NX,NY,NZ: a point of the plane and its normal.
+SymmetryPlane parsePlane(const std::string& text) {
+  std::stringstream in(text);
+  std::string item;
+  std::vector<double> v;
+  while (std::getline(in, item, ',')) v.push_back(parseNumber(item, "--symmetry"));
+  if (v.size() != 6)
+    throw OptionsError("--symmetry expects six numbers PX,PY,PZ,NX,NY,NZ (a point and a normal) or 'auto', got '" + text +
+                       "'");
+  SymmetryPlane p;
+  p.point = {v[0], v[1], v[2]};
+  p.normal = {v[3], v[4], v[5]};
+  if (!(p.normal.norm() > 0)) throw OptionsError("--symmetry: the normal NX,NY,NZ must not be the zero vector");
+  p.normal.normalize();
+  return p;
+}
+
 // --set NAME=VALUE,...: engine parameters by name (GrowOptions::set checks the names).
 void applySettings(const std::string& list, GrowOptions& grow) {
   std::stringstream in(list);
@@ -72,6 +93,48 @@ void applySettings(const std::string& list, GrowOptions& grow) {
     grow.set(item.substr(0, eq), parseNumber(item.substr(eq + 1), "--set " + item.substr(0, eq)));
   }
 }
+
+// --trace T.jsonl: one recorder per try, each streaming to its own part file; the chosen try's
+// file becomes T.jsonl (the trace must describe the model that is written), the others go.
+class TraceFiles {
+public:
+  TraceFiles(const std::string& path, int tries) : path_(path) {
+    for (int k = 0; k < tries; ++k) {
+      parts_.push_back(path + (tries == 1 ? std::string() : ".try" + std::to_string(k)) + ".part");
+      files_.push_back(std::make_unique<std::ofstream>(parts_.back(), std::ios::binary | std::ios::trunc));
+      if (!*files_.back()) {
+        discard();
+        throw InputError("--trace: cannot write " + parts_.back());
+      }
+      recorders_.push_back(std::make_unique<TraceRecorder>(files_.back().get(), false));
+    }
+  }
+  ~TraceFiles() { discard(); }
+  TraceRecorder* recorder(int k) { return recorders_[k].get(); }
+  /// Keeps try `chosen`'s trace as the file; throws InputError if a file could not be written.
+  void keep(int chosen) {
+    for (size_t k = 0; k < files_.size(); ++k) {
+      recorders_[k]->flush();
+      files_[k]->close();
+      if (!*files_[k] && (int)k == chosen) throw InputError("--trace: writing " + parts_[k] + " failed (disk full?)");
+    }
+    if (std::rename(parts_[chosen].c_str(), path_.c_str()) != 0)
+      throw InputError("--trace: cannot rename " + parts_[chosen] + " to " + path_);
+    parts_[chosen].clear();
+    discard();
+  }
+
+private:
+  void discard() {
+    for (const std::string& p : parts_)
+      if (!p.empty()) std::remove(p.c_str());
+    parts_.clear();
+  }
+  std::string path_;
+  std::vector<std::string> parts_;
+  std::vector<std::unique_ptr<std::ofstream>> files_;
+  std::vector<std::unique_ptr<TraceRecorder>> recorders_;
+};
 
 // The dedicated flags of the parameter table (--faces, --alpha, ...): their help and ranges come
 // from it; lengths (--height, --width) take a unit.
@@ -87,7 +150,19 @@ std::vector<OptionSpec> optionSpecs() {
   }
   specs.push_back({"--seed-vertex", "I", "start at vertex I of the input (default: the harmonic centre)"});
   specs.push_back({"--seed", "X,Y,Z", "start at the surface point closest to X,Y,Z"});
+  specs.push_back({"--symmetry", "PLANE",
+                   "symmetry mode: an exactly mirror-symmetric model about the plane through PX,PY,PZ with normal "
+                   "NX,NY,NZ, or 'auto' to fit it (docs/symmetry.md)"});
+  specs.push_back({"--symmetry-plane-type", "T",
+                   "Zome plane type aligned with the symmetry plane (default 1; 2 and 3 are refused: their mirror is "
+                   "no symmetry of the Zome system)"});
+  specs.push_back({"--symmetry-max-residual", "R",
+                   "refuse a surface whose symmetry residual (RMS distance of its mirror image / bounding-box "
+                   "diagonal) exceeds R (default 0.01)"});
   specs.push_back({"--report", "REPORT", "write the report (figures, parameters, error) as JSON"});
+  specs.push_back({"--trace", "TRACE",
+                   "write the search trace: one JSON line per segment fill (segment, every candidate, cut groups, "
+                   "winner) and per repair, of the try written (larger and slower; docs/engine.md)"});
   specs.push_back({"--set", "K=V,...",
                    "engine parameters by name, e.g. maxNodeDistance=0.5,maxBranching=6 (known: " +
                        parameterNames(ParameterScope::Grow) + "; docs/engine.md)"});
@@ -101,7 +176,9 @@ int runRationalize(int argc, char** argv) {
   Args args(argc, argv,
             "zome rationalize INPUT -o MODEL.zome.json [--faces N | --scale L | --height LEN | --width LEN]\n"
             "                 [--seed-vertex I | --seed X,Y,Z]\n"
-            "                 [--alpha A] [--max-depth D] [--tries K] [--threads T] [--time-limit S] [--report REPORT.json]\n\n"
+            "                 [--symmetry PX,PY,PZ,NX,NY,NZ | --symmetry auto] [--symmetry-plane-type 1|2|3]\n"
+            "                 [--alpha A] [--max-depth D] [--tries K] [--threads T] [--time-limit S] [--report REPORT.json]\n"
+            "                 [--trace TRACE.jsonl]\n\n"
             "Grows a Zome model over a disk-topology surface (harmonic advancing front with optimal segment\n"
             "fills, [Zimmer et al. 2014]). Ctrl-C or the time limit still writes a valid partial model.\n"
             "Exit 0 on success, 2 for bad options, 3 for an unusable input, 4 for anything else.",
@@ -137,6 +214,21 @@ int runRationalize(int argc, char** argv) {
   }
   if (auto s = args.value("--seed")) opt.seedPoint = parsePoint("--seed", *s);
   if (auto s = args.value("--set")) applySettings(*s, opt.grow);
+  if (auto s = args.value("--symmetry")) {
+    opt.symmetry.enabled = true;
+    if (*s != "auto") opt.symmetry.plane = parsePlane(*s);
+  } else if (args.has("--symmetry-plane-type") || args.has("--symmetry-max-residual")) {
+    throw OptionsError("--symmetry-plane-type and --symmetry-max-residual need --symmetry PLANE or --symmetry auto");
+  }
+  if (auto t = args.integer("--symmetry-plane-type")) {
+    if (*t < 1 || *t > 3) throw OptionsError("--symmetry-plane-type must be 1, 2 or 3, got " + *args.value("--symmetry-plane-type"));
+    opt.symmetry.planeType = (int)*t;
+  }
+  if (auto r = args.number("--symmetry-max-residual")) {
+    if (!(*r > 0 && *r <= 1))
+      throw OptionsError("--symmetry-max-residual must be in (0, 1], got " + *args.value("--symmetry-max-residual"));
+    opt.symmetry.maxResidual = *r;
+  }
   opt.limits.cancel = &gInterrupted;
   opt.validate();
 
@@ -145,16 +237,24 @@ int runRationalize(int argc, char** argv) {
   const TriMesh mesh = readSurface(input, ro);
 
   ProgressLine progress(args.has("--quiet"));
+  std::unique_ptr<TraceFiles> trace;
+  if (auto t = args.value("--trace")) {
+    if (t->empty()) throw OptionsError("--trace expects a file name");
+    trace = std::make_unique<TraceFiles>(*t, opt.tries);
+    opt.tryObserver = [&trace](int k) -> Observer* { return trace->recorder(k); };
+  }
+  ObserverFan observers({&progress, trace ? trace->recorder(0) : nullptr});
   gInterrupted.store(false);
   auto previous = std::signal(SIGINT, onInterrupt);
   RationalizeResult r;
   try {
-    r = rationalize(mesh, opt, &progress);
+    r = rationalize(mesh, opt, &observers);
   } catch (...) {
     std::signal(SIGINT, previous);
     throw;
   }
   std::signal(SIGINT, previous);
+  if (trace) trace->keep(r.chosenTry);
 
   if (r.model.panels.empty()) {
     error("no panel was grown (" + r.stats.stopReason + "): nothing written");
@@ -182,6 +282,21 @@ int runRationalize(int argc, char** argv) {
                 r.metrics.meanDistance, rep["seconds"].get<double>(),
                 r.stats.stopReason == "done" ? "" : (" (stopped: " + r.stats.stopReason + ")").c_str());
   std::cout << line;
+  if (rep.contains("symmetry")) {
+    const auto& s = rep["symmetry"];
+    const auto& n = s["plane"]["normal"];
+    const auto& p = s["plane"]["point"];
+    std::snprintf(line, sizeof line,
+                  "symmetry: %s plane through (%.4g, %.4g, %.4g), normal (%.4f, %.4f, %.4f), Zome plane type %d, "
+                  "residual %.3g %% of the diagonal; chain %d nodes, distance to the section %.3f b0 mean, %.3f max; "
+                  "mirror-symmetric: %s\n",
+                  s["fitted"].get<bool>() ? "fitted" : "given", p[0].get<double>(), p[1].get<double>(),
+                  p[2].get<double>(), n[0].get<double>(), n[1].get<double>(), n[2].get<double>(),
+                  s["planeType"].get<int>(), 100.0 * s["residual"].get<double>(), s["chainNodes"].get<int>(),
+                  s["chainDistanceMean"].get<double>(), s["chainDistanceMax"].get<double>(),
+                  s["exactlySymmetric"].get<bool>() ? "exactly" : "NO");
+    std::cout << line;
+  }
   const io::PhysicalSize size = io::physicalSize(r.model);
   std::cout << "real size: " << io::formatMillimetres(size.widthMm()) << " wide x "
             << io::formatMillimetres(size.heightMm()) << " high x " << io::formatMillimetres(size.depthMm())

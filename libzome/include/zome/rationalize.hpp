@@ -4,6 +4,7 @@
 /// copy, projection, harmonic field from the start point), grow the Zome model, and measure it
 /// against the ORIGINAL input. Returns the model and a JSON report.
 #include <atomic>
+#include <functional>
 #include <optional>
 
 #include <Eigen/Core>
@@ -13,6 +14,7 @@
 #include "zome/grow_options.hpp"
 #include "zome/metrics.hpp"
 #include "zome/model.hpp"
+#include "zome/symmetry.hpp"
 #include "zome/trimesh.hpp"
 
 namespace zome {
@@ -50,8 +52,16 @@ struct RationalizeOptions {
   /// does: a second orientation often recovers what the first lost, on the second core). With
   /// more than one, the observer sees try 0 only (live views grow one try).
   int tries = 2;
+  /// Observer of background try k >= 1 (asked once per try before it starts, from the try's
+  /// thread; may return nullptr). Try 0 is observed by the run's own observer. A trace per try
+  /// this way lets the caller keep the one of the try returned (RationalizeResult::chosenTry).
+  std::function<Observer*(int k)> tryObserver;
   /// Remesh a working copy where the input is coarse or irregular. Default true.
   bool allowRemesh = true;
+  /// Symmetry mode (docs/symmetry.md): an exactly mirror-symmetric model about a given or fitted
+  /// plane. The start is the point of S ∩ Σ closest to the harmonic centre (or to the seed); the
+  /// tries differ in the rotation about Σ's normal. Default off.
+  SymmetryOptions symmetry;
 
   /// Throws OptionsError naming the field, the value and the allowed range (parameters.hpp).
   void validate() const;
