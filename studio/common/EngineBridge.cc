@@ -13,6 +13,10 @@ EngineBridge::EngineBridge(QObject* parent) : QObject(parent) {
   qRegisterMetaType<zome::RepairEvent>();
   qRegisterMetaType<zome::FinishedEvent>();
   qRegisterMetaType<zome::ProgressEvent>();
+  qRegisterMetaType<zome::CompletedFillEvent>();
+  qRegisterMetaType<zome::SearchEvent>();
+  qRegisterMetaType<zome::RepairRefusedEvent>();
+  qRegisterMetaType<zome::SymmetryEvent>();
 }
 
 bool EngineBridge::cancelRequested() {

@@ -22,6 +22,10 @@ Q_DECLARE_METATYPE(zome::DeadlockEvent)
 Q_DECLARE_METATYPE(zome::RepairEvent)
 Q_DECLARE_METATYPE(zome::FinishedEvent)
 Q_DECLARE_METATYPE(zome::ProgressEvent)
+Q_DECLARE_METATYPE(zome::CompletedFillEvent)
+Q_DECLARE_METATYPE(zome::SearchEvent)
+Q_DECLARE_METATYPE(zome::RepairRefusedEvent)
+Q_DECLARE_METATYPE(zome::SymmetryEvent)
 
 namespace studio {
 
@@ -54,6 +58,10 @@ public:
   void repaired(const zome::RepairEvent& e) override { emit repairedEvent(e); }
   void nodeFinished(const zome::FinishedEvent& e) override { emit nodeFinishedEvent(e); }
   void progress(const zome::ProgressEvent& e) override { emit progressEvent(e); }
+  void fillCompleted(const zome::CompletedFillEvent& e) override { emit fillCompletedEvent(e); }
+  void fillSearched(const zome::SearchEvent& e) override { emit fillSearchedEvent(e); }
+  void repairRefused(const zome::RepairRefusedEvent& e) override { emit repairRefusedEvent(e); }
+  void symmetryChain(const zome::SymmetryEvent& e) override { emit symmetryChainEvent(e); }
   void finished(const zome::ProgressEvent& e, const std::string& reason) override {
     emit finishedEvent(e, QString::fromStdString(reason));
   }
@@ -68,6 +76,10 @@ signals:
   void repairedEvent(zome::RepairEvent event);
   void nodeFinishedEvent(zome::FinishedEvent event);
   void progressEvent(zome::ProgressEvent event);
+  void fillCompletedEvent(zome::CompletedFillEvent event);
+  void fillSearchedEvent(zome::SearchEvent event);
+  void repairRefusedEvent(zome::RepairRefusedEvent event);
+  void symmetryChainEvent(zome::SymmetryEvent event);
   /// The run ended: "done", "time limit", "step limit" or "cancelled".
   void finishedEvent(zome::ProgressEvent event, QString reason);
 
