@@ -3,3 +3,4 @@
 # (widgets + scriptable slots that fill the same Options structs the CLI uses; no geometry code here).
 add_library(Plugin-ZomeRationalize INTERFACE)
 target_link_libraries(Plugin-ZomeRationalize INTERFACE libzome)
+include(${CMAKE_CURRENT_SOURCE_DIR}/widgets.cmake)  # DebuggerWidget, InspectorWidget

@@ -25,3 +25,9 @@ zome_stage_tests(mesh)
 zome_stage_tests(io)
 zome_stage_tests(engine)
 zome_stage_tests(cli)
+
+# The Rationalize plugin's debugger and inspector widgets, headless (QT_QPA_PLATFORM=offscreen
+# is set by the tests themselves), fed traces recorded by zome::TraceRecorder.
+if(TARGET zome_rationalize_widgets)
+  zome_stage_tests(rationalize_widgets zome_rationalize_widgets)
+endif()

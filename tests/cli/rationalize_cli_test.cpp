@@ -137,3 +137,41 @@ TEST(RationalizeCli, RealSizeOptionsAreExclusiveAndNeedAUnit) {
     EXPECT_NE(r.out.find("zome: error:"), std::string::npos) << flags;
   }
 }
+
+namespace {
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+}  // namespace
+
+// --trace is opt-in and changes nothing: byte-identical models with and without it (the chosen
+// try's trace is the one written, and it adds up to that model's panels).
+TEST(RationalizeCli, TraceLeavesTheModelByteIdentical) {
+  for (const std::string& args : {mesh("nefertiti_disk.off") + " --faces 100", mesh("hemisphere_disk.obj") + " --faces 60"}) {
+    const std::string plain = tmp("plain.zome.json"), traced = tmp("traced.zome.json"), trace = tmp("t.jsonl");
+    std::remove(trace.c_str());
+    ASSERT_EQ(zome("rationalize " + args + " --quiet -o \"" + plain + "\"").exitCode, 0);
+    const CliRun r = zome("rationalize " + args + " --quiet -o \"" + traced + "\" --trace \"" + trace + "\"");
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_EQ(slurp(plain), slurp(traced)) << args;
+    // One line per record: the initial panel first, then the fills (and repairs).
+    std::ifstream in(trace);
+    std::string line;
+    long fills = 0, initial = 0;
+    while (std::getline(in, line)) {
+      const nlohmann::json j = nlohmann::json::parse(line);
+      if (j["type"] == "initial") ++initial;
+      if (j["type"] == "fill") EXPECT_EQ(j["index"].get<long>(), fills++);
+    }
+    EXPECT_EQ(initial, 1);
+    EXPECT_GT(fills, 10);
+    // No part files are left behind.
+    EXPECT_FALSE(std::ifstream(trace + ".try0.part").good());
+    EXPECT_FALSE(std::ifstream(trace + ".try1.part").good());
+  }
+  EXPECT_NE(zome("rationalize " + mesh("hemisphere_disk.obj") + " --faces 20 --quiet -o \"" + tmp("x.zome.json") +
+                 "\" --trace /nonexistent-dir/t.jsonl")
+                .exitCode,
+            0);
+}

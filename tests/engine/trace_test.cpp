@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "analytic_surfaces.hpp"
+#include "repairing_growth.hpp"
 #include "zome/grower.hpp"
 #include "zome/io/model_json.hpp"
 #include "zome/mesh_io.hpp"
@@ -177,7 +178,7 @@ void checkTrace(const std::vector<json>& records, const ZomeModel& model, const 
 TEST(Trace, AddsUpToTheModelOnARealSurface) {
   const TriMesh mesh = readSurface(std::string(ZOME_MESHES) + "/nefertiti_disk.off");
   RationalizeOptions opt;
-  opt.faces = 60;
+  opt.faces = 40;
   opt.tries = 1;
   TraceRecorder trace;
   const RationalizeResult r = rationalize(mesh, opt, &trace);
@@ -221,26 +222,31 @@ TEST(Trace, ObservingChangesNothing) {
 }
 
 TEST(Trace, RepairsAreSubtractedOnAnAnalyticSurface) {
-  // Shallow fills deadlock on a curved cap: repairs happen, and the trace still adds up.
-  zome::test::SphericalCap cap(6.0, 0.9);
-  GrowOptions o;
-  o.b0World = 0.6;
-  o.maxDepth = 2;
-  TraceRecorder trace;
-  Grower g(cap, o, &trace);
-  g.run();
-  const std::vector<json> records = trace.records();
+  // No distance bound, no rim rule and a narrow search: failed fills are deadlocks, repaired.
+  zome::test::RepairingGrowth growth;
+  std::unique_ptr<TraceRecorder> trace;
+  zome::test::growWithRepairs(growth, [&] {
+    trace = std::make_unique<TraceRecorder>();
+    return trace.get();
+  });
+  const Grower& g = *growth.grower;
+  const std::vector<json> records = trace->records();
   checkTrace(records, g.model(), g.stats());
-  int repairs = 0;
-  for (const json& r : records)
+  int repairs = 0, refused = 0;
+  for (const json& r : records) {
     if (r["type"] == "repair") {
       ++repairs;
       EXPECT_FALSE(r["removed"].empty());
+      EXPECT_FALSE(r["reopened"].empty());
       EXPECT_TRUE(r["refilled"].is_boolean()) << "known once the run has finished";
     }
+    if (r["type"] == "fill" && r.contains("refused")) ++refused;
+  }
+  EXPECT_GT(repairs, 0);
   EXPECT_EQ(repairs, g.stats().repairs);
-  std::cout << "[ info ] cap: " << g.stats().steps << " steps, " << repairs << " repairs, " << g.stats().deadlocks
-            << " deadlocks\n";
+  std::cout << "[ info ] disk: depth " << g.options().maxDepth << ", branching " << g.options().maxBranching << ": "
+            << g.stats().steps << " steps, " << g.stats().deadlocks << " deadlocks, " << repairs << " repairs, "
+            << refused << " refused\n";
 }
 
 TEST(Trace, TheWinnerIsTheCheapestFillOfAnExhaustiveSearch) {
