@@ -41,6 +41,7 @@ public:
   void repaired(const RepairEvent& e) override { each(&Observer::repaired, e); }
   void repairRefused(const RepairRefusedEvent& e) override { each(&Observer::repairRefused, e); }
   void nodeFinished(const FinishedEvent& e) override { each(&Observer::nodeFinished, e); }
+  void symmetryChain(const SymmetryEvent& e) override { each(&Observer::symmetryChain, e); }
   void progress(const ProgressEvent& e) override { each(&Observer::progress, e); }
   void finished(const ProgressEvent& e, const std::string& reason) override {
     for (Observer* o : list_) o->finished(e, reason);

@@ -18,6 +18,7 @@
 #include "zome/parameters.hpp"
 #include "zome/statistics.hpp"
 #include "zome/surface.hpp"
+#include "zome/symmetry.hpp"
 
 namespace zome {
 
@@ -30,6 +31,17 @@ double seconds(std::chrono::steady_clock::time_point since) {
 Eigen::Vector3d vertexPoint(const TriMesh& m, long i) {
   const auto p = m.point(TriMesh::VertexHandle((int)i));
   return {p[0], p[1], p[2]};
+}
+
+// The model of a grower: in symmetry mode the grown half merged with its mirror image.
+ZomeModel modelOf(const Grower& g) { return g.options().symmetric ? mirrorHalfModel(g.model()) : g.model(); }
+
+bool symmetrySame(const SymmetryOptions& a, const SymmetryOptions& b) {
+  if (a.enabled != b.enabled) return false;
+  if (!a.enabled) return true;
+  if (a.planeType != b.planeType || a.maxResidual != b.maxResidual || a.plane.has_value() != b.plane.has_value())
+    return false;
+  return !a.plane || (a.plane->point == b.plane->point && a.plane->normal == b.plane->normal);
 }
 
 // b0 from the scale request: an explicit scale, a real height/width (the input's world extent
@@ -71,6 +83,9 @@ struct Session::Impl {
   Eigen::Vector3d start = Eigen::Vector3d::Zero();
   long centreVertex = -1;
   std::atomic<int> unfinishedGrowths{0};
+  // Symmetry mode (options.symmetry): the checked plane, its section, the start on S ∩ Σ and the
+  // section-aligned turns of the tries (docs/symmetry.md); recomputed with the seed.
+  std::optional<SymmetrySetup> symmetry;
 
   void requireIdle() const {
     if (unfinishedGrowths.load() > 0)
@@ -91,6 +106,14 @@ struct Session::Impl {
       surface->setStart(s);
     }
     start = surface->project(s).point;
+    symmetry.reset();
+    if (options.symmetry.enabled) {
+      // Σ given or fitted, refused when S is not symmetric about it; the start moves to the point of
+      // S ∩ Σ closest to the seed and the field is computed from there.
+      symmetry = prepareSymmetry(input, *surface, options.symmetry, start, 16);
+      start = symmetry->start;
+      surface->setStart(start);
+    }
     options.seedVertex.reset();
     options.seedPoint.reset();
     if (seedKind == SeedKind::Vertex) options.seedVertex = seedVertex;
@@ -189,16 +212,18 @@ Eigen::Vector3d Session::startPoint() const { return impl_->start; }
 Eigen::Vector3d Session::harmonicCentre() const { return impl_->surface->harmonicCentre(); }
 long Session::harmonicCentreVertex() const { return impl_->centreVertex; }
 
-long Session::nearestVertex(const Eigen::Vector3d& p) const {
+long nearestVertex(const TriMesh& mesh, const Eigen::Vector3d& p) {
   if (!p.allFinite()) return -1;
   long best = -1;
   double bestD = std::numeric_limits<double>::infinity();
-  for (auto v : impl_->input.vertices()) {
-    const double d = (vertexPoint(impl_->input, v.idx()) - p).squaredNorm();
+  for (auto v : mesh.vertices()) {
+    const double d = (vertexPoint(mesh, v.idx()) - p).squaredNorm();
     if (d < bestD) best = v.idx(), bestD = d;  // strict: ties keep the lowest index
   }
   return best;
 }
+
+long Session::nearestVertex(const Eigen::Vector3d& p) const { return zome::nearestVertex(impl_->input, p); }
 
 std::vector<double> Session::field() const {
   std::vector<double> g;
@@ -230,6 +255,10 @@ struct Growth::Impl {
   StartEvent startEvent;
   std::vector<Try> tries;
   std::atomic<bool> cancel{false};
+  std::atomic<bool> paused{false};
+  std::atomic<long> stepsAllowed{0};
+  std::mutex pauseMutex;
+  std::condition_variable pauseChanged;
   const std::atomic<bool>* externalCancel = nullptr;  // of the current run()/finish()
   std::vector<std::thread> background;
   std::atomic<int> backgroundLeft{0};
@@ -268,8 +297,10 @@ struct Growth::Impl {
     const auto now = std::chrono::steady_clock::now();
     if (!force && std::chrono::duration<double>(now - lastSnap).count() < interval) return;
     GrowthSnapshot s;
-    s.model = gr.model();
+    s.model = modelOf(gr);
     s.stats = st;
+    if (gr.state().frontSize() > 0)
+      for (int v : gr.state().frontLoop()) s.front.push_back(gr.state().position(v));
     s.done = gr.done();
     s.version = snapVersion.load() + 1;
     {
@@ -284,6 +315,20 @@ struct Growth::Impl {
 
   double interval = 0.02;
 
+  // Between two steps of run()/finish(): wait while paused (a Step lets one through).
+  void waitWhilePaused() {
+    if (!paused.load()) return;
+    refreshSnapshot(false, 0);  // show what the last step did
+    std::unique_lock<std::mutex> lock(pauseMutex);
+    while (paused.load() && !cancelRequested()) {
+      if (stepsAllowed.load() > 0) {
+        --stepsAllowed;
+        return;
+      }
+      pauseChanged.wait_for(lock, std::chrono::milliseconds(20));
+    }
+  }
+
   void growInBackground(int k) {
     Try& t = tries[k];
     try {
@@ -292,7 +337,7 @@ struct Growth::Impl {
       RunLimits l = options.limits;
       l.cancel = &cancel;
       t.grower->run(l);
-      t.model = t.grower->model();
+      t.model = modelOf(*t.grower);
       t.stats = t.grower->stats();
       t.repairs = t.grower->repairs();
       t.metrics = measureModel(t.model, session.input, session.b0);
@@ -303,6 +348,7 @@ struct Growth::Impl {
     t.grower.reset();  // frees its caches early
   }
 };
+
 
 namespace {
 
@@ -315,6 +361,7 @@ public:
   bool cancelRequested() override {
     // Polled between steps, where the model is consistent: the place to refresh the snapshot.
     g_.refreshSnapshot(false, g_.interval);
+    g_.waitWhilePaused();
     const bool stop = g_.cancelRequested();
     if (stop) g_.cancel.store(true);  // the background tries stop too
     return stop;
@@ -329,6 +376,7 @@ public:
   void deadlock(const DeadlockEvent& e) override { if (g_.user) g_.user->deadlock(e); }
   void repaired(const RepairEvent& e) override { if (g_.user) g_.user->repaired(e); }
   void nodeFinished(const FinishedEvent& e) override { if (g_.user) g_.user->nodeFinished(e); }
+  void symmetryChain(const SymmetryEvent& e) override { if (g_.user) g_.user->symmetryChain(e); }
   void progress(const ProgressEvent& e) override { if (g_.user) g_.user->progress(e); }
   void finished(const ProgressEvent& e, const std::string& reason) override {
     if (g_.user) g_.user->finished(e, reason);
@@ -345,6 +393,12 @@ std::unique_ptr<Growth> Session::start(const RationalizeOptions& options, Observ
   if (!sameScale(options))
     throw OptionsError("the scale options (faces, scale, height, width, facesScale, facesExponent, allowRemesh) differ "
                        "from this session's: prepare a new Session for another scale");
+  if (!symmetrySame(options.symmetry, impl_->options.symmetry)) {
+    // Another symmetry request moves the start (onto the new plane): like a new seed.
+    impl_->requireIdle();
+    impl_->options.symmetry = options.symmetry;
+    impl_->applySeed();
+  }
   auto impl = std::make_unique<Growth::Impl>(*impl_);
   Growth::Impl& g = *impl;
   g.t0 = std::chrono::steady_clock::now();
@@ -367,7 +421,9 @@ std::unique_ptr<Growth> Session::start(const RationalizeOptions& options, Observ
   for (int k = 0; k < n; ++k) {
     GrowOptions& gk = g.tries[k].options;
     gk = g.g;
-    gk.rotation = tryRotation(k) * g.g.rotation;
+    // Symmetry mode: the lattice mirror on Σ, the tries turn only about Σ's normal.
+    gk.rotation = impl_->symmetry ? impl_->symmetry->rotation(k) : tryRotation(k) * g.g.rotation;
+    gk.symmetric = impl_->symmetry.has_value();
     if (n > 1) gk.threads = 1;  // the tries are the parallelism
   }
   g.relay = std::make_unique<Relay>(g);
@@ -382,7 +438,7 @@ std::unique_ptr<Growth> Session::start(const RationalizeOptions& options, Observ
   if (observer) observer->started(g.startEvent);
   {
     GrowthSnapshot s;
-    s.model = g.tries[0].grower->model();
+    s.model = modelOf(*g.tries[0].grower);
     s.version = 0;
     std::lock_guard<std::mutex> lock(g.snapMutex);
     g.snap = std::move(s);
@@ -484,7 +540,7 @@ const RationalizeResult& Growth::finish() {
   const int n = (int)m.tries.size();
   if (!m.observedFailed) {
     Impl::Try& t = m.tries[0];
-    t.model = t.grower->model();
+    t.model = modelOf(*t.grower);
     t.stats = t.grower->stats();
     t.repairs = t.grower->repairs();
     t.metrics = measureModel(t.model, m.session.input, m.session.b0);
@@ -565,6 +621,10 @@ const RationalizeResult& Growth::finish() {
   rep["engine"] = result.stats.toJson();
   rep["chosenTry"] = chosen;
   rep["tries"] = triesJson;
+  if (m.session.symmetry) {
+    rep["symmetry"] = m.session.symmetry->report(result.model, m.session.b0);
+    result.model.extra["symmetry"] = rep["symmetry"];
+  }
   // Provenance in the model file too (no timings there, so that files are reproducible).
   result.model.extra["parameters"] = params;
   result.model.extra["b0World"] = m.session.b0;
@@ -582,7 +642,20 @@ bool Growth::done() const {
   return m.finished || m.observedFailed || m.tries[0].grower->done();
 }
 bool Growth::finished() const { return impl_->finished; }
-void Growth::cancel() { impl_->cancel.store(true); }
+void Growth::cancel() {
+  impl_->cancel.store(true);
+  impl_->pauseChanged.notify_all();
+}
+void Growth::pause() { impl_->paused.store(true); }
+void Growth::resume() {
+  impl_->paused.store(false);
+  impl_->pauseChanged.notify_all();
+}
+bool Growth::paused() const { return impl_->paused.load(); }
+void Growth::allowSteps(long n) {
+  impl_->stepsAllowed.fetch_add(n);
+  impl_->pauseChanged.notify_all();
+}
 
 GrowthSnapshot Growth::snapshot() const {
   std::lock_guard<std::mutex> lock(impl_->snapMutex);
