@@ -67,7 +67,10 @@ public:
   void flush();
 
 private:
-  void closeStep();  // with mutex_ held
+  // With mutex_ held:
+  void closeStep();
+  void openStep(long step, nlohmann::json segment);
+  bool ensureOpen(long step);
   void store(nlohmann::json record, const std::string* candidates = nullptr);
   nlohmann::json filteredJson() const;
   nlohmann::json openRecord() const;
@@ -87,6 +90,7 @@ private:
   };
   std::vector<Repair> repairs_;
   nlohmann::json open_;                  // the current step's fill record (null when closed)
+  long openIndex_ = -1;                  // ... its index
   std::string candidates_;               // ... its candidates, as JSON text without the brackets
   std::map<std::array<long, 4>, long> filtered_;  // ... its filtered groups: (parent, depth, strut, reason) → count
   std::vector<nlohmann::json> openRepairs_;

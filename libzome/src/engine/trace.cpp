@@ -138,9 +138,32 @@ void TraceRecorder::flush() {
   if (out_) out_->flush();
 }
 
+void TraceRecorder::openStep(long step, json segment) {
+  closeStep();
+  candidates_.clear();
+  filtered_.clear();
+  openIndex_ = step;
+  open_ = json::object();
+  open_["type"] = "fill";
+  open_["index"] = step;
+  open_["segment"] = std::move(segment);
+  open_["completed"] = json::array();
+  open_["cuts"] = json::object();
+  for (int i = 0; i < kNumCutReasons; ++i) open_["cuts"][cutReasonName((CutReason)i)] = 0;
+  open_["winner"] = {{"candidates", json::array()}, {"panels", json::array()}};
+  open_["found"] = false;
+  open_["finished"] = json::array();
+}
+
+bool TraceRecorder::ensureOpen(long step) {
+  // A step without a segment event (a symmetry chain end grows its own fill): a record of its own.
+  if (!open_.is_null() && openIndex_ == step) return true;
+  openStep(step, {{"nodes", json::array()}, {"angles", json::array()}, {"g", json::array()}, {"rule", "symmetry chain"}});
+  return true;
+}
+
 void TraceRecorder::segmentChosen(const SegmentEvent& e) {
   std::lock_guard<std::mutex> lock(mutex_);
-  closeStep();
   json seg;
   seg["nodes"] = corners(e.positions);
   seg["angles"] = e.angles;
@@ -149,22 +172,12 @@ void TraceRecorder::segmentChosen(const SegmentEvent& e) {
   seg["kind"] = segmentKindName(e.kind);
   seg["ids"] = e.nodes;
   seg["popped"] = e.poppedNode;
-  open_ = json::object();
-  open_["type"] = "fill";
-  open_["index"] = e.step;
-  open_["segment"] = std::move(seg);
-  candidates_.clear();
-  filtered_.clear();
-  open_["completed"] = json::array();
-  open_["cuts"] = json::object();
-  open_["winner"] = {{"candidates", json::array()}, {"panels", json::array()}};
-  open_["found"] = false;
-  open_["finished"] = json::array();
+  openStep(e.step, std::move(seg));
 }
 
 void TraceRecorder::candidateTried(const CandidateEvent& e) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (open_.is_null()) return;
+  ensureOpen(e.step);
   if (groupFiltered_ && anchorFilter(e.reason)) {
     ++filtered_[{e.parent, e.depth, e.strut, (int)e.reason}];
     return;
@@ -230,7 +243,7 @@ json TraceRecorder::openRecord() const {
 
 void TraceRecorder::fillCompleted(const CompletedFillEvent& e) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (open_.is_null()) return;
+  ensureOpen(e.step);
   open_["completed"].push_back({{"candidates", e.candidates},
                                 {"rawCost", number(e.rawCost)},
                                 {"minAngle", e.minAngle},
@@ -242,7 +255,7 @@ void TraceRecorder::fillCompleted(const CompletedFillEvent& e) {
 
 void TraceRecorder::fillSearched(const SearchEvent& e) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (open_.is_null()) return;
+  ensureOpen(e.step);
   json cuts = json::object();
   for (int i = 0; i < kNumCutReasons; ++i) cuts[cutReasonName((CutReason)i)] = e.cuts[i];
   open_["cuts"] = std::move(cuts);
@@ -263,7 +276,8 @@ void TraceRecorder::fillCommitted(const FillEvent& e) {
     store({{"type", "initial"}, {"panels", panels(e.corners)}, {"panelIds", e.panels}, {"cost", number(e.cost)}});
     return;
   }
-  if (open_.is_null()) return;
+  ensureOpen(e.step);
+  open_["found"] = true;
   open_["winner"]["panels"] = panels(e.corners);
   open_["winner"]["panelIds"] = e.panels;
   open_["winner"]["newNodes"] = e.newNodes;
