@@ -162,7 +162,9 @@ TEST(RationalizeCli, TraceLeavesTheModelByteIdentical) {
     while (std::getline(in, line)) {
       const nlohmann::json j = nlohmann::json::parse(line);
       if (j["type"] == "initial") ++initial;
-      if (j["type"] == "fill") EXPECT_EQ(j["index"].get<long>(), fills++);
+      if (j["type"] == "fill") {
+        EXPECT_EQ(j["index"].get<long>(), fills++);
+      }
     }
     EXPECT_EQ(initial, 1);
     EXPECT_GT(fills, 10);
