@@ -5,3 +5,4 @@ if(COMMAND zome_studio_plugin)
     RationalizePlugin.cc RationalizePlugin.hh
     RationalizeToolbox.cc RationalizeToolbox.hh)
 endif()
+include(${CMAKE_CURRENT_SOURCE_DIR}/widgets.cmake)  # DebuggerWidget, InspectorWidget (zome_rationalize_widgets)

@@ -25,6 +25,7 @@ public:
     for (Observer* o : list_) cancel = o->cancelRequested() || cancel;  // poll every one
     return cancel;
   }
+  void started(const StartEvent& e) override { each(&Observer::started, e); }
   void segmentChosen(const SegmentEvent& e) override { each(&Observer::segmentChosen, e); }
   void candidateTried(const CandidateEvent& e) override {
     for (Observer* o : list_)
@@ -40,6 +41,7 @@ public:
   void repaired(const RepairEvent& e) override { each(&Observer::repaired, e); }
   void repairRefused(const RepairRefusedEvent& e) override { each(&Observer::repairRefused, e); }
   void nodeFinished(const FinishedEvent& e) override { each(&Observer::nodeFinished, e); }
+  void symmetryChain(const SymmetryEvent& e) override { each(&Observer::symmetryChain, e); }
   void progress(const ProgressEvent& e) override { each(&Observer::progress, e); }
   void finished(const ProgressEvent& e, const std::string& reason) override {
     for (Observer* o : list_) o->finished(e, reason);
