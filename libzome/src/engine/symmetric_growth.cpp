@@ -174,6 +174,7 @@ void SymmetricGrowth::growChainEnd(Grower& g, int e) {
   SurfaceCache& cache = *g.cache_;
   const GrowOptions& o = g.options_;
   const Lattice& L = Lattice::instance();
+  if (!isChainEnd(Z, e)) return;  // only the two ends are queued; an inner chain node is never grown
   const long step = g.stats_.steps++;
   const int prev = Z.frontPrev(e), next = Z.frontNext(e);
   // The chain continues on the side of the off-plane neighbour: the new node t takes the place of
