@@ -369,9 +369,12 @@ public:
   void started(const StartEvent& e) override { if (g_.user) g_.user->started(e); }
   void segmentChosen(const SegmentEvent& e) override { if (g_.user) g_.user->segmentChosen(e); }
   void candidateTried(const CandidateEvent& e) override { if (g_.user) g_.user->candidateTried(e); }
+  void fillCompleted(const CompletedFillEvent& e) override { if (g_.user) g_.user->fillCompleted(e); }
+  void fillSearched(const SearchEvent& e) override { if (g_.user) g_.user->fillSearched(e); }
   void fillCommitted(const FillEvent& e) override { if (g_.user) g_.user->fillCommitted(e); }
   void deadlock(const DeadlockEvent& e) override { if (g_.user) g_.user->deadlock(e); }
   void repaired(const RepairEvent& e) override { if (g_.user) g_.user->repaired(e); }
+  void repairRefused(const RepairRefusedEvent& e) override { if (g_.user) g_.user->repairRefused(e); }
   void nodeFinished(const FinishedEvent& e) override { if (g_.user) g_.user->nodeFinished(e); }
   void symmetryChain(const SymmetryEvent& e) override { if (g_.user) g_.user->symmetryChain(e); }
   void progress(const ProgressEvent& e) override { if (g_.user) g_.user->progress(e); }
