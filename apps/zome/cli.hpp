@@ -15,6 +15,7 @@ enum Exit : int {
   kUsage = 2,    ///< bad flags or option values
   kInput = 3,    ///< unreadable or unusable input file
   kFailure = 4,  ///< anything else (internal error, cancelled before any output)
+  kStopped = 5,  ///< stopped early (Ctrl-C or --time-limit): a valid partial model was written
 };
 
 struct OptionSpec {

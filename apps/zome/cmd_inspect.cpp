@@ -13,14 +13,14 @@ int runInspect(int argc, char** argv) {
             "components, boundary loops, Euler characteristic, genus, area, bounds, and every defect found in\n"
             "the raw polygons (non-manifold edges/vertices, degenerate or duplicate faces, NaN/inf coordinates,\n"
             "isolated vertices, inconsistent orientation), and whether it is a usable disk for 'zome rationalize'.\n"
-            "Exit 0 when the file could be read (even if it is not a disk), 3 when it cannot.",
+            "Exit 0 when the surface is usable, 3 when it is not (after printing the report) or cannot be read.",
             {{"--json", "", "print the report as JSON instead of text (default: text)"}}, 1, 1);
   if (args.done()) return kOk;
   if (!args.ok()) return kUsage;
   const MeshReport report = inspectSurface(args.positional()[0]);
   if (args.has("--json")) std::cout << report.toJson().dump(2) << "\n";
   else std::cout << report.toText();
-  return kOk;
+  return report.diskProblem().empty() ? kOk : kInput;
 }
 
 }  // namespace zome::cli

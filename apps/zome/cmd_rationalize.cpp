@@ -81,7 +81,8 @@ int runRationalize(int argc, char** argv) {
             "                 [--alpha A] [--max-depth D] [--tries K] [--threads T] [--time-limit S] [--report REPORT.json]\n\n"
             "Grows a Zome model over a disk-topology surface (harmonic advancing front with optimal segment\n"
             "fills, [Zimmer et al. 2014]). Ctrl-C or the time limit still writes a valid partial model.\n"
-            "Exit 0 on success, 2 for bad options, 3 for an unusable input, 4 for anything else.",
+            "Exit 0 on success, 2 for bad options, 3 for an unusable input, 4 for anything else,\n"
+            "5 when stopped early (Ctrl-C or --time-limit) after writing the valid partial model.",
             {{"-o", "MODEL", "output model (.zome.json); required"},
              {"--faces", "N", "approximate number of panels (default 500 when --scale is not given)"},
              {"--scale", "L", "world length of a b0 strut (instead of --faces)"},
@@ -219,7 +220,8 @@ int runRationalize(int argc, char** argv) {
   std::cout << "real size: " << io::formatMillimetres(size.widthMm()) << " wide x "
             << io::formatMillimetres(size.heightMm()) << " high x " << io::formatMillimetres(size.depthMm())
             << " deep (ball centres; b0 = " << io::formatMillimetres(size.b0Mm) << ")\n";
-  return kOk;
+  // A partial model is valid but unfinished: a batch script must be able to tell it from a finished one.
+  return r.stats.stopReason == "done" ? kOk : kStopped;
 }
 
 }  // namespace zome::cli

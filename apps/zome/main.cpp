@@ -25,6 +25,8 @@ const Command kCommands[] = {
 void usage(std::ostream& out) {
   out << "usage: zome <command> [options]   (zome <command> --help for details)\n\ncommands:\n";
   for (const auto& c : kCommands) out << "  " << c.name << std::string(14 - std::strlen(c.name), ' ') << c.summary << "\n";
+  out << "\nexit codes: 0 ok, 1 invalid model, 2 usage, 3 unusable input, 4 other failure,\n"
+         "            5 stopped early (Ctrl-C or --time-limit; the valid partial model was written)\n";
 }
 
 }  // namespace

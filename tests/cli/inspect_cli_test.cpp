@@ -35,9 +35,9 @@ TEST(InspectCli, TextReportOfADisk) {
   EXPECT_TRUE(r.err.empty()) << r.err;
 }
 
-TEST(InspectCli, JsonReportOfANonDiskStillExitsZero) {
+TEST(InspectCli, JsonReportOfANonDiskIsPrintedThenExitsThree) {
   const CliRun r = zome("inspect --json '" + shared("head_3loops.off") + "'");
-  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.exitCode, 3) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["vertices"], 1487);
   EXPECT_EQ(j["faces"], 2918);
@@ -47,7 +47,7 @@ TEST(InspectCli, JsonReportOfANonDiskStillExitsZero) {
   EXPECT_NE(j["disk_problem"].get<std::string>().find("3 boundary loops"), std::string::npos);
 
   const CliRun t = zome("inspect '" + broken("non_manifold_edge.off") + "'");
-  EXPECT_EQ(t.exitCode, 0) << t.err;
+  EXPECT_EQ(t.exitCode, 3) << t.err;
   EXPECT_NE(t.out.find("usable disk: no: 1 edge is non-manifold"), std::string::npos) << t.out;
 }
 

@@ -93,7 +93,7 @@ TEST(RationalizeCli, TimeLimitStillWritesAValidPartialModel) {
   const std::string model = tmp("partial.zome.json");
   const CliRun r = zome("rationalize " + mesh("cow_head_disk.obj") + " -o \"" + model +
                         "\" --faces 600 --time-limit 0.5 --quiet");
-  ASSERT_EQ(r.exitCode, 0) << r.out;
+  ASSERT_EQ(r.exitCode, 5) << r.out;  // stopped early: its own code, not 0
   EXPECT_NE(r.out.find("time limit"), std::string::npos) << r.out;
   EXPECT_EQ(zome("check \"" + model + "\"").exitCode, 0);
 }
