@@ -20,6 +20,8 @@ target_link_libraries(zome_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_jso
 zome_stage_library(zome_mesh mesh)
 target_link_libraries(zome_mesh PUBLIC zome_core OpenMeshCore OpenMeshTools PRIVATE CGAL::CGAL)
 target_compile_definitions(zome_mesh PRIVATE _USE_MATH_DEFINES)
+# CGAL's hole fairing (input repairs) solves with Eigen.
+set_source_files_properties(src/mesh/hole_fill.cpp PROPERTIES COMPILE_DEFINITIONS CGAL_EIGEN3_ENABLED)
 
 zome_stage_library(zome_io io)
 target_link_libraries(zome_io PUBLIC zome_core)

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cli.hpp"
+#include "repair_options.hpp"
 #include "zome/check.hpp"
 #include "zome/error.hpp"
 #include "zome/io/atomic_file.hpp"
@@ -75,15 +76,18 @@ void applySettings(const std::string& list, GrowOptions& grow) {
 }  // namespace
 
 int runRationalize(int argc, char** argv) {
-  Args args(argc, argv,
+  const std::string usage =
             "zome rationalize INPUT -o MODEL.zome.json [--faces N | --scale L | --height LEN | --width LEN]\n"
             "                 [--seed-vertex I | --seed X,Y,Z]\n"
-            "                 [--alpha A] [--max-depth D] [--tries K] [--threads T] [--time-limit S] [--report REPORT.json]\n\n"
+            "                 [--alpha A] [--max-depth D] [--tries K] [--threads T] [--time-limit S] [--report REPORT.json]\n"
+            "                 [--cut auto | --cut-plane P,N | --cut-vertex I] [--component K] [--no-fill-holes] [--strict]\n\n"
             "Grows a Zome model over a disk-topology surface (harmonic advancing front with optimal segment\n"
             "fills, [Zimmer et al. 2014]). Ctrl-C or the time limit still writes a valid partial model.\n"
             "Exit 0 on success, 2 for bad options, 3 for an unusable input, 4 for anything else,\n"
-            "5 when stopped early (Ctrl-C or --time-limit) after writing the valid partial model.",
-            {{"-o", "MODEL", "output model (.zome.json); required"},
+            "5 when stopped early (Ctrl-C or --time-limit) after writing the valid partial model.\n"
+            "An input that is not a disk is repaired by the documented steps (weld, drop, split, keep one\n"
+            "component, fill holes, cut) and each step is printed ('input: ...'); docs/robustness.md.";
+  std::vector<OptionSpec> specs{{"-o", "MODEL", "output model (.zome.json); required"},
              {"--faces", "N", "approximate number of panels (default 500 when --scale is not given)"},
              {"--scale", "L", "world length of a b0 strut (instead of --faces)"},
              {"--height", "LEN", "real height of the built model (world Y extent of the surface), e.g. 1.4m, 80cm, 30in"},
@@ -97,8 +101,9 @@ int runRationalize(int argc, char** argv) {
              {"--time-limit", "S", "stop after S seconds and write the partial model (default: none)"},
              {"--report", "REPORT", "write the report (figures, parameters, error) as JSON"},
              {"--set", "K=V,...", "engine parameters by name, e.g. maxNodeDistance=0.5,maxBranching=6 (see docs/engine.md)"},
-             {"--quiet", "", "no progress line"}},
-            1, 1);
+             {"--quiet", "", "no progress line"}};
+  for (auto& spec : repairOptionSpecs()) specs.push_back(spec);
+  Args args(argc, argv, usage, specs, 1, 1);
   if (args.done()) return kOk;
   if (!args.ok()) return kUsage;
   const std::string input = args.positional()[0];
@@ -157,9 +162,21 @@ int runRationalize(int argc, char** argv) {
   opt.limits.cancel = &gInterrupted;
   opt.validate();
 
-  ReadOptions ro;
-  ro.requireDisk = true;
-  const TriMesh mesh = readSurface(input, ro);
+  const PrepareOptions repair = repairOptions(args);
+  const PreparedSurface prepared = prepareSurface(readPolygonSoup(input), repair);
+  if (!args.has("--quiet")) printRepairSteps(prepared, std::cout);
+  const TriMesh& mesh = prepared.mesh;
+  // --seed-vertex names a vertex of the file; a repaired mesh numbers its vertices differently,
+  // so the seed becomes that vertex's position (the start is the surface point closest to it).
+  if (opt.seedVertex && !prepared.unchanged()) {
+    if (*opt.seedVertex >= (long)prepared.input.vertices)
+      throw OptionsError("--seed-vertex " + std::to_string(*opt.seedVertex) + " is out of range (the file has " +
+                         std::to_string(prepared.input.vertices) + " vertices)");
+    const PolygonSoup soup = readPolygonSoup(input);
+    opt.seedPoint = soup.points[(size_t)*opt.seedVertex];
+    opt.seedVertex.reset();
+    if (!opt.seedPoint->allFinite()) throw OptionsError("--seed-vertex: that vertex has a non-finite coordinate");
+  }
   if (heightM || widthM) {
     // The real size fixes b0: the surface's world extent along Y (height) or X (width).
     const int axis = heightM ? 1 : 0;
@@ -197,6 +214,20 @@ int runRationalize(int argc, char** argv) {
   // Every grown model must pass the validator; one that does not is an engine bug.
   const CheckReport check = checkModel(r.model);
   r.report["check"] = check.toJson();
+  r.report["input"] = prepared.toJson();
+  {
+    // A hole larger than a panel is covered by the model too: the validator accepts one rim only.
+    int large = 0;
+    for (size_t k = 0; k < prepared.holes.size(); ++k) {
+      const bool larger = !prepared.holes[k].beforeCut && prepared.holes[k].area > r.b0World * r.b0World;
+      r.report["input"]["holes_filled"][k]["larger_than_a_panel"] = larger;
+      large += larger ? 1 : 0;
+    }
+    if (large && !args.has("--quiet"))
+      std::cout << "input: " << large << " of the filled holes " << (large == 1 ? "is" : "are")
+                << " larger than a panel (b0^2); the model covers " << (large == 1 ? "it" : "them")
+                << " (a model has one rim)\n";
+  }
   io::writeModel(r.model, *output);
   if (auto rp = args.value("--report")) io::writeFileAtomically(*rp, r.report.dump(2) + "\n");
   if (!check.ok()) {
