@@ -35,9 +35,9 @@ TEST(InspectCli, TextReportOfADisk) {
   EXPECT_TRUE(r.err.empty()) << r.err;
 }
 
-TEST(InspectCli, JsonReportOfANonDiskIsPrintedThenExitsThree) {
+TEST(InspectCli, JsonReportOfARepairableNonDisk) {
   const CliRun r = zome("inspect --json '" + shared("head_3loops.off") + "'");
-  EXPECT_EQ(r.exitCode, 3) << r.err;
+  EXPECT_EQ(r.exitCode, 0) << r.err;  // rationalize fills the eye holes
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["vertices"], 1487);
   EXPECT_EQ(j["faces"], 2918);
@@ -45,10 +45,29 @@ TEST(InspectCli, JsonReportOfANonDiskIsPrintedThenExitsThree) {
   EXPECT_EQ(j["genus"], 0);
   EXPECT_EQ(j["disk"], false);
   EXPECT_NE(j["disk_problem"].get<std::string>().find("3 boundary loops"), std::string::npos);
+  EXPECT_EQ(j["usable"], true);
+  EXPECT_EQ(j["preparation"]["holes_filled"].size(), 2u);
 
   const CliRun t = zome("inspect '" + broken("non_manifold_edge.off") + "'");
-  EXPECT_EQ(t.exitCode, 3) << t.err;
+  EXPECT_EQ(t.exitCode, 0) << t.err;
   EXPECT_NE(t.out.find("usable disk: no: 1 edge is non-manifold"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("usable for rationalize: yes, after 2 repairs"), std::string::npos) << t.out;
+}
+
+TEST(InspectCli, UnusableSurfaceExitsThreeAfterItsReport) {
+  for (const std::string& path : {shared("bunny_closed.obj"), broken("nan_coordinate.obj")}) {
+    const CliRun r = zome("inspect '" + path + "'");
+    EXPECT_EQ(r.exitCode, 3) << path;
+    EXPECT_NE(r.out.find("usable for rationalize: no: "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("vertices"), std::string::npos) << r.out;  // the report came first
+  }
+  const CliRun j = zome("inspect --json '" + shared("bunny_closed.obj") + "'");
+  EXPECT_EQ(j.exitCode, 3);
+  const nlohmann::json report = nlohmann::json::parse(j.out);
+  EXPECT_EQ(report["usable"], false);
+  EXPECT_NE(report["preparation"]["problem"].get<std::string>().find("--cut auto"), std::string::npos);
+  // The same repair flags as rationalize: with a cut the closed bunny is usable.
+  EXPECT_EQ(zome("inspect '" + shared("bunny_closed.obj") + "' --cut auto").exitCode, 0);
 }
 
 TEST(InspectCli, UnreadableFileIsExitThreeWithOneLine) {

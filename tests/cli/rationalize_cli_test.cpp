@@ -82,8 +82,9 @@ TEST(RationalizeCli, SetChangesEngineParametersByName) {
   EXPECT_EQ(rep["parameters"]["maxNodeDistance"].get<double>(), 0.5);
 }
 
-TEST(RationalizeCli, NonDiskInputIsAnInputError) {
-  const CliRun r = zome("rationalize " + mesh("head_3loops.off") + " -o \"" + tmp("nd.zome.json") + "\" --faces 50");
+TEST(RationalizeCli, UnrepairableInputIsAnInputError) {
+  // A closed surface without --cut (head_3loops.off, once refused, now grows with its eyes filled).
+  const CliRun r = zome("rationalize " + mesh("bunny_closed.obj") + " -o \"" + tmp("nd.zome.json") + "\" --faces 50");
   EXPECT_EQ(r.exitCode, 3) << r.out;
   EXPECT_NE(r.out.find("zome: error:"), std::string::npos);
   EXPECT_EQ(zome("rationalize /nonexistent.obj -o \"" + tmp("x.zome.json") + "\"").exitCode, 3);

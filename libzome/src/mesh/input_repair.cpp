@@ -230,18 +230,20 @@ PolygonSoup repairSoup(const PolygonSoup& in, const PrepareOptions& opt, Prepare
                         fmt(100.0 * componentArea[(size_t)keep] / total) + "% of the area); dropped the other " +
                         std::to_string(components - 1));
   }
-  // The kept faces and their vertices.
+  // The kept faces and their vertices, numbered in the file's order.
   std::vector<int> remap(soup.points.size(), -1);
+  for (size_t f = 0; f < faces.size(); ++f)
+    if (faceComponent[f] == keep)
+      for (int v : faces[f]) remap[(size_t)v] = 0;
   std::vector<Eigen::Vector3d> points;
+  for (size_t i = 0; i < remap.size(); ++i)
+    if (remap[i] == 0) {
+      remap[i] = (int)points.size();
+      points.push_back(soup.points[i]);
+    }
   for (size_t f = 0; f < faces.size(); ++f) {
     if (faceComponent[f] != keep) continue;
-    for (int& v : faces[f]) {
-      if (remap[(size_t)v] < 0) {
-        remap[(size_t)v] = (int)points.size();
-        points.push_back(soup.points[(size_t)v]);
-      }
-      v = remap[(size_t)v];
-    }
+    for (int& v : faces[f]) v = remap[(size_t)v];
     soup.faces.push_back(faces[f]);
   }
   soup.points = std::move(points);

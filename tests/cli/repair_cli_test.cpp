@@ -1,0 +1,71 @@
+// `zome rationalize` on inputs that are not disks: the repairs are named, the models pass
+// `zome check`, and what cannot be repaired is one line and exit 3.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/run_zome.hpp"
+
+namespace {
+
+using clitest::CliRun;
+
+CliRun zome(const std::string& args) { return clitest::runZome(args); }
+std::string shared(const std::string& name) { return "'" + std::string(ZOME_MESHES) + "/" + name + "'"; }
+std::string tmp(const std::string& name) { return ::testing::TempDir() + "/repair_cli_" + name; }
+
+// Grows a small model and checks it; returns the report.
+nlohmann::json growAndCheck(const std::string& input, const std::string& flags, const std::string& name) {
+  const std::string model = tmp(name + ".zome.json"), report = tmp(name + ".report.json");
+  const CliRun r = zome("rationalize " + shared(input) + " -o '" + model + "' --faces 40 --tries 1 --report '" + report +
+                        "' " + flags);
+  EXPECT_EQ(r.exitCode, 0) << input << " " << flags << "\n" << r.out << r.err;
+  EXPECT_NE(r.out.find("input: "), std::string::npos) << r.out;  // the repairs are named
+  const CliRun c = zome("check '" + model + "' --surface " + shared(input));
+  EXPECT_EQ(c.exitCode, 0) << c.out << c.err;
+  std::ifstream in(report);
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+TEST(RepairCli, HeadWithThreeLoopsGrowsWithItsEyesFilled) {
+  const nlohmann::json rep = growAndCheck("head_3loops.off", "", "head");
+  EXPECT_EQ(rep["input"]["holes_filled"].size(), 2u);
+  EXPECT_TRUE(rep["input"]["holes_filled"][0].contains("larger_than_a_panel"));
+}
+
+TEST(RepairCli, SuzanneWithTwoLoopsGrowsWithAHoleFilled) {
+  const nlohmann::json rep = growAndCheck("suzanne_head_2loops.obj", "", "suzanne");
+  EXPECT_EQ(rep["input"]["holes_filled"].size(), 1u);
+}
+
+TEST(RepairCli, ClosedBunnyGrowsAfterTheAutomaticCut) {
+  const nlohmann::json rep = growAndCheck("bunny_closed.obj", "--cut auto", "bunny");
+  ASSERT_EQ(rep["input"]["steps"].size(), 1u);
+  EXPECT_NE(rep["input"]["steps"][0].get<std::string>().find("cut off the bottom"), std::string::npos);
+  EXPECT_GT(rep["input"]["removed_area"].get<double>(), 0);
+}
+
+TEST(RepairCli, ClosedSurfaceWithoutACutIsOneLineAndExitThree) {
+  const CliRun r = zome("rationalize " + shared("bunny_closed.obj") + " -o '" + tmp("closed.zome.json") + "' --faces 40");
+  EXPECT_EQ(r.exitCode, 3);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("closed surface"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--cut auto"), std::string::npos) << r.err;
+}
+
+TEST(RepairCli, BadRepairFlagsAreUsageErrors) {
+  const std::string base = "rationalize " + shared("bunny_closed.obj") + " -o '" + tmp("bad.zome.json") + "' --faces 40 ";
+  for (const char* flags : {"--cut yes", "--cut-plane 1,2,3", "--cut-plane 0,0,0,0,0,0", "--cut-plane 0,0,0,1,x,0",
+                            "--cut-vertex -1", "--cut-vertex 99999", "--cut auto --cut-vertex 3", "--component -2",
+                            "--component 5"}) {
+    const CliRun r = zome(base + flags);
+    EXPECT_EQ(r.exitCode, 2) << flags << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("zome: error: ", 0), 0u) << flags << ": " << r.err;
+  }
+}
