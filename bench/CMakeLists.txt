@@ -7,3 +7,13 @@ add_custom_target(bench
   DEPENDS zome_bench
   USES_TERMINAL
   COMMENT "Rationalizing every shared disk surface at ~500 and ~1500 faces")
+
+# The huge-input benchmark (docs/robustness.md): a 1M-triangle surface made at run time.
+add_executable(zome_subdivide zome_subdivide.cpp)
+target_link_libraries(zome_subdivide PRIVATE libzome)
+add_custom_target(bench-huge
+  COMMAND "${PROJECT_SOURCE_DIR}/bench/huge_input.sh" "${PROJECT_BINARY_DIR}"
+  DEPENDS zome zome_subdivide
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+  USES_TERMINAL
+  COMMENT "Rationalizing the lion head at 16 674 and 1 067 136 triangles")

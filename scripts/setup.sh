@@ -7,6 +7,7 @@ PACKAGES=(
   qtbase5-dev qtdeclarative5-dev libqt5opengl5-dev libglew-dev
   libgtest-dev libgmock-dev
   xvfb xauth x11-utils imagemagick libgl1-mesa-dri libglx-mesa0
+  clang time python3
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

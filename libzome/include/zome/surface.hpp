@@ -41,6 +41,11 @@ struct SurfaceOptions {
 /// What the surface preparation found and did (for reports and the CLI).
 struct SurfacePreparation {
   bool remeshed = false;
+  /// The input was far denser than the target needs (more than 4 × the faces of an equilateral
+  /// mesh of the target edge length): it was first simplified by CGAL edge collapse to twice that
+  /// many faces (rim kept), then remeshed.
+  bool simplified = false;
+  int simplifiedFaces = 0;         ///< faces after the simplification (0: not simplified)
   double targetEdgeLength = 0.0;   ///< the target actually used (after deriving and capping), world units
   double inputMeanEdge = 0.0;      ///< mean edge length of the input, world units
   double inputLongEdgeShare = 0.0; ///< share of input edges longer than 1.5 × target

@@ -229,6 +229,10 @@ RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& op
   rep["b0World"] = b0;
   rep["surfaceArea"] = area;
   rep["remeshed"] = surface.wasRemeshed();
+  rep["surfacePreparation"] = {{"reason", surface.preparation().reason},
+                               {"simplified", surface.preparation().simplified},
+                               {"inputFaces", surface.preparation().inputFaces},
+                               {"workingFaces", surface.preparation().workingFaces}};
   rep["start"] = {start.x(), start.y(), start.z()};
   rep["parameters"] = params;
   rep["error"] = result.metrics.toJson();

@@ -7,6 +7,7 @@
 
 #include "projection_cache.hpp"
 #include "remesh.hpp"
+#include "simplify.hpp"
 #include "zome/error.hpp"
 #include "zome/field.hpp"
 
@@ -137,6 +138,7 @@ std::string fmt(double v) {
 constexpr double kLongEdgeFactor = 1.5;   // "coarser than 1.5 × target"
 constexpr double kLongEdgeShare = 0.05;   // ... for more than 5 % of the edges
 constexpr double kSliverShare = 0.01;     // more than 1 % slivers
+constexpr double kDenseFactor = 4.0;      // "far denser": more than 4 × the faces the target needs
 
 // Dijkstra over the edges from every boundary vertex: the distance along S to ∂S per vertex.
 std::vector<double> distanceToBoundary(const TriMesh& mesh, const std::vector<char>& boundary) {
@@ -248,15 +250,36 @@ Surface::Surface(const TriMesh& input, const SurfaceOptions& options) : impl_(st
 
   const bool coarse = q.longShare > kLongEdgeShare;
   const bool slivers = q.sliverShare > kSliverShare;
+  // A huge input (a 1M-triangle scan grown at a few hundred panels) is first collapsed to what
+  // the target needs, so that remeshing, the projection tree and the field stay small.
+  const double neededFaces = m.area / (0.4330127018922193 * target * target);
+  const bool dense = options.allowRemesh && (double)m.working.n_faces() > kDenseFactor * neededFaces &&
+                     m.working.n_faces() > 2000;
+  if (dense) {
+    detail::simplifyToFaces(m.working, (std::size_t)std::max(1000.0, 2 * neededFaces));
+    if (m.working.n_faces() == 0 || !isDisk(m.working)) {  // never seen: fall back to the input
+      m.working = m.original;
+      m.working.delete_isolated_vertices();
+      m.working.garbage_collection();
+      prep.warnings.push_back("simplification did not yield a disk; the input is remeshed as it is");
+    } else {
+      prep.simplified = true;
+      prep.simplifiedFaces = (int)m.working.n_faces();
+    }
+  }
   if (!options.allowRemesh) {
     prep.reason = "remeshing disabled";
-  } else if (coarse || slivers) {
+  } else if (coarse || slivers || dense) {
     TriMesh remeshed = m.working;
     detail::isotropicRemesh(remeshed, target, options.remeshIterations);
     if (remeshed.n_faces() > 0 && isDisk(remeshed)) {
       m.working = std::move(remeshed);
       prep.remeshed = true;
-      prep.reason = std::string("remeshed: ") +
+      prep.reason = std::string(prep.simplified ? "simplified (" + std::to_string(prep.inputFaces) + " faces, " +
+                                                      fmt((double)prep.inputFaces / neededFaces) +
+                                                      " x what the target needs) to " +
+                                                      std::to_string(prep.simplifiedFaces) + " faces by edge collapse, then " : "") +
+                    "remeshed" + (coarse || slivers ? ": " : "") +
                     (coarse ? fmt(100 * q.longShare) + "% of the edges longer than 1.5 x target" : "") +
                     (coarse && slivers ? ", " : "") +
                     (slivers ? fmt(100 * q.sliverShare) + "% slivers (min angle < " + fmt(options.sliverAngleDeg) +
