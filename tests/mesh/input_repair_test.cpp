@@ -107,6 +107,12 @@ TEST(InputRepair, DropsDegenerateAndDuplicateFacesAndUnusedVertices) {
   EXPECT_EQ(p.mesh.n_faces(), 1u);
   EXPECT_EQ(p.mesh.n_vertices(), 3u);
 
+  // A face repeated in reverse: dropped, and then its edge is no longer non-manifold (no split).
+  const PreparedSurface twice = prepareSurface(readPolygonSoup(broken("duplicate_face.off")));
+  ASSERT_EQ(twice.steps.size(), 1u) << twice.steps.back();
+  EXPECT_TRUE(mentions(twice, "dropped 1 duplicate face"));
+  EXPECT_TRUE(reportOf(twice.mesh).isDisk());
+
   const PreparedSurface iso = prepareSurface(readPolygonSoup(broken("isolated_vertex.obj")));
   EXPECT_TRUE(mentions(iso, "dropped 1 vertex"));
 }

@@ -150,9 +150,14 @@ PolygonSoup repairSoup(const PolygonSoup& in, const PrepareOptions& opt, Prepare
   // points where fans or sheets meet.
   const std::vector<std::vector<int>> before = faces;
   const size_t originalPoints = soup.points.size();
-  const bool structural = report.nonManifoldEdges || report.nonManifoldVertices || report.inconsistentOrientation;
+  // Measured again on what is left: a dropped duplicate face no longer makes its edge non-manifold.
+  PolygonSoup left;
+  left.points = soup.points;
+  left.faces = faces;
+  const MeshReport cleaned = inspectPolygons(left);
+  const bool structural = cleaned.nonManifoldEdges || cleaned.nonManifoldVertices || cleaned.inconsistentOrientation;
   if (structural && opt.strict)
-    refuse(in.file, "cannot be stored as a manifold triangle mesh: " + report.diskProblem() + " (strict: not split)");
+    refuse(in.file, "cannot be stored as a manifold triangle mesh: " + cleaned.diskProblem() + " (strict: not split)");
   int split = 0;
   if (structural) split = detail::orientSoup(soup.points, faces);
   std::vector<int> origin(soup.points.size());
@@ -196,13 +201,13 @@ PolygonSoup repairSoup(const PolygonSoup& in, const PrepareOptions& opt, Prepare
       }
       flippedFaces += flipped[f];
     }
-    if (report.nonManifoldEdges || report.nonManifoldVertices)
+    if (cleaned.nonManifoldEdges || cleaned.nonManifoldVertices)
       out.steps.push_back(
           "split " +
-          (report.nonManifoldEdges ? plural(report.nonManifoldEdges, "non-manifold edge", "non-manifold edges") : std::string()) +
-          (report.nonManifoldEdges && report.nonManifoldVertices ? " and " : "") +
-          (report.nonManifoldVertices ? plural(report.nonManifoldVertices, "non-manifold vertex", "non-manifold vertices")
-                                      : std::string()) +
+          (cleaned.nonManifoldEdges ? plural(cleaned.nonManifoldEdges, "non-manifold edge", "non-manifold edges") : std::string()) +
+          (cleaned.nonManifoldEdges && cleaned.nonManifoldVertices ? " and " : "") +
+          (cleaned.nonManifoldVertices ? plural(cleaned.nonManifoldVertices, "non-manifold vertex", "non-manifold vertices")
+                                       : std::string()) +
           " apart (" + plural((size_t)split, "vertex", "vertices") + " duplicated, CGAL orient_polygon_soup)");
     if (flippedFaces)
       out.steps.push_back("reversed " + plural(flippedFaces, "face", "faces") +
