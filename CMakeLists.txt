@@ -12,6 +12,7 @@ endif()
 option(ZOME_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(ZOME_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ZOME_BUILD_GUI "Build Zome Studio and the Qt plugins (needs Qt5, GLEW)" ON)
+option(ZOME_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(ZOME_SANITIZE)
@@ -40,6 +41,10 @@ if(ZOME_BUILD_GUI)
       endif()
     endforeach()
   endif()
+endif()
+
+if(ZOME_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(ZOME_BUILD_TESTS)

@@ -25,3 +25,11 @@ zome_stage_tests(mesh)
 zome_stage_tests(io)
 zome_stage_tests(engine)
 zome_stage_tests(cli)
+
+# A short bounded fuzzing run (fuzz/run_fuzz.sh: ~20 s per libFuzzer target, in its own clang
+# build folder) when clang is installed; skipped (exit 77) otherwise.
+find_program(ZOME_CLANGXX clang++)
+if(ZOME_CLANGXX)
+  add_test(NAME fuzz_short COMMAND bash "${PROJECT_SOURCE_DIR}/fuzz/run_fuzz.sh" "${PROJECT_BINARY_DIR}/fuzz-clang" 20)
+  set_tests_properties(fuzz_short PROPERTIES LABELS fuzz TIMEOUT 1200 SKIP_RETURN_CODE 77)
+endif()

@@ -32,6 +32,10 @@ struct PolygonSoup {
 ///   corners, or a face index that refers to a missing vertex.
 PolygonSoup readPolygonSoup(const std::string& path);
 
+/// The same parser on bytes in memory (the fuzz targets use it): `format` is "obj", "off", "ply"
+/// or "stl", `name` is used in messages. Throws exactly what readPolygonSoup() throws.
+PolygonSoup parsePolygonSoup(const std::string& content, const std::string& format, const std::string& name);
+
 struct ReadOptions {
   /// Also throw for every defect MeshReport::diskProblem() reports (default false).
   bool requireDisk = false;

@@ -389,7 +389,8 @@ private:
       grid.insert(b, (int)i);
     }
     for (size_t e = 0; e < edges_.size(); ++e) {
-      const auto [a, b] = edges_[e];
+      // Plain copies, not a structured binding: the lambda below captures them (C++17 clang refuses that).
+      const int a = edges_[e].first, b = edges_[e].second;
       std::set<int> seen;
       grid.forCells(boxes[e], [&](const Grid::Key& k) {
         const std::vector<int>* ids = grid.at(k);

@@ -674,23 +674,30 @@ std::string plural(size_t n, const char* one, const char* many) { return std::to
 
 }  // namespace
 
-PolygonSoup readPolygonSoup(const std::string& path) {
+PolygonSoup parsePolygonSoup(const std::string& content, const std::string& format, const std::string& name) {
   PolygonSoup soup;
-  soup.file = path;
-  soup.format = lowerExtension(path);
+  soup.file = name;
+  soup.format = format;
   if (soup.format != "obj" && soup.format != "off" && soup.format != "ply" && soup.format != "stl")
-    fail(path, "unsupported file type '" + (soup.format.empty() ? std::string("(none)") : "." + soup.format) +
+    fail(name, "unsupported file type '" + (soup.format.empty() ? std::string("(none)") : "." + soup.format) +
                    "' (expected .obj, .off, .ply or .stl)");
-  const std::string content = readAll(path);
-  if (content.find_first_not_of(" \t\r\n") == std::string::npos) fail(path, "empty file");
+  if (content.find_first_not_of(" \t\r\n") == std::string::npos) fail(name, "empty file");
   if (soup.format == "obj") readObj(content, soup);
   else if (soup.format == "off") readOff(content, soup);
   else if (soup.format == "ply") readPly(content, soup);
   else readStl(content, soup);
-  if (soup.points.empty()) fail(path, "no vertices");
-  if (soup.faces.empty()) fail(path, "no faces (" + plural(soup.points.size(), "vertex", "vertices") + " only)");
-  if (soup.points.size() > (size_t)INT32_MAX) fail(path, "too many vertices");
+  if (soup.points.empty()) fail(name, "no vertices");
+  if (soup.faces.empty()) fail(name, "no faces (" + plural(soup.points.size(), "vertex", "vertices") + " only)");
+  if (soup.points.size() > (size_t)INT32_MAX) fail(name, "too many vertices");
   return soup;
+}
+
+PolygonSoup readPolygonSoup(const std::string& path) {
+  const std::string format = lowerExtension(path);
+  if (format != "obj" && format != "off" && format != "ply" && format != "stl")
+    fail(path, "unsupported file type '" + (format.empty() ? std::string("(none)") : "." + format) +
+                   "' (expected .obj, .off, .ply or .stl)");
+  return parsePolygonSoup(readAll(path), format, path);
 }
 
 TriMesh surfaceFromPolygons(const PolygonSoup& soup, const ReadOptions& options, MeshReport* reportOut) {
