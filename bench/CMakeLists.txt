@@ -17,3 +17,10 @@ add_custom_target(bench-huge
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
   USES_TERMINAL
   COMMENT "Rationalizing the lion head at 16 674 and 1 067 136 triangles")
+
+# The viewer's frame rate (docs/benchmark.md, "Viewer frame rate"); only when the studio builds:
+#   xvfb-run -a build/release/bench/zome_studio_fps --model M.zome.json --surface S.obj
+if(TARGET studio_viewer)
+  add_executable(zome_studio_fps zome_studio_fps.cpp)
+  target_link_libraries(zome_studio_fps PRIVATE studio_viewer libzome)
+endif()
