@@ -16,18 +16,24 @@ if command -v ccache >/dev/null; then
   export CCACHE_BASEDIR="$src" CCACHE_NOHASHDIR=1
 fi
 [ -f "$dir/CMakeCache.txt" ] || cmake -S "$src" -B "$dir" "${flags[@]}" >/dev/null
-targets=(fuzz_mesh_readers fuzz_model_json fuzz_vzome_roundtrip)
+targets=(fuzz_mesh_readers fuzz_model_json fuzz_vzome_roundtrip fuzz_input_repair)
 cmake --build "$dir" --target "${targets[@]}" >/dev/null
 status=0
 for t in "${targets[@]}"; do
   corpus="$dir/corpus/$t"
   mkdir -p "$corpus" "$dir/crashes"
-  if [ "$t" = fuzz_mesh_readers ]; then
-    # The first byte of an input chooses the format (see fuzz_mesh_readers.cpp).
+  if [ "$t" = fuzz_mesh_readers ] || [ "$t" = fuzz_input_repair ]; then
+    # The first byte of an input chooses the format; fuzz_input_repair reads a second byte, the
+    # cut mode (0: none, 1: auto; see the targets' sources).
     for f in "$src"/data/*.* "$src"/tests/data/broken/*; do
       [ -f "$f" ] && [ "$(stat -c %s "$f")" -lt 65536 ] || continue
       case "${f##*.}" in obj) tag=o ;; off) tag=f ;; ply) tag=p ;; stl) tag=s ;; *) continue ;; esac
-      { printf '%s' "$tag"; cat "$f"; } >"$corpus/seed_$(basename "$f")"
+      if [ "$t" = fuzz_mesh_readers ]; then
+        { printf '%s' "$tag"; cat "$f"; } >"$corpus/seed_$(basename "$f")"
+      else
+        { printf '%s\x00' "$tag"; cat "$f"; } >"$corpus/seed_$(basename "$f")"
+        { printf '%s\x01' "$tag"; cat "$f"; } >"$corpus/seed_cut_$(basename "$f")"
+      fi
     done
   else
     for f in "$src"/tests/data/models/*.json "$src"/tests/data/check/*.json "$src"/docs/examples/*.json; do
