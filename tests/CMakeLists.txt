@@ -51,3 +51,11 @@ if(TARGET zome-studio AND TARGET Plugin-ZomeRationalize)
   set_tests_properties(studio.rationalize.slots studio.rationalize.equality PROPERTIES
                        LABELS studio ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
 endif()
+
+# A short bounded fuzzing run (fuzz/run_fuzz.sh: ~20 s per libFuzzer target, in its own clang
+# build folder) when clang is installed; skipped (exit 77) otherwise.
+find_program(ZOME_CLANGXX clang++)
+if(ZOME_CLANGXX)
+  add_test(NAME fuzz_short COMMAND bash "${PROJECT_SOURCE_DIR}/fuzz/run_fuzz.sh" "${PROJECT_BINARY_DIR}/fuzz-clang" 20)
+  set_tests_properties(fuzz_short PROPERTIES LABELS fuzz TIMEOUT 1200 SKIP_RETURN_CODE 77)
+endif()

@@ -615,6 +615,11 @@ const RationalizeResult& Growth::finish() {
   rep["b0World"] = m.session.b0;
   rep["surfaceArea"] = m.session.area;
   rep["remeshed"] = m.session.surface->wasRemeshed();
+  const SurfacePreparation& prep = m.session.surface->preparation();
+  rep["surfacePreparation"] = {{"reason", prep.reason},
+                               {"simplified", prep.simplified},
+                               {"inputFaces", prep.inputFaces},
+                               {"workingFaces", prep.workingFaces}};
   rep["start"] = {m.session.start.x(), m.session.start.y(), m.session.start.z()};
   rep["parameters"] = params;
   rep["error"] = result.metrics.toJson();
