@@ -18,8 +18,10 @@
 #include "zome/error.hpp"
 #include "zome/io/model_json.hpp"
 #include "zome/metrics.hpp"
+#include "zome/observer_fan.hpp"
 #include "zome/parameters.hpp"
 #include "zome/session.hpp"
+#include "zome/trace.hpp"
 
 namespace {
 
@@ -52,6 +54,8 @@ struct RationalizePlugin::SurfaceState {
 struct RationalizePlugin::Run {
   int surfaceId = -1;
   std::shared_ptr<zome::Session> session;  // declared first: destroyed after the growth
+  std::vector<std::unique_ptr<zome::TraceRecorder>> traces;  // one per try when tracing ...
+  std::unique_ptr<zome::ObserverFan> fan;                    // ... try 0's beside the bridge
   std::unique_ptr<zome::Growth> growth;
   long shownVersion = -1;  // the snapshot version the model object shows
 };
@@ -171,6 +175,10 @@ void RationalizePlugin::pluginsInitialized() {
   describe("reset()", "Stop the live growth and forget unfinished growths and overlays");
   describe("report(int)", "The JSON text zome rationalize --report writes for this model", {"modelId"},
            {"model object id"});
+  describe("setTrace(bool)", "Record the search trace of the next growths (as zome rationalize --trace; slower)",
+           {"on"}, {"true to record"});
+  describe("fillTrace(int,int)", "The trace record of fill k (one JSON line of zome rationalize --trace)",
+           {"modelId", "k"}, {"model object id", "fill (grow step) index"});
   describe("modelJson(int)", "The model as .zome.json text", {"modelId"}, {"model object id"});
   describe("chosenTry(int)", "Which try won (0 = the one shown live)", {"modelId"}, {"model object id"});
   describe("showDistance(int)", "Colour the model's surface by its distance to the model", {"modelId"},
@@ -438,8 +446,17 @@ int RationalizePlugin::start(int surfaceId) {
   auto r = std::make_unique<Run>();
   r->surfaceId = surfaceId;
   r->session = session;
+  zome::RationalizeOptions o = options_;
+  zome::Observer* observer = bridge_;
+  if (trace_) {
+    for (int k = 0; k < o.tries; ++k) r->traces.push_back(std::make_unique<zome::TraceRecorder>(nullptr, true));
+    r->fan = std::make_unique<zome::ObserverFan>(std::vector<zome::Observer*>{bridge_, r->traces[0].get()});
+    observer = r->fan.get();
+    Run* raw = r.get();
+    o.tryObserver = [raw](int k) -> zome::Observer* { return raw->traces[k].get(); };
+  }
   try {
-    r->growth = session->start(options_, bridge_);
+    r->growth = session->start(o, observer);
   } catch (const std::exception& e) {
     fail(e.what());
     return -1;
@@ -618,6 +635,25 @@ QString RationalizePlugin::report(int modelId) {
   nlohmann::json rep = r->growth->result().report;
   rep["check"] = zome::checkModel(r->growth->result().model).toJson();  // as `zome rationalize --report`
   return QString::fromStdString(rep.dump(2));
+}
+
+bool RationalizePlugin::setTrace(bool on) {
+  trace_ = on;
+  emit scriptInfo(QString("zomerationalize.setTrace(%1)").arg(on ? "true" : "false"));
+  return true;
+}
+
+QString RationalizePlugin::fillTrace(int modelId, int k) {
+  Run* r = run(modelId);
+  if (!r) return fail(QString("no growth with model id %1").arg(modelId)), QString();
+  if (r->traces.empty())
+    return fail(QString("model %1 was grown without a trace: call zomerationalize.setTrace(true) first").arg(modelId)),
+           QString();
+  // The trace of the model shown: the winning try's once finished, the observed one's before.
+  const int t = r->growth->finished() ? r->growth->chosenTry() : 0;
+  const nlohmann::json rec = r->traces[t]->record(k);
+  if (rec.is_null()) return fail(QString("model %1 has no fill %2 (it has %3)").arg(modelId).arg(k).arg(r->traces[t]->fillCount())), QString();
+  return QString::fromStdString(rec.dump());
 }
 
 QString RationalizePlugin::modelJson(int modelId) {

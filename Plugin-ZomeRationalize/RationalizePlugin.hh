@@ -113,6 +113,12 @@ public slots:
   bool cancel();
   bool reset();
 
+  // ---- the search trace (opt-in: recording every candidate slows growth down)
+  /// Record the search trace of the next growths (as `zome rationalize --trace`). Default off.
+  bool setTrace(bool on);
+  /// The trace record of fill k of the model (the JSON line `--trace` writes), "" if none.
+  QString fillTrace(int modelId, int k);
+
   // ---- results
   QString report(int modelId);
   QString modelJson(int modelId);
@@ -151,6 +157,7 @@ private:
   QTimer refresh_;
   int jobCounter_ = 0;
   int currentSurface_ = -1;
+  bool trace_ = false;
   zome::SegmentEvent lastSegment_;
   bool haveSegment_ = false;
 };

@@ -7,6 +7,8 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFileInfo>
+#include <QMouseEvent>
+#include <QWheelEvent>
 #include <QSurfaceFormat>
 #include <QTimer>
 

@@ -25,6 +25,7 @@ public:
     for (Observer* o : list_) cancel = o->cancelRequested() || cancel;  // poll every one
     return cancel;
   }
+  void started(const StartEvent& e) override { each(&Observer::started, e); }
   void segmentChosen(const SegmentEvent& e) override { each(&Observer::segmentChosen, e); }
   void candidateTried(const CandidateEvent& e) override {
     for (Observer* o : list_)

@@ -328,7 +328,7 @@ struct Growth::Impl {
 
 namespace {
 
-// Forwards the observed try's events to the caller's observer, refreshes the snapshot at the
+// Forwards every event of the observed try to the caller's observer (keep in step with Observer), refreshes the snapshot at the
 // consistent states where the grower polls for cancellation, and merges the cancel sources.
 class Relay final : public Observer {
 public:
@@ -345,9 +345,12 @@ public:
   void started(const StartEvent& e) override { if (g_.user) g_.user->started(e); }
   void segmentChosen(const SegmentEvent& e) override { if (g_.user) g_.user->segmentChosen(e); }
   void candidateTried(const CandidateEvent& e) override { if (g_.user) g_.user->candidateTried(e); }
+  void fillCompleted(const CompletedFillEvent& e) override { if (g_.user) g_.user->fillCompleted(e); }
+  void fillSearched(const SearchEvent& e) override { if (g_.user) g_.user->fillSearched(e); }
   void fillCommitted(const FillEvent& e) override { if (g_.user) g_.user->fillCommitted(e); }
   void deadlock(const DeadlockEvent& e) override { if (g_.user) g_.user->deadlock(e); }
   void repaired(const RepairEvent& e) override { if (g_.user) g_.user->repaired(e); }
+  void repairRefused(const RepairRefusedEvent& e) override { if (g_.user) g_.user->repairRefused(e); }
   void nodeFinished(const FinishedEvent& e) override { if (g_.user) g_.user->nodeFinished(e); }
   void progress(const ProgressEvent& e) override { if (g_.user) g_.user->progress(e); }
   void finished(const ProgressEvent& e, const std::string& reason) override {
