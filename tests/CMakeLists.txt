@@ -37,6 +37,11 @@ if(TARGET zome-studio AND TARGET Plugin-ZomeRationalize)
            COMMAND $<TARGET_FILE:zome-studio> -b "${CMAKE_CURRENT_BINARY_DIR}/rationalize_slots.ofs")
   add_test(NAME studio.rationalize.equality
            COMMAND sh -c "'$<TARGET_FILE:zome>' rationalize '${ZOME_MESHES}/nefertiti_disk.off' --faces 60 --seed-vertex 11 -o '${OUT}/rationalize_equality_cli.zome.json' --quiet && '$<TARGET_FILE:zome-studio>' -b '${CMAKE_CURRENT_BINARY_DIR}/rationalize_equality.ofs'")
-  set_tests_properties(studio.rationalize.slots studio.rationalize.equality PROPERTIES
+  # docs/examples/rationalize_folder.ofs on a folder of one small surface (its folder, output and
+  # scale substituted): it must write the vZome file, the parts list and the model of each surface.
+  set(EX "${OUT}/rationalize_example")
+  add_test(NAME studio.rationalize.example
+           COMMAND sh -c "rm -rf '${EX}' && mkdir -p '${EX}/in' '${EX}/out' && cp '${ZOME_MESHES}/hemisphere_disk.obj' '${EX}/in/' && sed -e 's|var folder = \"data\";|var folder = \"${EX}/in\";|' -e 's|var out = \"/tmp\";|var out = \"${EX}/out\";|' -e 's|setFaces(300)|setFaces(40)|' '${PROJECT_SOURCE_DIR}/docs/examples/rationalize_folder.ofs' > '${EX}/run.ofs' && '$<TARGET_FILE:zome-studio>' -b '${EX}/run.ofs' && test -s '${EX}/out/hemisphere_disk.vZome' && test -s '${EX}/out/hemisphere_disk.csv' && test -s '${EX}/out/hemisphere_disk.zome.json'")
+  set_tests_properties(studio.rationalize.slots studio.rationalize.equality studio.rationalize.example PROPERTIES
                        LABELS studio ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
 endif()
