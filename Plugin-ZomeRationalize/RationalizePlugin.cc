@@ -44,6 +44,19 @@ std::vector<studio::Rgba> colourMap(const std::vector<double>& values, double hi
   return c;
 }
 
+// G rises like a logarithm away from the seed (it is harmonic with a point-like source), so a
+// linear ramp is red almost everywhere: colour by rank instead, i.e. by arrival order, the order
+// in which the front reaches the surface.
+std::vector<studio::Rgba> rankColourMap(const std::vector<double>& values) {
+  std::vector<size_t> order(values.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return values[a] < values[b]; });
+  std::vector<studio::Rgba> c(values.size());
+  const double n = values.size() > 1 ? double(values.size() - 1) : 1.0;
+  for (size_t r = 0; r < order.size(); ++r) c[order[r]] = ramp(r / n);
+  return c;
+}
+
 }  // namespace
 
 struct RationalizePlugin::SurfaceState {
@@ -159,7 +172,7 @@ void RationalizePlugin::pluginsInitialized() {
   describe("harmonicCentreVertex(int)", "The ORIGINAL vertex nearest the harmonic centre (the default seed)",
            {"surfaceId"}, {"surface object id"});
   describe("setSeedCentre(int)", "Seed at the harmonic centre (the default)", {"surfaceId"}, {"surface object id"});
-  describe("showField(int)", "Colour the surface by the harmonic field G of its seed", {"surfaceId"},
+  describe("showField(int)", "Colour the surface by the harmonic field G of its seed (by arrival order)", {"surfaceId"},
            {"surface object id"});
   describe("grow(int)", "Grow a model over the surface with the current parameters; returns the model id (-1 on failure)",
            {"surfaceId"}, {"surface object id"});
@@ -402,7 +415,7 @@ bool RationalizePlugin::showField(int surfaceId) {
   std::vector<double> g;
   if (!runJob("Harmonic field", [&](studio::Job&) { g = session->field(); })) return false;
   auto* s = PluginFunctions::surface(surfaceId);
-  s->vertexColors = colourMap(g, 1.0);
+  s->vertexColors = rankColourMap(g);
   emit updatedObject(surfaceId);
   emit updateView();
   return true;
