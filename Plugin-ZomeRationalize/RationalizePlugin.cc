@@ -171,6 +171,8 @@ void RationalizePlugin::pluginsInitialized() {
   describe("seedVertex(int)", "The chosen seed vertex, -1 for the harmonic centre", {"surfaceId"}, {"surface object id"});
   describe("harmonicCentreVertex(int)", "The ORIGINAL vertex nearest the harmonic centre (the default seed)",
            {"surfaceId"}, {"surface object id"});
+  describe("pickSeedAt(int,int)", "Seed at the ORIGINAL vertex under a viewer pixel (what a click in pick mode seed does)",
+           {"x", "y"}, {"pixel column", "pixel row"});
   describe("setSeedCentre(int)", "Seed at the harmonic centre (the default)", {"surfaceId"}, {"surface object id"});
   describe("showField(int)", "Colour the surface by the harmonic field G of its seed (by arrival order)", {"surfaceId"},
            {"surface object id"});
@@ -440,12 +442,17 @@ void RationalizePlugin::showSeedMarkers(int surfaceId) {
 void RationalizePlugin::slotMouseEvent(QMouseEvent* event) {
   if (PluginFunctions::actionMode() != studio::ActionMode::Picking || PluginFunctions::pickMode() != kSeedMode) return;
   if (event->type() != QEvent::MouseButtonPress || event->button() != Qt::LeftButton) return;
-  const studio::PickResult hit = PluginFunctions::pick(event->pos());
+  pickSeedAt(event->pos().x(), event->pos().y());
+}
+
+int RationalizePlugin::pickSeedAt(int x, int y) {
+  const studio::PickResult hit = PluginFunctions::pick(QPoint(x, y));
   auto* surface = hit.hit() ? PluginFunctions::surface(hit.objectId) : nullptr;
-  if (!surface) return;
+  if (!surface) return -1;
   // The seed is a vertex of the ORIGINAL mesh: the picked vertex, or the one nearest the hit point.
   const long v = hit.kind == studio::PickKind::SurfaceVertex ? hit.index : zome::nearestVertex(surface->mesh, hit.worldPoint);
-  if (v >= 0) setSeedVertex(hit.objectId, (int)v);
+  if (v < 0 || !setSeedVertex(hit.objectId, (int)v)) return -1;
+  return (int)v;
 }
 
 void RationalizePlugin::slotPickModeChanged(const std::string& mode) {

@@ -100,6 +100,9 @@ public slots:
   int seedVertex(int surfaceId);
   int harmonicCentreVertex(int surfaceId);
   bool setSeedCentre(int surfaceId);
+  /// What a click in pick mode "seed" does, at a viewer pixel: the ORIGINAL vertex picked there
+  /// becomes the seed of its surface. Returns it, or -1 when no surface is under the pixel.
+  int pickSeedAt(int x, int y);
   /// Colour map of G of the current seed on the surface.
   bool showField(int surfaceId);
 

@@ -29,7 +29,7 @@ zome_stage_tests(cli)
 # Plugin-ZomeRationalize's batch scripts (zome-studio -b, no window), when the studio is built.
 if(TARGET zome-studio AND TARGET Plugin-ZomeRationalize)
   set(OUT "${CMAKE_CURRENT_BINARY_DIR}")
-  foreach(script slots equality)
+  foreach(script slots equality pick)
     configure_file("${PROJECT_SOURCE_DIR}/Plugin-ZomeRationalize/tests/${script}.ofs.in"
                    "${CMAKE_CURRENT_BINARY_DIR}/rationalize_${script}.ofs" @ONLY)
   endforeach()
@@ -42,6 +42,14 @@ if(TARGET zome-studio AND TARGET Plugin-ZomeRationalize)
   set(EX "${OUT}/rationalize_example")
   add_test(NAME studio.rationalize.example
            COMMAND sh -c "rm -rf '${EX}' && mkdir -p '${EX}/in' '${EX}/out' && cp '${ZOME_MESHES}/hemisphere_disk.obj' '${EX}/in/' && sed -e 's|var folder = \"data\";|var folder = \"${EX}/in\";|' -e 's|var out = \"/tmp\";|var out = \"${EX}/out\";|' -e 's|setFaces(300)|setFaces(40)|' '${PROJECT_SOURCE_DIR}/docs/examples/rationalize_folder.ofs' > '${EX}/run.ofs' && '$<TARGET_FILE:zome-studio>' -b '${EX}/run.ofs' && test -s '${EX}/out/hemisphere_disk.vZome' && test -s '${EX}/out/hemisphere_disk.csv' && test -s '${EX}/out/hemisphere_disk.zome.json'")
+  # The pick needs a real viewer: under Xvfb, when it is installed.
+  find_program(XVFB_RUN xvfb-run)
+  if(XVFB_RUN)
+    add_test(NAME studio.rationalize.pick
+             COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:zome-studio> -b
+                     "${CMAKE_CURRENT_BINARY_DIR}/rationalize_pick.ofs")
+    set_tests_properties(studio.rationalize.pick PROPERTIES LABELS studio TIMEOUT 300)
+  endif()
   set_tests_properties(studio.rationalize.slots studio.rationalize.equality studio.rationalize.example PROPERTIES
                        LABELS studio ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
 endif()
