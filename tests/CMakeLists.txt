@@ -26,6 +26,11 @@ zome_stage_tests(io)
 zome_stage_tests(engine)
 zome_stage_tests(cli)
 
+# Zome Studio (needs Qt; the host and its plugins are built when Qt5 is found).
+if(TARGET zome-studio AND TARGET studio_common)
+  add_subdirectory(studio)
+endif()
+
 # Plugin-ZomeRationalize's batch scripts (zome-studio -b, no window), when the studio is built.
 if(TARGET zome-studio AND TARGET Plugin-ZomeRationalize)
   set(OUT "${CMAKE_CURRENT_BINARY_DIR}")

@@ -18,6 +18,7 @@
 #include "zome/parameters.hpp"
 #include "zome/statistics.hpp"
 #include "zome/surface.hpp"
+#include "zome/symmetry.hpp"
 
 namespace zome {
 
@@ -30,6 +31,17 @@ double seconds(std::chrono::steady_clock::time_point since) {
 Eigen::Vector3d vertexPoint(const TriMesh& m, long i) {
   const auto p = m.point(TriMesh::VertexHandle((int)i));
   return {p[0], p[1], p[2]};
+}
+
+// The model of a grower: in symmetry mode the grown half merged with its mirror image.
+ZomeModel modelOf(const Grower& g) { return g.options().symmetric ? mirrorHalfModel(g.model()) : g.model(); }
+
+bool symmetrySame(const SymmetryOptions& a, const SymmetryOptions& b) {
+  if (a.enabled != b.enabled) return false;
+  if (!a.enabled) return true;
+  if (a.planeType != b.planeType || a.maxResidual != b.maxResidual || a.plane.has_value() != b.plane.has_value())
+    return false;
+  return !a.plane || (a.plane->point == b.plane->point && a.plane->normal == b.plane->normal);
 }
 
 // b0 from the scale request: an explicit scale, a real height/width (the input's world extent
@@ -71,6 +83,9 @@ struct Session::Impl {
   Eigen::Vector3d start = Eigen::Vector3d::Zero();
   long centreVertex = -1;
   std::atomic<int> unfinishedGrowths{0};
+  // Symmetry mode (options.symmetry): the checked plane, its section, the start on S ∩ Σ and the
+  // section-aligned turns of the tries (docs/symmetry.md); recomputed with the seed.
+  std::optional<SymmetrySetup> symmetry;
 
   void requireIdle() const {
     if (unfinishedGrowths.load() > 0)
@@ -91,6 +106,14 @@ struct Session::Impl {
       surface->setStart(s);
     }
     start = surface->project(s).point;
+    symmetry.reset();
+    if (options.symmetry.enabled) {
+      // Σ given or fitted, refused when S is not symmetric about it; the start moves to the point of
+      // S ∩ Σ closest to the seed and the field is computed from there.
+      symmetry = prepareSymmetry(input, *surface, options.symmetry, start, 16);
+      start = symmetry->start;
+      surface->setStart(start);
+    }
     options.seedVertex.reset();
     options.seedPoint.reset();
     if (seedKind == SeedKind::Vertex) options.seedVertex = seedVertex;
@@ -274,7 +297,7 @@ struct Growth::Impl {
     const auto now = std::chrono::steady_clock::now();
     if (!force && std::chrono::duration<double>(now - lastSnap).count() < interval) return;
     GrowthSnapshot s;
-    s.model = gr.model();
+    s.model = modelOf(gr);
     s.stats = st;
     if (gr.state().frontSize() > 0)
       for (int v : gr.state().frontLoop()) s.front.push_back(gr.state().position(v));
@@ -314,7 +337,7 @@ struct Growth::Impl {
       RunLimits l = options.limits;
       l.cancel = &cancel;
       t.grower->run(l);
-      t.model = t.grower->model();
+      t.model = modelOf(*t.grower);
       t.stats = t.grower->stats();
       t.repairs = t.grower->repairs();
       t.metrics = measureModel(t.model, session.input, session.b0);
@@ -325,6 +348,7 @@ struct Growth::Impl {
     t.grower.reset();  // frees its caches early
   }
 };
+
 
 namespace {
 
@@ -352,6 +376,7 @@ public:
   void repaired(const RepairEvent& e) override { if (g_.user) g_.user->repaired(e); }
   void repairRefused(const RepairRefusedEvent& e) override { if (g_.user) g_.user->repairRefused(e); }
   void nodeFinished(const FinishedEvent& e) override { if (g_.user) g_.user->nodeFinished(e); }
+  void symmetryChain(const SymmetryEvent& e) override { if (g_.user) g_.user->symmetryChain(e); }
   void progress(const ProgressEvent& e) override { if (g_.user) g_.user->progress(e); }
   void finished(const ProgressEvent& e, const std::string& reason) override {
     if (g_.user) g_.user->finished(e, reason);
@@ -368,6 +393,12 @@ std::unique_ptr<Growth> Session::start(const RationalizeOptions& options, Observ
   if (!sameScale(options))
     throw OptionsError("the scale options (faces, scale, height, width, facesScale, facesExponent, allowRemesh) differ "
                        "from this session's: prepare a new Session for another scale");
+  if (!symmetrySame(options.symmetry, impl_->options.symmetry)) {
+    // Another symmetry request moves the start (onto the new plane): like a new seed.
+    impl_->requireIdle();
+    impl_->options.symmetry = options.symmetry;
+    impl_->applySeed();
+  }
   auto impl = std::make_unique<Growth::Impl>(*impl_);
   Growth::Impl& g = *impl;
   g.t0 = std::chrono::steady_clock::now();
@@ -390,7 +421,9 @@ std::unique_ptr<Growth> Session::start(const RationalizeOptions& options, Observ
   for (int k = 0; k < n; ++k) {
     GrowOptions& gk = g.tries[k].options;
     gk = g.g;
-    gk.rotation = tryRotation(k) * g.g.rotation;
+    // Symmetry mode: the lattice mirror on Σ, the tries turn only about Σ's normal.
+    gk.rotation = impl_->symmetry ? impl_->symmetry->rotation(k) : tryRotation(k) * g.g.rotation;
+    gk.symmetric = impl_->symmetry.has_value();
     if (n > 1) gk.threads = 1;  // the tries are the parallelism
   }
   g.relay = std::make_unique<Relay>(g);
@@ -405,7 +438,7 @@ std::unique_ptr<Growth> Session::start(const RationalizeOptions& options, Observ
   if (observer) observer->started(g.startEvent);
   {
     GrowthSnapshot s;
-    s.model = g.tries[0].grower->model();
+    s.model = modelOf(*g.tries[0].grower);
     s.version = 0;
     std::lock_guard<std::mutex> lock(g.snapMutex);
     g.snap = std::move(s);
@@ -507,7 +540,7 @@ const RationalizeResult& Growth::finish() {
   const int n = (int)m.tries.size();
   if (!m.observedFailed) {
     Impl::Try& t = m.tries[0];
-    t.model = t.grower->model();
+    t.model = modelOf(*t.grower);
     t.stats = t.grower->stats();
     t.repairs = t.grower->repairs();
     t.metrics = measureModel(t.model, m.session.input, m.session.b0);
@@ -588,6 +621,10 @@ const RationalizeResult& Growth::finish() {
   rep["engine"] = result.stats.toJson();
   rep["chosenTry"] = chosen;
   rep["tries"] = triesJson;
+  if (m.session.symmetry) {
+    rep["symmetry"] = m.session.symmetry->report(result.model, m.session.b0);
+    result.model.extra["symmetry"] = rep["symmetry"];
+  }
   // Provenance in the model file too (no timings there, so that files are reproducible).
   result.model.extra["parameters"] = params;
   result.model.extra["b0World"] = m.session.b0;
