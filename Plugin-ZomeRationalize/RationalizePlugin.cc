@@ -18,8 +18,10 @@
 #include "zome/error.hpp"
 #include "zome/io/model_json.hpp"
 #include "zome/metrics.hpp"
+#include "zome/observer_fan.hpp"
 #include "zome/parameters.hpp"
 #include "zome/session.hpp"
+#include "zome/trace.hpp"
 
 namespace {
 
@@ -42,6 +44,19 @@ std::vector<studio::Rgba> colourMap(const std::vector<double>& values, double hi
   return c;
 }
 
+// G rises like a logarithm away from the seed (it is harmonic with a point-like source), so a
+// linear ramp is red almost everywhere: colour by rank instead, i.e. by arrival order, the order
+// in which the front reaches the surface.
+std::vector<studio::Rgba> rankColourMap(const std::vector<double>& values) {
+  std::vector<size_t> order(values.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return values[a] < values[b]; });
+  std::vector<studio::Rgba> c(values.size());
+  const double n = values.size() > 1 ? double(values.size() - 1) : 1.0;
+  for (size_t r = 0; r < order.size(); ++r) c[order[r]] = ramp(r / n);
+  return c;
+}
+
 }  // namespace
 
 struct RationalizePlugin::SurfaceState {
@@ -52,6 +67,8 @@ struct RationalizePlugin::SurfaceState {
 struct RationalizePlugin::Run {
   int surfaceId = -1;
   std::shared_ptr<zome::Session> session;  // declared first: destroyed after the growth
+  std::vector<std::unique_ptr<zome::TraceRecorder>> traces;  // one per try when tracing ...
+  std::unique_ptr<zome::ObserverFan> fan;                    // ... try 0's beside the bridge
   std::unique_ptr<zome::Growth> growth;
   long shownVersion = -1;  // the snapshot version the model object shows
 };
@@ -154,8 +171,10 @@ void RationalizePlugin::pluginsInitialized() {
   describe("seedVertex(int)", "The chosen seed vertex, -1 for the harmonic centre", {"surfaceId"}, {"surface object id"});
   describe("harmonicCentreVertex(int)", "The ORIGINAL vertex nearest the harmonic centre (the default seed)",
            {"surfaceId"}, {"surface object id"});
+  describe("pickSeedAt(int,int)", "Seed at the ORIGINAL vertex under a viewer pixel (what a click in pick mode seed does)",
+           {"x", "y"}, {"pixel column", "pixel row"});
   describe("setSeedCentre(int)", "Seed at the harmonic centre (the default)", {"surfaceId"}, {"surface object id"});
-  describe("showField(int)", "Colour the surface by the harmonic field G of its seed", {"surfaceId"},
+  describe("showField(int)", "Colour the surface by the harmonic field G of its seed (by arrival order)", {"surfaceId"},
            {"surface object id"});
   describe("grow(int)", "Grow a model over the surface with the current parameters; returns the model id (-1 on failure)",
            {"surfaceId"}, {"surface object id"});
@@ -171,6 +190,10 @@ void RationalizePlugin::pluginsInitialized() {
   describe("reset()", "Stop the live growth and forget unfinished growths and overlays");
   describe("report(int)", "The JSON text zome rationalize --report writes for this model", {"modelId"},
            {"model object id"});
+  describe("setTrace(bool)", "Record the search trace of the next growths (as zome rationalize --trace; slower)",
+           {"on"}, {"true to record"});
+  describe("fillTrace(int,int)", "The trace record of fill k (one JSON line of zome rationalize --trace)",
+           {"modelId", "k"}, {"model object id", "fill (grow step) index"});
   describe("modelJson(int)", "The model as .zome.json text", {"modelId"}, {"model object id"});
   describe("chosenTry(int)", "Which try won (0 = the one shown live)", {"modelId"}, {"model object id"});
   describe("showDistance(int)", "Colour the model's surface by its distance to the model", {"modelId"},
@@ -394,7 +417,7 @@ bool RationalizePlugin::showField(int surfaceId) {
   std::vector<double> g;
   if (!runJob("Harmonic field", [&](studio::Job&) { g = session->field(); })) return false;
   auto* s = PluginFunctions::surface(surfaceId);
-  s->vertexColors = colourMap(g, 1.0);
+  s->vertexColors = rankColourMap(g);
   emit updatedObject(surfaceId);
   emit updateView();
   return true;
@@ -419,12 +442,17 @@ void RationalizePlugin::showSeedMarkers(int surfaceId) {
 void RationalizePlugin::slotMouseEvent(QMouseEvent* event) {
   if (PluginFunctions::actionMode() != studio::ActionMode::Picking || PluginFunctions::pickMode() != kSeedMode) return;
   if (event->type() != QEvent::MouseButtonPress || event->button() != Qt::LeftButton) return;
-  const studio::PickResult hit = PluginFunctions::pick(event->pos());
+  pickSeedAt(event->pos().x(), event->pos().y());
+}
+
+int RationalizePlugin::pickSeedAt(int x, int y) {
+  const studio::PickResult hit = PluginFunctions::pick(QPoint(x, y));
   auto* surface = hit.hit() ? PluginFunctions::surface(hit.objectId) : nullptr;
-  if (!surface) return;
+  if (!surface) return -1;
   // The seed is a vertex of the ORIGINAL mesh: the picked vertex, or the one nearest the hit point.
   const long v = hit.kind == studio::PickKind::SurfaceVertex ? hit.index : zome::nearestVertex(surface->mesh, hit.worldPoint);
-  if (v >= 0) setSeedVertex(hit.objectId, (int)v);
+  if (v < 0 || !setSeedVertex(hit.objectId, (int)v)) return -1;
+  return (int)v;
 }
 
 void RationalizePlugin::slotPickModeChanged(const std::string& mode) {
@@ -438,8 +466,17 @@ int RationalizePlugin::start(int surfaceId) {
   auto r = std::make_unique<Run>();
   r->surfaceId = surfaceId;
   r->session = session;
+  zome::RationalizeOptions o = options_;
+  zome::Observer* observer = bridge_;
+  if (trace_) {
+    for (int k = 0; k < o.tries; ++k) r->traces.push_back(std::make_unique<zome::TraceRecorder>(nullptr, true));
+    r->fan = std::make_unique<zome::ObserverFan>(std::vector<zome::Observer*>{bridge_, r->traces[0].get()});
+    observer = r->fan.get();
+    Run* raw = r.get();
+    o.tryObserver = [raw](int k) -> zome::Observer* { return raw->traces[k].get(); };
+  }
   try {
-    r->growth = session->start(options_, bridge_);
+    r->growth = session->start(o, observer);
   } catch (const std::exception& e) {
     fail(e.what());
     return -1;
@@ -618,6 +655,25 @@ QString RationalizePlugin::report(int modelId) {
   nlohmann::json rep = r->growth->result().report;
   rep["check"] = zome::checkModel(r->growth->result().model).toJson();  // as `zome rationalize --report`
   return QString::fromStdString(rep.dump(2));
+}
+
+bool RationalizePlugin::setTrace(bool on) {
+  trace_ = on;
+  emit scriptInfo(QString("zomerationalize.setTrace(%1)").arg(on ? "true" : "false"));
+  return true;
+}
+
+QString RationalizePlugin::fillTrace(int modelId, int k) {
+  Run* r = run(modelId);
+  if (!r) return fail(QString("no growth with model id %1").arg(modelId)), QString();
+  if (r->traces.empty())
+    return fail(QString("model %1 was grown without a trace: call zomerationalize.setTrace(true) first").arg(modelId)),
+           QString();
+  // The trace of the model shown: the winning try's once finished, the observed one's before.
+  const int t = r->growth->finished() ? r->growth->chosenTry() : 0;
+  const nlohmann::json rec = r->traces[t]->record(k);
+  if (rec.is_null()) return fail(QString("model %1 has no fill %2 (it has %3)").arg(modelId).arg(k).arg(r->traces[t]->fillCount())), QString();
+  return QString::fromStdString(rec.dump());
 }
 
 QString RationalizePlugin::modelJson(int modelId) {

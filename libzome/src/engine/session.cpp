@@ -352,7 +352,7 @@ struct Growth::Impl {
 
 namespace {
 
-// Forwards the observed try's events to the caller's observer, refreshes the snapshot at the
+// Forwards every event of the observed try to the caller's observer (keep in step with Observer), refreshes the snapshot at the
 // consistent states where the grower polls for cancellation, and merges the cancel sources.
 class Relay final : public Observer {
 public:
