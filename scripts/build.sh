@@ -5,7 +5,9 @@ cd "$(dirname "$0")/.."
 kind="${1:-release}"
 case "$kind" in
   release) dir=build/release; flags=(-DCMAKE_BUILD_TYPE=Release) ;;
-  asan)    dir=build/asan;    flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DZOME_SANITIZE=ON) ;;  # optimised: the end-to-end tests must stay fast
+  # optimised: the end-to-end tests must stay fast. The Qt studio is tested in the release tree
+  # (docs/studio.md, "Tests"), so the sanitizer tree builds libzome, the CLI and their tests only.
+  asan)    dir=build/asan;    flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DZOME_SANITIZE=ON -DZOME_BUILD_GUI=OFF) ;;
   *) echo "build.sh: unknown build kind '$kind' (release or asan)" >&2; exit 2 ;;
 esac
 generator=()
@@ -18,5 +20,7 @@ if command -v ccache >/dev/null; then
 fi
 if [ ! -f "$dir/CMakeCache.txt" ]; then
   cmake -S . -B "$dir" "${generator[@]}" "${flags[@]}" >/dev/null
+else
+  cmake -S . -B "$dir" "${flags[@]}" >/dev/null  # keeps an older tree's flags in step with this script
 fi
 cmake --build "$dir" --parallel "$(nproc)"
