@@ -244,6 +244,7 @@ void RationalizePlugin::finishUnfinished(const zome::Session* session) {
 std::shared_ptr<zome::Session> RationalizePlugin::prepare(int surfaceId) {
   SurfaceState* s = surfaceState(surfaceId);
   if (!s) return nullptr;
+  options_.symmetry = PluginFunctions::surface(surfaceId)->symmetry;  // the surface's (Plugin-ZomeSymmetry)
   try {
     options_.validate();
   } catch (const std::exception& e) {
@@ -262,8 +263,10 @@ std::shared_ptr<zome::Session> RationalizePlugin::prepare(int surfaceId) {
   }
   zome::Session& session = *s->session;
   const bool sameSeed = s->seed < 0 ? session.seedKind() == zome::SeedKind::Centre : session.seedVertex() == s->seed;
-  if (!sameSeed) {
+  // Another symmetry request moves the start too (Session::start applies it to an idle session).
+  if (!sameSeed || !zome::sameSymmetryRequest(options_.symmetry, session.options().symmetry))
     finishUnfinished(&session);
+  if (!sameSeed) {
     try {
       if (s->seed < 0) session.setSeedCentre();
       else session.setSeedVertex(s->seed);

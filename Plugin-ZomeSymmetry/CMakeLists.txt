@@ -1,5 +1,6 @@
-# Plugin-ZomeSymmetry: Zome Studio plugin (the symmetry-plane mode (paper §4): pick the plane, align a type-1 Zome plane with it, grow one side and mirror).
-# Empty target until its issue lands: the plugin will be a thin Qt plugin over libzome
-# (widgets + scriptable slots that fill the same Options structs the CLI uses; no geometry code here).
-add_library(Plugin-ZomeSymmetry INTERFACE)
-target_link_libraries(Plugin-ZomeSymmetry INTERFACE libzome)
+# Plugin-ZomeSymmetry: the symmetry-plane mode (paper §4, docs/symmetry.md) in Zome Studio: fit,
+# set or pick the plane of a surface, draw it, its section and the grown model's symmetry chain.
+# Widgets and script slots only; the geometry is libzome's (zome/symmetry.hpp).
+if(COMMAND zome_studio_plugin)
+  zome_studio_plugin(Plugin-ZomeSymmetry SymmetryPlugin.cc SymmetryPlugin.hh)
+endif()

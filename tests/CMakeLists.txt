@@ -51,3 +51,21 @@ if(TARGET zome-studio AND TARGET Plugin-ZomeRationalize)
   set_tests_properties(studio.rationalize.slots studio.rationalize.equality PROPERTIES
                        LABELS studio ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
 endif()
+
+# Plugin-ZomeSymmetry's batch scripts: the studio's symmetry-mode model equals the CLI's
+# (`zome rationalize --symmetry auto`, same options) and passes `zome check`; the slots' refusals.
+if(TARGET zome-studio AND TARGET Plugin-ZomeSymmetry AND TARGET Plugin-ZomeRationalize)
+  set(OUT "${CMAKE_CURRENT_BINARY_DIR}")
+  foreach(script grow errors)
+    configure_file("${PROJECT_SOURCE_DIR}/Plugin-ZomeSymmetry/tests/${script}.ofs.in"
+                   "${CMAKE_CURRENT_BINARY_DIR}/symmetry_${script}.ofs" @ONLY)
+  endforeach()
+  add_test(NAME studio.symmetry.grow
+           COMMAND sh -c "rm -f '${OUT}/symmetry_studio.zome.json' && '$<TARGET_FILE:zome>' rationalize '${ZOME_MESHES}/hemisphere_disk.obj' --faces 60 --symmetry auto -o '${OUT}/symmetry_cli.zome.json' --quiet && '$<TARGET_FILE:zome-studio>' -b '${CMAKE_CURRENT_BINARY_DIR}/symmetry_grow.ofs' && '$<TARGET_FILE:zome>' check '${OUT}/symmetry_studio.zome.json'")
+  # Refusals are error lines: the script runs to its end and the host exits 1 (docs/studio.md);
+  # exactly one line per refused call (9).
+  add_test(NAME studio.symmetry.errors
+           COMMAND sh -c "'$<TARGET_FILE:zome-studio>' -b '${CMAKE_CURRENT_BINARY_DIR}/symmetry_errors.ofs' >'${OUT}/symmetry_errors.out' 2>&1; rc=$?; cat '${OUT}/symmetry_errors.out'; [ $rc -eq 1 ] && grep -q 'zomesymmetry errors ok' '${OUT}/symmetry_errors.out' && [ $(grep -c '^error: zomesymmetry[.]' '${OUT}/symmetry_errors.out') -eq 9 ]")
+  set_tests_properties(studio.symmetry.grow studio.symmetry.errors PROPERTIES
+                       LABELS studio ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
+endif()

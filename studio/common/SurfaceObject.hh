@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "studio/common/BaseObject.hh"
+#include "zome/symmetry.hpp"
 #include "zome/trimesh.hpp"
 
 namespace studio {
@@ -18,6 +19,9 @@ public:
   /// When not empty it has mesh.n_vertices() entries.
   std::vector<Rgba> vertexColors;
   bool wireframe = false;  ///< draw the edges over the shaded surface
+  /// The surface's symmetry setting (Plugin-ZomeSymmetry sets it; Plugin-ZomeRationalize grows
+  /// with it). Disabled by default; no plane = fit one when growing.
+  zome::SymmetryOptions symmetry;
 };
 
 }  // namespace studio

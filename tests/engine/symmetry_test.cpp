@@ -144,9 +144,32 @@ TEST(SymmetryMirror, MergesAHalfModelAlongTheChainWithReversedPanels) {
   EXPECT_EQ(full.panels[1], (std::vector<int>{3, 1, 0}));
   EXPECT_TRUE(nodeSetIsMirrorSymmetric(full));
   EXPECT_TRUE(checkModel(full).ok()) << checkModel(full).toJson().dump();
+  // The chain: the shared edge 0-1 once (both panels hold it), not the edges off the plane.
+  EXPECT_EQ(mirrorChainEdges(full), (std::vector<std::pair<int, int>>{{0, 1}}));
+  EXPECT_TRUE(mirrorChainEdges(ZomeModel{}).empty());
   // A node on the wrong side is an internal error, not a silent mirror.
   half.nodes[2] = mirrored(side);
   EXPECT_THROW(mirrorHalfModel(half), Error);
+}
+
+TEST(SymmetryOptionsTest, SameRequestComparesWhatMovesTheStart) {
+  SymmetryOptions off, on;
+  on.enabled = true;
+  EXPECT_TRUE(sameSymmetryRequest(off, off));
+  EXPECT_FALSE(sameSymmetryRequest(off, on));
+  SymmetryOptions offWithPlane = off;  // a plane set while off asks for nothing yet
+  offWithPlane.plane = SymmetryPlane{};
+  EXPECT_TRUE(sameSymmetryRequest(off, offWithPlane));
+  SymmetryOptions given = on;
+  given.plane = SymmetryPlane{};
+  EXPECT_FALSE(sameSymmetryRequest(on, given));  // fitted vs given
+  SymmetryOptions moved = given;
+  moved.plane->point.x() = 0.5;
+  EXPECT_FALSE(sameSymmetryRequest(given, moved));
+  EXPECT_TRUE(sameSymmetryRequest(moved, moved));
+  SymmetryOptions looser = on;
+  looser.maxResidual = 0.02;
+  EXPECT_FALSE(sameSymmetryRequest(on, looser));
 }
 
 namespace {

@@ -135,4 +135,12 @@ ZomeModel mirrorHalfModel(const ZomeModel& half);
 /// True iff the set of node positions is mapped onto itself by the exact mirror (x → −x).
 bool nodeSetIsMirrorSymmetric(const ZomeModel& model);
 
+/// The symmetry chain of a model grown in symmetry mode: every panel edge whose two nodes lie on
+/// the lattice mirror x = 0 (exact test), as node index pairs (lower first), each once, sorted.
+std::vector<std::pair<int, int>> mirrorChainEdges(const ZomeModel& model);
+
+/// True when two symmetry requests ask for the same run (a Session reuses its start for them):
+/// both off, or both on with the same type, residual limit and the same (or no) given plane.
+bool sameSymmetryRequest(const SymmetryOptions& a, const SymmetryOptions& b);
+
 }  // namespace zome

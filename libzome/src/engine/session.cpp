@@ -36,14 +36,6 @@ Eigen::Vector3d vertexPoint(const TriMesh& m, long i) {
 // The model of a grower: in symmetry mode the grown half merged with its mirror image.
 ZomeModel modelOf(const Grower& g) { return g.options().symmetric ? mirrorHalfModel(g.model()) : g.model(); }
 
-bool symmetrySame(const SymmetryOptions& a, const SymmetryOptions& b) {
-  if (a.enabled != b.enabled) return false;
-  if (!a.enabled) return true;
-  if (a.planeType != b.planeType || a.maxResidual != b.maxResidual || a.plane.has_value() != b.plane.has_value())
-    return false;
-  return !a.plane || (a.plane->point == b.plane->point && a.plane->normal == b.plane->normal);
-}
-
 // b0 from the scale request: an explicit scale, a real height/width (the input's world extent
 // along Y/X becomes that long when built), or the measured panel count law for `faces`.
 double resolveB0(const TriMesh& input, double area, const RationalizeOptions& o) {
@@ -393,7 +385,7 @@ std::unique_ptr<Growth> Session::start(const RationalizeOptions& options, Observ
   if (!sameScale(options))
     throw OptionsError("the scale options (faces, scale, height, width, facesScale, facesExponent, allowRemesh) differ "
                        "from this session's: prepare a new Session for another scale");
-  if (!symmetrySame(options.symmetry, impl_->options.symmetry)) {
+  if (!sameSymmetryRequest(options.symmetry, impl_->options.symmetry)) {
     // Another symmetry request moves the start (onto the new plane): like a new seed.
     impl_->requireIdle();
     impl_->options.symmetry = options.symmetry;

@@ -159,6 +159,26 @@ bool nodeSetIsMirrorSymmetric(const ZomeModel& model) {
   return true;
 }
 
+std::vector<std::pair<int, int>> mirrorChainEdges(const ZomeModel& model) {
+  std::vector<std::pair<int, int>> edges;
+  for (const std::vector<int>& panel : model.panels)
+    for (size_t k = 0; k < panel.size(); ++k) {
+      const int a = panel[k], b = panel[(k + 1) % panel.size()];
+      if (onMirror(model.nodes[a]) && onMirror(model.nodes[b])) edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
+bool sameSymmetryRequest(const SymmetryOptions& a, const SymmetryOptions& b) {
+  if (a.enabled != b.enabled) return false;
+  if (!a.enabled) return true;
+  if (a.planeType != b.planeType || a.maxResidual != b.maxResidual || a.plane.has_value() != b.plane.has_value())
+    return false;
+  return !a.plane || (a.plane->point == b.plane->point && a.plane->normal == b.plane->normal);
+}
+
 }  // namespace zome
 
 namespace zome {
