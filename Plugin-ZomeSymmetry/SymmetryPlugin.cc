@@ -229,7 +229,7 @@ void SymmetryPlugin::drawChain(int modelId) {
   studio::Overlay chain;
   if (symmetric)
     for (const auto& [a, b] : zome::mirrorChainEdges(object->model))
-      chain.segments.push_back({object->model.worldPosition(a), object->model.worldPosition(b), 4, {0.9f, 0.2f, 0.6f, 1.0f}});
+      chain.segments.push_back({object->model.worldPosition(a), object->model.worldPosition(b), 5, {1.0f, 0.5f, 0.0f, 1.0f}});  // orange: not the section's magenta
   auto it = object->overlays.find(kChainOverlay);
   const size_t before = it == object->overlays.end() ? 0 : it->second.segments.size();
   if (chain.empty() && it == object->overlays.end()) return;
