@@ -100,6 +100,9 @@ public slots:
   int seedVertex(int surfaceId);
   int harmonicCentreVertex(int surfaceId);
   bool setSeedCentre(int surfaceId);
+  /// What a click in pick mode "seed" does, at a viewer pixel: the ORIGINAL vertex picked there
+  /// becomes the seed of its surface. Returns it, or -1 when no surface is under the pixel.
+  int pickSeedAt(int x, int y);
   /// Colour map of G of the current seed on the surface.
   bool showField(int surfaceId);
 
@@ -112,6 +115,12 @@ public slots:
   bool resume();
   bool cancel();
   bool reset();
+
+  // ---- the search trace (opt-in: recording every candidate slows growth down)
+  /// Record the search trace of the next growths (as `zome rationalize --trace`). Default off.
+  bool setTrace(bool on);
+  /// The trace record of fill k of the model (the JSON line `--trace` writes), "" if none.
+  QString fillTrace(int modelId, int k);
 
   // ---- results
   QString report(int modelId);
@@ -151,6 +160,7 @@ private:
   QTimer refresh_;
   int jobCounter_ = 0;
   int currentSurface_ = -1;
+  bool trace_ = false;
   zome::SegmentEvent lastSegment_;
   bool haveSegment_ = false;
 };

@@ -40,7 +40,7 @@ endif()
 # Plugin-ZomeRationalize's batch scripts (zome-studio -b, no window), when the studio is built.
 if(TARGET zome-studio AND TARGET Plugin-ZomeRationalize)
   set(OUT "${CMAKE_CURRENT_BINARY_DIR}")
-  foreach(script slots equality)
+  foreach(script slots equality pick)
     configure_file("${PROJECT_SOURCE_DIR}/Plugin-ZomeRationalize/tests/${script}.ofs.in"
                    "${CMAKE_CURRENT_BINARY_DIR}/rationalize_${script}.ofs" @ONLY)
   endforeach()
@@ -48,7 +48,20 @@ if(TARGET zome-studio AND TARGET Plugin-ZomeRationalize)
            COMMAND $<TARGET_FILE:zome-studio> -b "${CMAKE_CURRENT_BINARY_DIR}/rationalize_slots.ofs")
   add_test(NAME studio.rationalize.equality
            COMMAND sh -c "'$<TARGET_FILE:zome>' rationalize '${ZOME_MESHES}/nefertiti_disk.off' --faces 60 --seed-vertex 11 -o '${OUT}/rationalize_equality_cli.zome.json' --quiet && '$<TARGET_FILE:zome-studio>' -b '${CMAKE_CURRENT_BINARY_DIR}/rationalize_equality.ofs'")
-  set_tests_properties(studio.rationalize.slots studio.rationalize.equality PROPERTIES
+  # docs/examples/rationalize_folder.ofs on a folder of one small surface (its folder, output and
+  # scale substituted): it must write the vZome file, the parts list and the model of each surface.
+  set(EX "${OUT}/rationalize_example")
+  add_test(NAME studio.rationalize.example
+           COMMAND sh -c "rm -rf '${EX}' && mkdir -p '${EX}/in' '${EX}/out' && cp '${ZOME_MESHES}/hemisphere_disk.obj' '${EX}/in/' && sed -e 's|var folder = \"data\";|var folder = \"${EX}/in\";|' -e 's|var out = \"/tmp\";|var out = \"${EX}/out\";|' -e 's|setFaces(300)|setFaces(40)|' '${PROJECT_SOURCE_DIR}/docs/examples/rationalize_folder.ofs' > '${EX}/run.ofs' && '$<TARGET_FILE:zome-studio>' -b '${EX}/run.ofs' && test -s '${EX}/out/hemisphere_disk.vZome' && test -s '${EX}/out/hemisphere_disk.csv' && test -s '${EX}/out/hemisphere_disk.zome.json'")
+  # The pick needs a real viewer: under Xvfb, when it is installed.
+  find_program(XVFB_RUN xvfb-run)
+  if(XVFB_RUN)
+    add_test(NAME studio.rationalize.pick
+             COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:zome-studio> -b
+                     "${CMAKE_CURRENT_BINARY_DIR}/rationalize_pick.ofs")
+    set_tests_properties(studio.rationalize.pick PROPERTIES LABELS studio TIMEOUT 300)
+  endif()
+  set_tests_properties(studio.rationalize.slots studio.rationalize.equality studio.rationalize.example PROPERTIES
                        LABELS studio ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
 endif()
 
@@ -68,4 +81,12 @@ if(TARGET zome-studio AND TARGET Plugin-ZomeSymmetry AND TARGET Plugin-ZomeRatio
            COMMAND sh -c "'$<TARGET_FILE:zome-studio>' -b '${CMAKE_CURRENT_BINARY_DIR}/symmetry_errors.ofs' >'${OUT}/symmetry_errors.out' 2>&1; rc=$?; cat '${OUT}/symmetry_errors.out'; [ $rc -eq 1 ] && grep -q 'zomesymmetry errors ok' '${OUT}/symmetry_errors.out' && [ $(grep -c '^error: zomesymmetry[.]' '${OUT}/symmetry_errors.out') -eq 9 ]")
   set_tests_properties(studio.symmetry.grow studio.symmetry.errors PROPERTIES
                        LABELS studio ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
+endif()
+
+# A short bounded fuzzing run (fuzz/run_fuzz.sh: ~20 s per libFuzzer target, in its own clang
+# build folder) when clang is installed; skipped (exit 77) otherwise.
+find_program(ZOME_CLANGXX clang++)
+if(ZOME_CLANGXX)
+  add_test(NAME fuzz_short COMMAND bash "${PROJECT_SOURCE_DIR}/fuzz/run_fuzz.sh" "${PROJECT_BINARY_DIR}/fuzz-clang" 20)
+  set_tests_properties(fuzz_short PROPERTIES LABELS fuzz TIMEOUT 1200 SKIP_RETURN_CODE 77)
 endif()

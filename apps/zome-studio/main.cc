@@ -9,6 +9,8 @@
 #include <QWheelEvent>
 #include <QCommandLineParser>
 #include <QFileInfo>
+#include <QMouseEvent>
+#include <QWheelEvent>
 #include <QSurfaceFormat>
 #include <QTimer>
 

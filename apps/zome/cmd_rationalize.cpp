@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "cli.hpp"
+#include "repair_options.hpp"
 #include "zome/check.hpp"
 #include "zome/error.hpp"
 #include "zome/io/atomic_file.hpp"
@@ -173,16 +174,22 @@ std::vector<OptionSpec> optionSpecs() {
 }  // namespace
 
 int runRationalize(int argc, char** argv) {
-  Args args(argc, argv,
+  const std::string usage =
             "zome rationalize INPUT -o MODEL.zome.json [--faces N | --scale L | --height LEN | --width LEN]\n"
             "                 [--seed-vertex I | --seed X,Y,Z]\n"
             "                 [--symmetry PX,PY,PZ,NX,NY,NZ | --symmetry auto] [--symmetry-plane-type 1|2|3]\n"
             "                 [--alpha A] [--max-depth D] [--tries K] [--threads T] [--time-limit S] [--report REPORT.json]\n"
-            "                 [--trace TRACE.jsonl]\n\n"
+            "                 [--trace TRACE.jsonl]\n"
+            "                 [--cut auto | --cut-plane P,N | --cut-vertex I] [--component K] [--no-fill-holes] [--strict]\n\n"
             "Grows a Zome model over a disk-topology surface (harmonic advancing front with optimal segment\n"
             "fills, [Zimmer et al. 2014]). Ctrl-C or the time limit still writes a valid partial model.\n"
-            "Exit 0 on success, 2 for bad options, 3 for an unusable input, 4 for anything else.",
-            optionSpecs(), 1, 1);
+            "Exit 0 on success, 2 for bad options, 3 for an unusable input, 4 for anything else,\n"
+            "5 when stopped early (Ctrl-C or --time-limit) after writing the valid partial model.\n"
+            "An input that is not a disk is repaired by the documented steps (weld, drop, split, keep one\n"
+            "component, fill holes, cut) and each step is printed ('input: ...'); docs/robustness.md.";
+  std::vector<OptionSpec> specs = optionSpecs();
+  for (auto& spec : repairOptionSpecs()) specs.push_back(spec);
+  Args args(argc, argv, usage, specs, 1, 1);
   if (args.done()) return kOk;
   if (!args.ok()) return kUsage;
   const std::string input = args.positional()[0];
@@ -232,9 +239,21 @@ int runRationalize(int argc, char** argv) {
   opt.limits.cancel = &gInterrupted;
   opt.validate();
 
-  ReadOptions ro;
-  ro.requireDisk = true;
-  const TriMesh mesh = readSurface(input, ro);
+  const PrepareOptions repair = repairOptions(args);
+  const PreparedSurface prepared = prepareSurface(readPolygonSoup(input), repair);
+  if (!args.has("--quiet")) printRepairSteps(prepared, std::cout);
+  const TriMesh& mesh = prepared.mesh;
+  // --seed-vertex names a vertex of the file; a repaired mesh numbers its vertices differently,
+  // so the seed becomes that vertex's position (the start is the surface point closest to it).
+  if (opt.seedVertex && !prepared.unchanged()) {
+    if (*opt.seedVertex >= (long)prepared.input.vertices)
+      throw OptionsError("--seed-vertex " + std::to_string(*opt.seedVertex) + " is out of range (the file has " +
+                         std::to_string(prepared.input.vertices) + " vertices)");
+    const PolygonSoup soup = readPolygonSoup(input);
+    opt.seedPoint = soup.points[(size_t)*opt.seedVertex];
+    opt.seedVertex.reset();
+    if (!opt.seedPoint->allFinite()) throw OptionsError("--seed-vertex: that vertex has a non-finite coordinate");
+  }
 
   ProgressLine progress(args.has("--quiet"));
   std::unique_ptr<TraceFiles> trace;
@@ -263,6 +282,20 @@ int runRationalize(int argc, char** argv) {
   // Every grown model must pass the validator; one that does not is an engine bug.
   const CheckReport check = checkModel(r.model);
   r.report["check"] = check.toJson();
+  r.report["input"] = prepared.toJson();
+  {
+    // A hole larger than a panel is covered by the model too: the validator accepts one rim only.
+    int large = 0;
+    for (size_t k = 0; k < prepared.holes.size(); ++k) {
+      const bool larger = !prepared.holes[k].beforeCut && prepared.holes[k].area > r.b0World * r.b0World;
+      r.report["input"]["holes_filled"][k]["larger_than_a_panel"] = larger;
+      large += larger ? 1 : 0;
+    }
+    if (large && !args.has("--quiet"))
+      std::cout << "input: " << large << " of the filled holes " << (large == 1 ? "is" : "are")
+                << " larger than a panel (b0^2); the model covers " << (large == 1 ? "it" : "them")
+                << " (a model has one rim)\n";
+  }
   io::writeModel(r.model, *output);
   if (auto rp = args.value("--report")) io::writeFileAtomically(*rp, r.report.dump(2) + "\n");
   if (!check.ok()) {
@@ -301,7 +334,8 @@ int runRationalize(int argc, char** argv) {
   std::cout << "real size: " << io::formatMillimetres(size.widthMm()) << " wide x "
             << io::formatMillimetres(size.heightMm()) << " high x " << io::formatMillimetres(size.depthMm())
             << " deep (ball centres; b0 = " << io::formatMillimetres(size.b0Mm) << ")\n";
-  return kOk;
+  // A partial model is valid but unfinished: a batch script must be able to tell it from a finished one.
+  return r.stats.stopReason == "done" ? kOk : kStopped;
 }
 
 }  // namespace zome::cli

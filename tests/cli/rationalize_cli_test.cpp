@@ -82,8 +82,9 @@ TEST(RationalizeCli, SetChangesEngineParametersByName) {
   EXPECT_EQ(rep["parameters"]["maxNodeDistance"].get<double>(), 0.5);
 }
 
-TEST(RationalizeCli, NonDiskInputIsAnInputError) {
-  const CliRun r = zome("rationalize " + mesh("head_3loops.off") + " -o \"" + tmp("nd.zome.json") + "\" --faces 50");
+TEST(RationalizeCli, UnrepairableInputIsAnInputError) {
+  // A closed surface without --cut (head_3loops.off, once refused, now grows with its eyes filled).
+  const CliRun r = zome("rationalize " + mesh("bunny_closed.obj") + " -o \"" + tmp("nd.zome.json") + "\" --faces 50");
   EXPECT_EQ(r.exitCode, 3) << r.out;
   EXPECT_NE(r.out.find("zome: error:"), std::string::npos);
   EXPECT_EQ(zome("rationalize /nonexistent.obj -o \"" + tmp("x.zome.json") + "\"").exitCode, 3);
@@ -93,7 +94,7 @@ TEST(RationalizeCli, TimeLimitStillWritesAValidPartialModel) {
   const std::string model = tmp("partial.zome.json");
   const CliRun r = zome("rationalize " + mesh("cow_head_disk.obj") + " -o \"" + model +
                         "\" --faces 600 --time-limit 0.5 --quiet");
-  ASSERT_EQ(r.exitCode, 0) << r.out;
+  ASSERT_EQ(r.exitCode, 5) << r.out;  // stopped early: its own code, not 0
   EXPECT_NE(r.out.find("time limit"), std::string::npos) << r.out;
   EXPECT_EQ(zome("check \"" + model + "\"").exitCode, 0);
 }

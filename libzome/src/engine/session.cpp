@@ -344,7 +344,7 @@ struct Growth::Impl {
 
 namespace {
 
-// Forwards the observed try's events to the caller's observer, refreshes the snapshot at the
+// Forwards every event of the observed try to the caller's observer (keep in step with Observer), refreshes the snapshot at the
 // consistent states where the grower polls for cancellation, and merges the cancel sources.
 class Relay final : public Observer {
 public:
@@ -607,6 +607,11 @@ const RationalizeResult& Growth::finish() {
   rep["b0World"] = m.session.b0;
   rep["surfaceArea"] = m.session.area;
   rep["remeshed"] = m.session.surface->wasRemeshed();
+  const SurfacePreparation& prep = m.session.surface->preparation();
+  rep["surfacePreparation"] = {{"reason", prep.reason},
+                               {"simplified", prep.simplified},
+                               {"inputFaces", prep.inputFaces},
+                               {"workingFaces", prep.workingFaces}};
   rep["start"] = {m.session.start.x(), m.session.start.y(), m.session.start.z()};
   rep["parameters"] = params;
   rep["error"] = result.metrics.toJson();
