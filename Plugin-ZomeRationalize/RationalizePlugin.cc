@@ -8,7 +8,10 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMouseEvent>
+#include <QTabWidget>
 
+#include "DebuggerWidget.hh"
+#include "InspectorWidget.hh"
 #include "RationalizeToolbox.hh"
 #include "studio/common/EngineBridge.hh"
 #include "studio/common/Job.hh"
@@ -29,6 +32,9 @@ const char* kSeedMode = "seed";
 const QString kFront = QStringLiteral("rationalize/front");
 const QString kSegment = QStringLiteral("rationalize/segment");
 const QString kSeed = QStringLiteral("rationalize/seed");
+const QString kGhost = QStringLiteral("rationalize/ghost");          // the selected candidate + what it hit
+const QString kFillPanels = QStringLiteral("rationalize/fill");      // the selected fill's panels
+const QString kInspected = QStringLiteral("rationalize/inspected");  // the selected repair / refusal / hole
 
 // A blue → white → red ramp for colour maps, t in [0, 1].
 studio::Rgba ramp(double t) {
@@ -71,7 +77,36 @@ struct RationalizePlugin::Run {
   std::unique_ptr<zome::ObserverFan> fan;                    // ... try 0's beside the bridge
   std::unique_ptr<zome::Growth> growth;
   long shownVersion = -1;  // the snapshot version the model object shows
+  // What the Debugger and Inspector tabs have of this run's trace (of try fedTry).
+  int fedTry = -1;
+  long fedFills = 0;
+  size_t fedRepairs = 0;
+  bool fedFinal = false;
 };
+
+namespace {
+
+// The overlay shapes of trace records: corners are exact lattice points ([ax,bx,ay,by,az,bz]) the
+// model transform takes to world coordinates; "where" entries are world points already.
+void addLatticeShape(studio::Overlay& o, const nlohmann::json& corners, const zome::Transform& t, studio::Rgba fill,
+                     studio::Rgba edge) {
+  std::vector<Eigen::Vector3d> w;
+  for (const zome::GVec3& c : zome::panelFromJson(corners)) w.push_back(t.apply(c));
+  if (w.size() == 1) o.points.push_back({w[0], 12, edge});
+  for (size_t i = 0; w.size() > 1 && i < w.size(); ++i) {
+    if (w.size() == 2 && i == 1) break;  // a strut: one segment
+    o.segments.push_back({w[i], w[(i + 1) % w.size()], 3, edge});
+  }
+  if (w.size() >= 3) o.polygons.push_back({w, fill});
+}
+
+bool worldPoint(const nlohmann::json& p, Eigen::Vector3d* out) {
+  if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number()) return false;
+  *out = Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+  return true;
+}
+
+}  // namespace
 
 RationalizePlugin::RationalizePlugin() {
   options_.tries = (int)zome::parameter("tries").defaultValue();
@@ -148,7 +183,23 @@ void RationalizePlugin::pluginsInitialized() {
                                                       "vZome (*.vZome);;Parts list (*.csv);;Zome model (*.zome.json)");
     if (!path.isEmpty()) exportModel(model, path);
   });
-  emit addToolbox(QStringLiteral("Rationalize"), toolbox_);
+  connect(toolbox_, &RationalizeToolbox::traceToggled, this, [this](bool on) { setTrace(on); });
+
+  // Debugger and Inspector: fed the trace records of the model shown (docs/studio.md).
+  debugger_ = new DebuggerWidget();
+  inspector_ = new InspectorWidget();
+  connect(debugger_, &DebuggerWidget::candidateSelected, this, &RationalizePlugin::showCandidate);
+  connect(debugger_, &DebuggerWidget::fillSelected, this, [this](long k) { showFillPanels(k); });
+  connect(debugger_, &DebuggerWidget::rewindRequested, this, [this](long k) { rewindTo((int)k); });
+  connect(inspector_, &InspectorWidget::repairSelected, this, &RationalizePlugin::showInspected);
+  connect(inspector_, &InspectorWidget::refusedSelected, this, &RationalizePlugin::showInspected);
+  connect(inspector_, &InspectorWidget::holeSelected, this, &RationalizePlugin::showInspected);
+  auto* tabs = new QTabWidget();
+  tabs->setObjectName("rationalizeTabs");
+  tabs->addTab(toolbox_, "Grow");
+  tabs->addTab(debugger_, "Debugger");
+  tabs->addTab(inspector_, "Inspector");
+  emit addToolbox(QStringLiteral("Rationalize"), tabs);
   emit addPickMode(kSeedMode);
 
   // Every script slot, described with the parameter table's words.
@@ -194,6 +245,9 @@ void RationalizePlugin::pluginsInitialized() {
            {"on"}, {"true to record"});
   describe("fillTrace(int,int)", "The trace record of fill k (one JSON line of zome rationalize --trace)",
            {"modelId", "k"}, {"model object id", "fill (grow step) index"});
+  describe("rewindTo(int)", "Replay the debugged model's growth to the end of fill k (a new model); returns its id",
+           {"k"}, {"fill (grow step) index"});
+  describe("debugModel()", "The model the Debugger and Inspector tabs show (-1 before a traced growth)");
   describe("modelJson(int)", "The model as .zome.json text", {"modelId"}, {"model object id"});
   describe("chosenTry(int)", "Which try won (0 = the one shown live)", {"modelId"}, {"model object id"});
   describe("showDistance(int)", "Colour the model's surface by its distance to the model", {"modelId"},
@@ -499,6 +553,7 @@ int RationalizePlugin::step(int modelId, int n) {
   haveSegment_ = false;
   if (!runJob(QString("Step %1").arg(n), [g, n](studio::Job&) { g->step((long)n); })) return -1;
   showSnapshot(*r);
+  queueFeed(modelId);
   emit scriptInfo(QString("zomerationalize.step(%1, %2)").arg(modelId).arg(n));
   return (int)(r->growth->stats().fills - before);
 }
@@ -559,8 +614,7 @@ bool RationalizePlugin::reset() {
     if (s->session) finishUnfinished(s->session.get());
   for (int id : PluginFunctions::objectIds(DATA_ALL))
     if (auto* o = PluginFunctions::getObject(id)) {
-      o->overlays.erase(kFront);
-      o->overlays.erase(kSegment);
+      for (const QString& name : {kFront, kSegment, kGhost, kFillPanels, kInspected}) o->overlays.erase(name);
       emit updatedObject(id);
     }
   emit updateView();
@@ -579,6 +633,7 @@ void RationalizePlugin::refreshLive() {
   Run* r = run(liveModel_);
   if (!r || !live_) return;
   showSnapshot(*r);
+  queueFeed(liveModel_);
 }
 
 void RationalizePlugin::showSnapshot(Run& r) {
@@ -644,6 +699,7 @@ void RationalizePlugin::showResult(int modelId) {
     toolbox_->setStatus("done");
   }
   emit log(LOGINFO, "zomerationalize: " + figures);
+  queueFeed(modelId);
   emit updatedObject(modelId);
   emit updateView();
   if (toolbox_ && toolbox_->distanceShown()) showDistance(modelId);
@@ -659,6 +715,7 @@ QString RationalizePlugin::report(int modelId) {
 
 bool RationalizePlugin::setTrace(bool on) {
   trace_ = on;
+  if (toolbox_) toolbox_->setTraceChecked(on);
   emit scriptInfo(QString("zomerationalize.setTrace(%1)").arg(on ? "true" : "false"));
   return true;
 }
@@ -743,4 +800,127 @@ void RationalizePlugin::updateToolbox() {
   if (!toolbox_) return;
   toolbox_->showOptions(options_);
   toolbox_->setGrowing(live_ != nullptr, live_ && live_->paused());
+}
+
+// ---------------------------------------------------------------------------------------------
+// The Debugger and Inspector tabs. Records are copied from the run's TraceRecorder on the GUI
+// thread (queued after a step, a live refresh or the end of a growth); the overlays only copy
+// corner coordinates out of the records.
+void RationalizePlugin::queueFeed(int modelId) {
+  QMetaObject::invokeMethod(this, [this, modelId] { feedDebugger(modelId); }, Qt::QueuedConnection);
+}
+
+void RationalizePlugin::feedDebugger(int modelId) {
+  Run* r = run(modelId);
+  if (!r || r->traces.empty() || !debugger_ || !inspector_) return;
+  const bool done = r->growth->finished();
+  // The trace of the model shown: the winning try's once finished, the observed one's before.
+  const int t = done ? r->growth->chosenTry() : 0;
+  if (modelId != debugModel_ || t != r->fedTry) {
+    debugger_->clearHistory();
+    inspector_->clear();
+    r->fedTry = t;
+    r->fedFills = 0;
+    r->fedRepairs = 0;
+    r->fedFinal = false;
+    debugModel_ = modelId;
+  }
+  if (r->fedFinal) return;
+  const zome::TraceRecorder& trace = *r->traces[t];
+  // While the job drives the growth the last record is still being written: leave it for later.
+  const bool growing = live_ == r->growth.get();
+  const long complete = growing ? trace.fillCount() - 1 : trace.fillCount();
+  nlohmann::json last;
+  for (; r->fedFills < complete; ++r->fedFills) {
+    last = trace.record(r->fedFills);
+    if (last.is_null()) break;
+    debugger_->addToHistory(last);
+    inspector_->addRecord(last);
+  }
+  if (!last.is_null()) debugger_->showFill(last);
+  const std::vector<nlohmann::json> repairs = trace.repairs();
+  for (; r->fedRepairs < repairs.size(); ++r->fedRepairs) inspector_->addRecord(repairs[r->fedRepairs]);
+  if (done) {
+    // Once finished every repair knows whether its refill succeeded: show the final records.
+    inspector_->setRecords(trace.records());
+    r->fedFinal = true;
+  }
+}
+
+void RationalizePlugin::setDebugOverlay(const QString& name, const studio::Overlay& overlay) {
+  auto* object = PluginFunctions::zomeModel(debugModel_);
+  if (!object) return;
+  object->overlays[name] = overlay;
+  emit updatedObject(debugModel_);
+  emit updateView();
+}
+
+void RationalizePlugin::showCandidate(const QString& candidateJson) {
+  auto* object = PluginFunctions::zomeModel(debugModel_);
+  if (!object) return;
+  studio::Overlay o;
+  try {
+    const nlohmann::json c = nlohmann::json::parse(candidateJson.toStdString());
+    const zome::Transform& t = object->model.transform;
+    // The ghost: the candidate panel, translucent cyan; what it collided with, red.
+    addLatticeShape(o, c.value("corners", nlohmann::json::array()), t, {0.2f, 0.9f, 1.0f, 0.45f},
+                    {0.1f, 0.7f, 1.0f, 1.0f});
+    const nlohmann::json hit = c.value("collidedWith", nlohmann::json());
+    if (hit.is_object() && hit.contains("corners"))
+      addLatticeShape(o, hit["corners"], t, {1.0f, 0.1f, 0.1f, 0.5f}, {1.0f, 0.1f, 0.1f, 1.0f});
+  } catch (const std::exception& e) {
+    return fail(QString("debugger: %1").arg(e.what()));
+  }
+  setDebugOverlay(kGhost, o);
+}
+
+void RationalizePlugin::showFillPanels(long k) {
+  Run* r = run(debugModel_);
+  auto* object = PluginFunctions::zomeModel(debugModel_);
+  if (!r || !object || r->fedTry < 0) return;
+  const nlohmann::json rec = r->traces[r->fedTry]->record(k);
+  if (rec.is_null()) return fail(QString("debugger: model %1 has no fill %2").arg(debugModel_).arg(k));
+  debugger_->showFill(rec);
+  studio::Overlay o;
+  try {
+    for (const nlohmann::json& panel :
+         rec.value("winner", nlohmann::json::object()).value("panels", nlohmann::json::array()))
+      addLatticeShape(o, panel, object->model.transform, {0.2f, 1.0f, 0.3f, 0.5f}, {0.1f, 0.8f, 0.2f, 1.0f});
+  } catch (const std::exception& e) {
+    return fail(QString("debugger: %1").arg(e.what()));
+  }
+  setDebugOverlay(kFillPanels, o);
+  object->overlays.erase(kGhost);  // the candidates shown now are fill k's
+}
+
+void RationalizePlugin::showInspected(const QString& entryJson) {
+  auto* object = PluginFunctions::zomeModel(debugModel_);
+  if (!object) return;
+  studio::Overlay o;
+  try {
+    const nlohmann::json e = nlohmann::json::parse(entryJson.toStdString());
+    // A repair: the panels it removed, ghosted in red; every entry: its location, a magenta mark.
+    for (const nlohmann::json& panel : e.value("removed", nlohmann::json::array()))
+      addLatticeShape(o, panel, object->model.transform, {1.0f, 0.2f, 0.2f, 0.4f}, {1.0f, 0.2f, 0.2f, 1.0f});
+    Eigen::Vector3d where;
+    if (worldPoint(e.value("where", nlohmann::json()), &where)) o.points.push_back({where, 14, {1.0f, 0.0f, 1.0f, 1.0f}});
+  } catch (const std::exception& ex) {
+    return fail(QString("inspector: %1").arg(ex.what()));
+  }
+  setDebugOverlay(kInspected, o);
+}
+
+int RationalizePlugin::rewindTo(int k) {
+  Run* r = run(debugModel_);
+  if (!r) return fail("rewind: no traced growth in the debugger"), -1;
+  if (k < 0) return fail(QString("rewind: fill %1 is out of range").arg(k)), -1;
+  if (live_) return fail("rewind: a growth is running (pause does not do: cancel it first)"), -1;
+  const bool wasTracing = trace_;
+  trace_ = true;  // the replay feeds the debugger too
+  const int model = start(r->surfaceId);
+  trace_ = wasTracing;
+  if (model < 0) return -1;
+  if (step(model, k + 1) < 0) return -1;
+  emit scriptInfo(QString("zomerationalize.rewindTo(%1)").arg(k));
+  return model;
 }

@@ -33,8 +33,11 @@ class Growth;
 namespace studio {
 class EngineBridge;
 class Job;
+struct Overlay;
 }  // namespace studio
 class RationalizeToolbox;
+class DebuggerWidget;
+class InspectorWidget;
 
 class RationalizePlugin : public QObject,
                           BaseInterface,
@@ -121,6 +124,11 @@ public slots:
   bool setTrace(bool on);
   /// The trace record of fill k of the model (the JSON line `--trace` writes), "" if none.
   QString fillTrace(int modelId, int k);
+  /// The model the Debugger and Inspector tabs show (-1 before a traced growth).
+  int debugModel() { return debugModel_; }
+  /// What "Rewind to here" does: a new growth of the debugged model's surface, replayed to the end
+  /// of fill k (start + step(k + 1): the growth is deterministic). Returns the new model id.
+  int rewindTo(int k);
 
   // ---- results
   QString report(int modelId);
@@ -146,6 +154,13 @@ private:
   void showSeedMarkers(int surfaceId);
   void updateToolbox();
   void fail(const QString& message);
+  // The Debugger and Inspector tabs: fed from the trace of the model shown, on the GUI thread.
+  void queueFeed(int modelId);
+  void feedDebugger(int modelId);
+  void showCandidate(const QString& candidateJson);
+  void showFillPanels(long k);
+  void showInspected(const QString& entryJson);
+  void setDebugOverlay(const QString& name, const studio::Overlay& overlay);
   int currentSurface();
   int latestModel();
 
@@ -153,6 +168,9 @@ private:
   std::map<int, std::unique_ptr<SurfaceState>> surfaces_;
   std::map<int, std::unique_ptr<Run>> runs_;
   RationalizeToolbox* toolbox_ = nullptr;
+  DebuggerWidget* debugger_ = nullptr;
+  InspectorWidget* inspector_ = nullptr;
+  int debugModel_ = -1;
   studio::EngineBridge* bridge_ = nullptr;
   zome::Growth* live_ = nullptr;  // the growth a job is driving now (GUI thread reads)
   int liveModel_ = -1;

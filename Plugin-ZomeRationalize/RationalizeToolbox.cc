@@ -105,6 +105,10 @@ RationalizeToolbox::RationalizeToolbox(QWidget* parent) : QWidget(parent) {
   g->addWidget(reset_, 2, 1);
   g->addWidget(export_, 2, 2);
   g->addWidget(showDistance_, 3, 0, 1, 3);
+  trace_ = new QCheckBox("record trace (Debugger, Inspector tabs; slower)", growBox);
+  trace_->setObjectName("recordTrace");
+  g->addWidget(trace_, 4, 0, 1, 3);
+  connect(trace_, &QCheckBox::toggled, this, &RationalizeToolbox::traceToggled);
   connect(grow_, &QPushButton::clicked, this, &RationalizeToolbox::growRequested);
   connect(pause_, &QPushButton::clicked, this, &RationalizeToolbox::pauseRequested);
   connect(resume_, &QPushButton::clicked, this, &RationalizeToolbox::resumeRequested);
@@ -208,4 +212,10 @@ void RationalizeToolbox::setPicking(bool on) {
   const bool old = pick_->blockSignals(true);
   pick_->setChecked(on);
   pick_->blockSignals(old);
+}
+
+void RationalizeToolbox::setTraceChecked(bool on) {
+  const bool old = trace_->blockSignals(true);
+  trace_->setChecked(on);
+  trace_->blockSignals(old);
 }

@@ -37,6 +37,8 @@ public:
   void setPicking(bool on);
   bool fieldShown() const;
   bool distanceShown() const;
+  /// Reflects setTrace (without emitting traceToggled).
+  void setTraceChecked(bool on);
 
 signals:
   /// A table parameter changed (name as in zome::parameters()).
@@ -54,6 +56,8 @@ signals:
   void cancelRequested();
   void resetRequested();
   void exportRequested();
+  /// "record trace": feed the Debugger and Inspector tabs (the plugin's setTrace).
+  void traceToggled(bool on);
 
 private:
   void addParameterRows(class QFormLayout* form);
@@ -65,7 +69,7 @@ private:
   QPushButton *pick_ = nullptr, *grow_ = nullptr, *pause_ = nullptr, *resume_ = nullptr, *step_ = nullptr,
               *stepN_ = nullptr, *cancel_ = nullptr, *reset_ = nullptr, *export_ = nullptr;
   QSpinBox* stepCount_ = nullptr;
-  QCheckBox *showField_ = nullptr, *showDistance_ = nullptr;
+  QCheckBox *showField_ = nullptr, *showDistance_ = nullptr, *trace_ = nullptr;
   QLabel *status_ = nullptr, *figures_ = nullptr, *seed_ = nullptr;
   bool updating_ = false;
 };

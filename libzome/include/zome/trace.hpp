@@ -30,6 +30,9 @@ nlohmann::json cornerJson(const GVec3& p);
 nlohmann::json panelJson(const std::vector<GVec3>& corners);
 /// The inverse of cornerJson. @throws InputError if `j` is not six integers.
 GVec3 cornerFromJson(const nlohmann::json& j);
+/// The inverse of panelJson (a list of corners, e.g. a candidate's "corners" or one of a winner's
+/// "panels"). @throws InputError if `j` is not a list of corners.
+std::vector<GVec3> panelFromJson(const nlohmann::json& j);
 
 class TraceRecorder : public Observer {
 public:

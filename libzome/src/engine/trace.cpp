@@ -31,6 +31,14 @@ GVec3 cornerFromJson(const json& j) {
   return GVec3::fromCoefficients(c);
 }
 
+std::vector<GVec3> panelFromJson(const json& j) {
+  if (!j.is_array()) throw InputError("a trace panel must be a list of corners");
+  std::vector<GVec3> corners;
+  corners.reserve(j.size());
+  for (const json& c : j) corners.push_back(cornerFromJson(c));
+  return corners;
+}
+
 namespace {
 json number(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 json point(const Eigen::Vector3d& p) { return json::array({p.x(), p.y(), p.z()}); }
