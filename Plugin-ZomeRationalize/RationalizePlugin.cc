@@ -553,7 +553,7 @@ int RationalizePlugin::step(int modelId, int n) {
   haveSegment_ = false;
   if (!runJob(QString("Step %1").arg(n), [g, n](studio::Job&) { g->step((long)n); })) return -1;
   showSnapshot(*r);
-  queueFeed(modelId);
+  feedDebugger(modelId);
   emit scriptInfo(QString("zomerationalize.step(%1, %2)").arg(modelId).arg(n));
   return (int)(r->growth->stats().fills - before);
 }
@@ -633,7 +633,7 @@ void RationalizePlugin::refreshLive() {
   Run* r = run(liveModel_);
   if (!r || !live_) return;
   showSnapshot(*r);
-  queueFeed(liveModel_);
+  feedDebugger(liveModel_);
 }
 
 void RationalizePlugin::showSnapshot(Run& r) {
@@ -699,7 +699,7 @@ void RationalizePlugin::showResult(int modelId) {
     toolbox_->setStatus("done");
   }
   emit log(LOGINFO, "zomerationalize: " + figures);
-  queueFeed(modelId);
+  feedDebugger(modelId);
   emit updatedObject(modelId);
   emit updateView();
   if (toolbox_ && toolbox_->distanceShown()) showDistance(modelId);
@@ -804,12 +804,9 @@ void RationalizePlugin::updateToolbox() {
 
 // ---------------------------------------------------------------------------------------------
 // The Debugger and Inspector tabs. Records are copied from the run's TraceRecorder on the GUI
-// thread (queued after a step, a live refresh or the end of a growth); the overlays only copy
+// thread (after a step, at each live refresh, at the end of a growth: never from the growth's
+// threads, whose events reach the plugin queued through the EngineBridge); the overlays only copy
 // corner coordinates out of the records.
-void RationalizePlugin::queueFeed(int modelId) {
-  QMetaObject::invokeMethod(this, [this, modelId] { feedDebugger(modelId); }, Qt::QueuedConnection);
-}
-
 void RationalizePlugin::feedDebugger(int modelId) {
   Run* r = run(modelId);
   if (!r || r->traces.empty() || !debugger_ || !inspector_) return;
@@ -827,9 +824,9 @@ void RationalizePlugin::feedDebugger(int modelId) {
   }
   if (r->fedFinal) return;
   const zome::TraceRecorder& trace = *r->traces[t];
-  // While the job drives the growth the last record is still being written: leave it for later.
-  const bool growing = live_ == r->growth.get();
-  const long complete = growing ? trace.fillCount() - 1 : trace.fillCount();
+  // Until the growth has finished the last record is still open (its outcome is written when the
+  // next step begins): leave it for later.
+  const long complete = done ? trace.fillCount() : trace.fillCount() - 1;
   nlohmann::json last;
   for (; r->fedFills < complete; ++r->fedFills) {
     last = trace.record(r->fedFills);
@@ -920,7 +917,12 @@ int RationalizePlugin::rewindTo(int k) {
   const int model = start(r->surfaceId);
   trace_ = wasTracing;
   if (model < 0) return -1;
-  if (step(model, k + 1) < 0) return -1;
+  // Step until fill k's record is closed (the next step has begun, or the growth has ended).
+  Run* replay = run(model);
+  while (replay->traces[0]->fillCount() <= k + 1 && !replay->growth->finished())
+    if (step(model, 1) < 0) return -1;
+  if (replay->traces[0]->fillCount() <= k)
+    return fail(QString("rewind: the growth ended before fill %1").arg(k)), model;
   emit scriptInfo(QString("zomerationalize.rewindTo(%1)").arg(k));
   return model;
 }

@@ -127,7 +127,7 @@ public slots:
   /// The model the Debugger and Inspector tabs show (-1 before a traced growth).
   int debugModel() { return debugModel_; }
   /// What "Rewind to here" does: a new growth of the debugged model's surface, replayed to the end
-  /// of fill k (start + step(k + 1): the growth is deterministic). Returns the new model id.
+  /// of fill k (start + step until fill k is recorded: the growth is deterministic). Returns the new model id.
   int rewindTo(int k);
 
   // ---- results
@@ -154,8 +154,7 @@ private:
   void showSeedMarkers(int surfaceId);
   void updateToolbox();
   void fail(const QString& message);
-  // The Debugger and Inspector tabs: fed from the trace of the model shown, on the GUI thread.
-  void queueFeed(int modelId);
+  // The Debugger and Inspector tabs: fed from the trace of the model shown, on the GUI thread (after each step).
   void feedDebugger(int modelId);
   void showCandidate(const QString& candidateJson);
   void showFillPanels(long k);

@@ -40,12 +40,14 @@ endif()
 # Plugin-ZomeRationalize's batch scripts (zome-studio -b, no window), when the studio is built.
 if(TARGET zome-studio AND TARGET Plugin-ZomeRationalize)
   set(OUT "${CMAKE_CURRENT_BINARY_DIR}")
-  foreach(script slots equality pick)
+  foreach(script slots equality pick debugger)
     configure_file("${PROJECT_SOURCE_DIR}/Plugin-ZomeRationalize/tests/${script}.ofs.in"
                    "${CMAKE_CURRENT_BINARY_DIR}/rationalize_${script}.ofs" @ONLY)
   endforeach()
   add_test(NAME studio.rationalize.slots
            COMMAND $<TARGET_FILE:zome-studio> -b "${CMAKE_CURRENT_BINARY_DIR}/rationalize_slots.ofs")
+  add_test(NAME studio.rationalize.debugger
+           COMMAND $<TARGET_FILE:zome-studio> -b "${CMAKE_CURRENT_BINARY_DIR}/rationalize_debugger.ofs")
   add_test(NAME studio.rationalize.equality
            COMMAND sh -c "'$<TARGET_FILE:zome>' rationalize '${ZOME_MESHES}/nefertiti_disk.off' --faces 60 --seed-vertex 11 -o '${OUT}/rationalize_equality_cli.zome.json' --quiet && '$<TARGET_FILE:zome-studio>' -b '${CMAKE_CURRENT_BINARY_DIR}/rationalize_equality.ofs'")
   # docs/examples/rationalize_folder.ofs on a folder of one small surface (its folder, output and
@@ -61,7 +63,7 @@ if(TARGET zome-studio AND TARGET Plugin-ZomeRationalize)
                      "${CMAKE_CURRENT_BINARY_DIR}/rationalize_pick.ofs")
     set_tests_properties(studio.rationalize.pick PROPERTIES LABELS studio TIMEOUT 300)
   endif()
-  set_tests_properties(studio.rationalize.slots studio.rationalize.equality studio.rationalize.example PROPERTIES
+  set_tests_properties(studio.rationalize.slots studio.rationalize.debugger studio.rationalize.equality studio.rationalize.example PROPERTIES
                        LABELS studio ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
 endif()
 
