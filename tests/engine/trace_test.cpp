@@ -294,3 +294,17 @@ TEST(Trace, TheWinnerIsTheCheapestFillOfAnExhaustiveSearch) {
 }
 
 }  // namespace
+
+TEST(Trace, PanelFromJsonInvertsPanelJson) {
+  // The studio's overlays parse record corners back to exact lattice points (golden integers).
+  const std::vector<GVec3> corners = {GVec3::fromCoefficients({1, 0, 0, 0, 0, 0}),
+                                      GVec3::fromCoefficients({0, 1, 2, -1, 0, 0}),
+                                      GVec3::fromCoefficients({-3, 2, 0, 0, 5, -4})};
+  const std::vector<GVec3> back = panelFromJson(panelJson(corners));
+  ASSERT_EQ(back.size(), corners.size());
+  for (size_t i = 0; i < corners.size(); ++i) EXPECT_EQ(back[i].coefficients(), corners[i].coefficients()) << i;
+  EXPECT_TRUE(panelFromJson(json::array()).empty());
+  EXPECT_THROW(panelFromJson(json::object()), InputError);
+  EXPECT_THROW(panelFromJson(json::array({json::array({1, 2, 3})})), InputError);
+  EXPECT_THROW(panelFromJson(json::array({json::array({1, 2, 3, 4, 5, 0.5})})), InputError);
+}
