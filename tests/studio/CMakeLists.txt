@@ -16,7 +16,7 @@ target_compile_definitions(test_studio PRIVATE
   ZOME_STUDIO_PLUGINS="${ZOME_STUDIO_PLUGIN_DIR}"
   ZOME_STUDIO_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/scripts"
   $<$<TARGET_EXISTS:studio_viewer>:ZOME_STUDIO_HAVE_VIEWER=1>)
-add_dependencies(test_studio zome zome-studio Plugin-ZomeExport)
+add_dependencies(test_studio zome zome-studio Plugin-ZomeExport Plugin-ZomeRationalize)
 set(_env "QT_QPA_PLATFORM=offscreen")
 if(ZOME_SANITIZE)
   # Qt, fontconfig and Mesa keep allocations until exit; the suppressions name those libraries only.

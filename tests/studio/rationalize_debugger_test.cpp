@@ -1,0 +1,126 @@
+// Plugin-ZomeRationalize's Debugger and Inspector tabs inside the plugin (offscreen, no host):
+// a traced start + step fills the debugger's history from the TraceRecorder; selecting a fill
+// highlights its winner panels, selecting a candidate ghosts its corners on the model object;
+// "Rewind to here" replays the growth into a new model. With ZOME_WRITE_DOCS_IMAGES=1 the tabs
+// are also written to docs/images (rationalize_debugger.png, rationalize_inspector.png).
+#include <gtest/gtest.h>
+
+#include <QListWidget>
+#include <QPluginLoader>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTabWidget>
+#include <QTreeWidget>
+
+#include <nlohmann/json.hpp>
+
+#include "studio/common/ObjectStore.hh"
+#include "studio/common/PluginFunctions.hh"
+#include "studio/common/SurfaceObject.hh"
+#include "studio/common/ZomeModelObject.hh"
+#include "zome/mesh_io.hpp"
+
+namespace {
+
+QObject* rationalizePlugin() {
+  static QPluginLoader loader(ZOME_STUDIO_PLUGINS "/libPlugin-ZomeRationalize.so");
+  QObject* plugin = loader.instance();
+  EXPECT_NE(plugin, nullptr) << loader.errorString().toStdString();
+  return plugin;
+}
+
+template <class R, class... A>
+R call(QObject* o, const char* slot, A... args) {
+  R r{};
+  EXPECT_TRUE(QMetaObject::invokeMethod(o, slot, Qt::DirectConnection, QReturnArgument<R>(QMetaType::typeName(qMetaTypeId<R>()), r), args...)) << slot;
+  return r;
+}
+
+QTreeWidget* treeWithHeader(QWidget* w, const QString& first) {
+  for (QTreeWidget* t : w->findChildren<QTreeWidget*>())
+    if (t->headerItem()->text(0) == first) return t;
+  return nullptr;
+}
+
+void writeDocsImage(QWidget* w, const char* name) {
+  if (qgetenv("ZOME_WRITE_DOCS_IMAGES") != "1") return;
+  EXPECT_TRUE(w->grab().save(QString(ZOME_SOURCE_DIR "/docs/images/") + name)) << name;
+}
+
+}  // namespace
+
+TEST(RationalizeDebugger, TabsFollowATracedGrowthAndDrawOverlays) {
+  QObject* plugin = rationalizePlugin();
+  ASSERT_NE(plugin, nullptr);
+  studio::ObjectStore store;
+  PluginFunctions::setObjectStore(&store);
+  QSignalSpy spy(plugin, SIGNAL(addToolbox(QString, QWidget*)));
+  ASSERT_TRUE(QMetaObject::invokeMethod(plugin, "initializePlugin", Qt::DirectConnection));
+  ASSERT_TRUE(QMetaObject::invokeMethod(plugin, "pluginsInitialized", Qt::DirectConnection));
+  ASSERT_EQ(spy.count(), 1);
+  auto* tabs = qobject_cast<QTabWidget*>(qvariant_cast<QWidget*>(spy.at(0).at(1)));
+  ASSERT_NE(tabs, nullptr);
+  ASSERT_EQ(tabs->count(), 3);
+  EXPECT_EQ(tabs->tabText(0), "Grow");
+  EXPECT_EQ(tabs->tabText(1), "Debugger");
+  EXPECT_EQ(tabs->tabText(2), "Inspector");
+  QWidget* debugger = tabs->widget(1);
+  auto* history = debugger->findChild<QListWidget*>();
+  QTreeWidget* search = treeWithHeader(debugger, "candidate");
+  ASSERT_TRUE(history && search);
+
+  auto surface = std::make_unique<studio::SurfaceObject>();
+  surface->mesh = zome::readSurface(ZOME_MESHES "/hemisphere_disk.obj");
+  surface->name = "hemisphere_disk";
+  const int s = store.add(std::move(surface));
+  call<bool>(plugin, "setFaces", Q_ARG(int, 60));
+  call<bool>(plugin, "setParameter", Q_ARG(QString, "tries"), Q_ARG(double, 1));
+  call<bool>(plugin, "setTrace", Q_ARG(bool, true));
+  const int model = call<int>(plugin, "start", Q_ARG(int, s));
+  ASSERT_GT(model, 0);
+  ASSERT_GT(call<int>(plugin, "step", Q_ARG(int, model), Q_ARG(int, 6)), 0);
+  EXPECT_EQ(call<int>(plugin, "debugModel"), model);
+  // Every closed fill is a history row (the last record stays open until the next step).
+  ASSERT_GE(history->count(), 3);
+  EXPECT_FALSE(call<QString>(plugin, "fillTrace", Q_ARG(int, model), Q_ARG(int, history->count() - 1)).isEmpty());
+  EXPECT_GT(search->topLevelItemCount(), 0) << "the newest fill's search tree";
+
+  // A fill: its winner panels, one polygon each, on the model object.
+  auto* object = PluginFunctions::zomeModel(model);
+  ASSERT_NE(object, nullptr);
+  history->setCurrentRow(2);
+  const nlohmann::json fill2 =
+      nlohmann::json::parse(call<QString>(plugin, "fillTrace", Q_ARG(int, model), Q_ARG(int, 2)).toStdString());
+  ASSERT_TRUE(object->overlays.count("rationalize/fill"));
+  EXPECT_EQ(object->overlays["rationalize/fill"].polygons.size(), fill2["winner"]["panels"].size());
+  ASSERT_GT(fill2["winner"]["panels"].size(), 0u);
+
+  // A candidate of fill 2 (the debugger shows it now): its corners, ghosted.
+  QTreeWidgetItem* row = nullptr;
+  for (QTreeWidgetItemIterator it(search); *it && !row; ++it)
+    if ((*it)->data(0, Qt::UserRole).toInt() >= 0 && !(*it)->text(0).startsWith("×")) row = *it;
+  ASSERT_NE(row, nullptr);
+  search->setCurrentItem(row);
+  ASSERT_TRUE(object->overlays.count("rationalize/ghost"));
+  const studio::Overlay& ghost = object->overlays["rationalize/ghost"];
+  EXPECT_FALSE(ghost.polygons.empty() && ghost.segments.empty() && ghost.points.empty()) << "the candidate's ghost";
+  for (const auto& p : ghost.polygons) EXPECT_GE(p.corners.size(), 3u);
+  tabs->setCurrentIndex(1);
+  tabs->resize(700, 900);
+  writeDocsImage(tabs, "rationalize_debugger.png");
+
+  // Rewind to fill 2: a new model the debugger follows.
+  auto* rewind = debugger->findChild<QPushButton*>();
+  ASSERT_TRUE(rewind && rewind->isEnabled());
+  rewind->click();
+  const int replay = call<int>(plugin, "debugModel");
+  EXPECT_GT(replay, model);
+  EXPECT_EQ(call<QString>(plugin, "fillTrace", Q_ARG(int, replay), Q_ARG(int, 2)),
+            call<QString>(plugin, "fillTrace", Q_ARG(int, model), Q_ARG(int, 2)));
+  tabs->setCurrentIndex(2);
+  writeDocsImage(tabs, "rationalize_inspector.png");
+
+  ASSERT_TRUE(QMetaObject::invokeMethod(plugin, "reset", Qt::DirectConnection));
+  delete tabs;
+  PluginFunctions::setObjectStore(nullptr);
+}
