@@ -5,6 +5,7 @@
 // are also written to docs/images (rationalize_debugger.png, rationalize_inspector.png).
 #include <gtest/gtest.h>
 
+#include <QCoreApplication>
 #include <QListWidget>
 #include <QPluginLoader>
 #include <QPushButton>
@@ -44,6 +45,9 @@ QTreeWidget* treeWithHeader(QWidget* w, const QString& first) {
 
 void writeDocsImage(QWidget* w, const char* name) {
   if (qgetenv("ZOME_WRITE_DOCS_IMAGES") != "1") return;
+  w->resize(760, 900);
+  w->show();  // laid out only once shown (offscreen platform)
+  QCoreApplication::processEvents();
   EXPECT_TRUE(w->grab().save(QString(ZOME_SOURCE_DIR "/docs/images/") + name)) << name;
 }
 
@@ -106,7 +110,6 @@ TEST(RationalizeDebugger, TabsFollowATracedGrowthAndDrawOverlays) {
   EXPECT_FALSE(ghost.polygons.empty() && ghost.segments.empty() && ghost.points.empty()) << "the candidate's ghost";
   for (const auto& p : ghost.polygons) EXPECT_GE(p.corners.size(), 3u);
   tabs->setCurrentIndex(1);
-  tabs->resize(700, 900);
   writeDocsImage(tabs, "rationalize_debugger.png");
 
   // Rewind to fill 2: a new model the debugger follows.
