@@ -120,7 +120,12 @@ TEST(RationalizeDebugger, TabsFollowATracedGrowthAndDrawOverlays) {
   EXPECT_GT(replay, model);
   EXPECT_EQ(call<QString>(plugin, "fillTrace", Q_ARG(int, replay), Q_ARG(int, 2)),
             call<QString>(plugin, "fillTrace", Q_ARG(int, model), Q_ARG(int, 2)));
+  // Grown to the end: the tabs then show the winning try's whole trace.
+  ASSERT_TRUE(call<bool>(plugin, "finish", Q_ARG(int, replay)));
+  EXPECT_EQ(call<int>(plugin, "debugModel"), replay);
+  EXPECT_GT(history->count(), 3);
   tabs->setCurrentIndex(2);
+  tabs->widget(2)->findChild<QTreeWidget*>()->expandAll();
   writeDocsImage(tabs, "rationalize_inspector.png");
 
   ASSERT_TRUE(QMetaObject::invokeMethod(plugin, "reset", Qt::DirectConnection));
