@@ -12,6 +12,7 @@
 
 #include "cut.hpp"
 #include "hole_fill.hpp"
+#include "union_find.hpp"
 #include "zome/error.hpp"
 
 namespace zome {
@@ -38,23 +39,6 @@ double polygonArea(const std::vector<int>& face, const std::vector<Eigen::Vector
     newell += (pts[(size_t)face[k]] - pts[(size_t)face[0]]).cross(pts[(size_t)face[(k + 1) % face.size()]] - pts[(size_t)face[0]]);
   return 0.5 * newell.norm();
 }
-
-class UnionFind {
-public:
-  explicit UnionFind(size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), size_t(0)); }
-  size_t find(size_t x) {
-    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
-    return x;
-  }
-  void unite(size_t a, size_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
-  }
-
-private:
-  std::vector<size_t> parent_;
-};
 
 // The soup-level steps. `fileVertex[i]` follows file vertex i to its index in the cleaned soup (-1: dropped).
 PolygonSoup repairSoup(const PolygonSoup& in, const PrepareOptions& opt, PreparedSurface& out, std::vector<long>& fileVertex) {

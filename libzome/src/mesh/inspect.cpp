@@ -8,27 +8,11 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "union_find.hpp"
 #include "zome/mesh_io.hpp"
 
 namespace zome {
 namespace {
-
-class UnionFind {
-public:
-  explicit UnionFind(size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), size_t(0)); }
-  size_t find(size_t x) {
-    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
-    return x;
-  }
-  void unite(size_t a, size_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
-  }
-
-private:
-  std::vector<size_t> parent_;
-};
 
 uint64_t edgeKey(int a, int b) {
   const uint32_t lo = (uint32_t)std::min(a, b), hi = (uint32_t)std::max(a, b);
