@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets with clang in their own build folder and runs each for a bounded
-# time on a seed corpus from the repository (data/ surfaces under 64 KB, tests/data inputs);
-# the regression inputs in tests/data/fuzz/<target>/ (every crash found so far) run first.
-# Usage: fuzz/run_fuzz.sh BUILD_DIR [SECONDS_PER_TARGET]   (exit 77: no clang, skipped)
+# Builds the libFuzzer targets with clang in their own build folder and runs each on a seed corpus
+# from the repository (data/ surfaces under 64 KB, tests/data inputs); the regression inputs in
+# tests/data/fuzz/<target>/ (every crash found so far) run first.
+# Usage: fuzz/run_fuzz.sh BUILD_DIR [RUNS_PER_TARGET]   (exit 77: no clang, skipped)
+# By default a run is deterministic (fixed seed, fixed number of inputs, a fresh corpus each time),
+# so the test suite gives the same answer on every machine. To explore, set ZOME_FUZZ_SECONDS=N:
+# each target then runs N seconds with a random seed and keeps its growing corpus.
 set -euo pipefail
 src="$(cd "$(dirname "$0")/.." && pwd)"
-dir="${1:?usage: run_fuzz.sh BUILD_DIR [SECONDS]}"
-seconds="${2:-20}"
+dir="${1:?usage: run_fuzz.sh BUILD_DIR [RUNS]}"
+runs="${2:-12000}"
+seconds="${ZOME_FUZZ_SECONDS:-}"
 command -v clang++ >/dev/null || { echo "run_fuzz: clang++ not found, fuzzing skipped"; exit 77; }
 flags=(-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DZOME_FUZZ=ON -DZOME_BUILD_TESTS=OFF
        -DZOME_BUILD_GUI=OFF)
@@ -21,6 +25,7 @@ cmake --build "$dir" --target "${targets[@]}" >/dev/null
 status=0
 for t in "${targets[@]}"; do
   corpus="$dir/corpus/$t"
+  [ -n "$seconds" ] || rm -rf "$corpus"
   mkdir -p "$corpus" "$dir/crashes"
   if [ "$t" = fuzz_mesh_readers ] || [ "$t" = fuzz_input_repair ]; then
     # The first byte of an input chooses the format; fuzz_input_repair reads a second byte, the
@@ -44,9 +49,10 @@ for t in "${targets[@]}"; do
   if [ -e "${regressions[0]}" ]; then
     "$dir/fuzz/$t" "${regressions[@]}" >"$dir/$t.regressions.log" 2>&1 || { echo "run_fuzz: $t fails a regression input (see $dir/$t.regressions.log)"; status=1; }
   fi
-  if "$dir/fuzz/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  if [ -n "$seconds" ]; then budget=(-max_total_time="$seconds"); else budget=(-seed=1 -runs="$runs"); fi
+  if "$dir/fuzz/$t" "${budget[@]}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
        -artifact_prefix="$dir/crashes/$t-" "$corpus" >"$dir/$t.log" 2>&1; then
-    echo "run_fuzz: $t: $(grep -o 'stat::number_of_executed_units: *[0-9]*' "$dir/$t.log" | grep -o '[0-9]*$') inputs in ${seconds} s, no crash"
+    echo "run_fuzz: $t: $(grep -o 'stat::number_of_executed_units: *[0-9]*' "$dir/$t.log" | grep -o '[0-9]*$') inputs, no crash"
   else
     echo "run_fuzz: $t CRASHED; the input is in $dir/crashes/ (log: $dir/$t.log)"
     tail -30 "$dir/$t.log"

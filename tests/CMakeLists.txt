@@ -85,10 +85,10 @@ if(TARGET zome-studio AND TARGET Plugin-ZomeSymmetry AND TARGET Plugin-ZomeRatio
                        LABELS studio ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
 endif()
 
-# A short bounded fuzzing run (fuzz/run_fuzz.sh: ~20 s per libFuzzer target, in its own clang
-# build folder) when clang is installed; skipped (exit 77) otherwise.
+# A short deterministic fuzzing run (fuzz/run_fuzz.sh: 12000 inputs per libFuzzer target from a
+# fixed seed, in its own clang build folder) when clang is installed; skipped (exit 77) otherwise.
 find_program(ZOME_CLANGXX clang++)
 if(ZOME_CLANGXX)
-  add_test(NAME fuzz_short COMMAND bash "${PROJECT_SOURCE_DIR}/fuzz/run_fuzz.sh" "${PROJECT_BINARY_DIR}/fuzz-clang" 20)
+  add_test(NAME fuzz_short COMMAND bash "${PROJECT_SOURCE_DIR}/fuzz/run_fuzz.sh" "${PROJECT_BINARY_DIR}/fuzz-clang" 12000)
   set_tests_properties(fuzz_short PROPERTIES LABELS fuzz TIMEOUT 1200 SKIP_RETURN_CODE 77)
 endif()

@@ -182,6 +182,10 @@ TEST(ModelJson, RejectsTextThatIsNotJson) {
   EXPECT_NE(rejection("").find("m.zome.json: not valid JSON"), std::string::npos);
   EXPECT_NE(rejection("{\"format\": \"zome-mesh\",").find("not valid JSON"), std::string::npos);
   EXPECT_NE(rejection("hello").find("line 1"), std::string::npos);
+  // A number no double holds is nlohmann's out_of_range, not a parse_error: it must still be an
+  // InputError (the fuzzer found it escaping as an uncaught exception).
+  const std::string overflow = rejection("{\"nodes\": [[1e400]]}");
+  EXPECT_NE(overflow.find("m.zome.json: not valid JSON: number overflow"), std::string::npos) << overflow;
   try {
     io::readModel(scratchPath("missing.zome.json"));
     ADD_FAILURE() << "a missing file was read";

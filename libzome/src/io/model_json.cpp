@@ -264,7 +264,8 @@ ZomeModel modelFromText(const std::string& text, const std::string& source) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // parse_error for bad syntax, out_of_range for numbers like 1e400 that overflow a double.
     std::string what = e.what();
     const size_t colon = what.find("] ");  // drop nlohmann's "[json.exception.parse_error.101] " prefix
     if (colon != std::string::npos) what = what.substr(colon + 2);
