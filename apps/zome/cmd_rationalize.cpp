@@ -167,6 +167,13 @@ std::vector<OptionSpec> optionSpecs() {
   specs.push_back({"--set", "K=V,...",
                    "engine parameters by name, e.g. maxNodeDistance=0.5,maxBranching=6 (known: " +
                        parameterNames(ParameterScope::Grow) + "; docs/engine.md)"});
+  specs.push_back({"--checkpoint", "FILE",
+                   "save the growth state to FILE (atomically) every --checkpoint-interval seconds and when the run "
+                   "stops (Ctrl-C, --time-limit, --max-steps, done)"});
+  specs.push_back({"--checkpoint-interval", "S", "seconds between two checkpoint saves (default 30)"});
+  specs.push_back({"--resume", "FILE",
+                   "continue the run that wrote checkpoint FILE (same input and options) to the same model as an "
+                   "uninterrupted run; keeps saving to FILE unless --checkpoint names another"});
   specs.push_back({"--quiet", "", "no progress line"});
   return specs;
 }
@@ -179,7 +186,7 @@ int runRationalize(int argc, char** argv) {
             "                 [--seed-vertex I | --seed X,Y,Z]\n"
             "                 [--symmetry PX,PY,PZ,NX,NY,NZ | --symmetry auto] [--symmetry-plane-type 1|2|3]\n"
             "                 [--alpha A] [--max-depth D] [--tries K] [--threads T] [--time-limit S] [--report REPORT.json]\n"
-            "                 [--trace TRACE.jsonl]\n"
+            "                 [--trace TRACE.jsonl] [--checkpoint FILE [--checkpoint-interval S]] [--resume FILE]\n"
             "                 [--cut auto | --cut-plane P,N | --cut-vertex I] [--component K] [--no-fill-holes] [--strict]\n\n"
             "Grows a Zome model over a disk-topology surface (harmonic advancing front with optimal segment\n"
             "fills, [Zimmer et al. 2014]). Ctrl-C or the time limit still writes a valid partial model.\n"
@@ -236,11 +243,31 @@ int runRationalize(int argc, char** argv) {
       throw OptionsError("--symmetry-max-residual must be in (0, 1], got " + *args.value("--symmetry-max-residual"));
     opt.symmetry.maxResidual = *r;
   }
+  if (auto c = args.value("--checkpoint")) {
+    if (c->empty()) throw OptionsError("--checkpoint expects a file name");
+    opt.checkpoint.path = *c;
+  }
+  if (auto r = args.value("--resume")) {
+    if (r->empty()) throw OptionsError("--resume expects a checkpoint file name");
+    if (args.has("--trace"))
+      throw OptionsError("--trace and --resume exclude each other (a trace records searches, a resume skips them)");
+    opt.checkpoint.resumeFrom = *r;
+    if (opt.checkpoint.path.empty()) opt.checkpoint.path = *r;
+  }
+  if (auto s = args.number("--checkpoint-interval")) {
+    if (!args.has("--checkpoint") && !args.has("--resume"))
+      throw OptionsError("--checkpoint-interval needs --checkpoint FILE or --resume FILE");
+    if (!(*s > 0)) throw OptionsError("--checkpoint-interval must be > 0 seconds, got " + *args.value("--checkpoint-interval"));
+    opt.checkpoint.intervalSeconds = *s;
+  }
   opt.limits.cancel = &gInterrupted;
   opt.validate();
 
   const PrepareOptions repair = repairOptions(args);
   const PreparedSurface prepared = prepareSurface(readPolygonSoup(input), repair);
+  // The checkpoint names the input file by its bytes (the repairs are covered by the surface's
+  // fingerprint, taken by libzome).
+  if (!opt.checkpoint.path.empty()) opt.checkpoint.inputIdentity = fileFingerprint(input);
   if (!args.has("--quiet")) printRepairSteps(prepared, std::cout);
   const TriMesh& mesh = prepared.mesh;
   // --seed-vertex names a vertex of the file; a repaired mesh numbers its vertices differently,

@@ -24,6 +24,9 @@
 namespace zome {
 
 class SurfaceCache;
+class StepLog;
+struct StepRecord;
+enum class StepKind : int;
 
 /// One deadlock repair, as recorded for reports and the GUI.
 struct RepairRecord {
@@ -57,6 +60,14 @@ public:
   const GrowOptions& options() const { return options_; }
   const Transform& transform() const { return transform_; }
   const std::vector<RepairRecord>& repairs() const { return repairs_; }
+  /// Checkpoints (checkpoint.hpp): every later step() appends what it decided to `log` (may be
+  /// null: no recording). The log must outlive the grower.
+  void recordSteps(StepLog* log) { log_ = log; }
+  /// Resume: makes one step() per record, on a grower that has not stepped yet, using each
+  /// record's search outcome instead of searching, silently (no observer events). Afterwards the
+  /// grower is where the run that wrote the log was. @throws InputError if a step does not match
+  /// its record (another input, options or engine version).
+  void replay(const std::vector<StepRecord>& steps);
   /// The exact working state (for viewers and tests; read only).
   const FrontMesh& state() const { return Z_; }
   /// Front angle A(v) in degrees of front node v (see frontAngle).
@@ -73,6 +84,8 @@ private:
   void emitProgress(bool force);
   void finishNodes(const std::vector<int>& nodes, bool boundary);
   bool repair(const std::vector<int>& segment);
+  const StepRecord* replayed(StepKind kind, int node);
+  void logStep(StepKind kind, int node);
 
   const SurfaceQuery& surface_;
   GrowOptions options_;
@@ -101,6 +114,9 @@ private:
   bool done_ = false;
   double lastProgress_ = -1;
   double runStart_ = 0;
+  StepLog* log_ = nullptr;                           // checkpoint recording (not owned)
+  const std::vector<StepRecord>* replay_ = nullptr;  // resume: the records being replayed
+  size_t replayAt_ = 0;
 };
 
 }  // namespace zome

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "zome/checkpoint.hpp"
 #include "zome/events.hpp"
 #include "zome/grow_options.hpp"
 #include "zome/metrics.hpp"
@@ -62,6 +63,9 @@ struct RationalizeOptions {
   /// plane. The start is the point of S ∩ Σ closest to the harmonic centre (or to the seed); the
   /// tries differ in the rotation about Σ's normal. Default off.
   SymmetryOptions symmetry;
+  /// Long runs (checkpoint.hpp, docs/robustness.md): save the growth state to a file, or continue
+  /// from one to the same model as an uninterrupted run. Default: neither.
+  CheckpointOptions checkpoint;
 
   /// Throws OptionsError naming the field, the value and the allowed range (parameters.hpp).
   void validate() const;

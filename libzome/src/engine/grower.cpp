@@ -9,6 +9,7 @@
 #include <omp.h>
 #endif
 
+#include "zome/checkpoint.hpp"
 #include "zome/error.hpp"
 #include "zome/optfill.hpp"
 #include "zome/panels.hpp"
@@ -351,8 +352,10 @@ bool Grower::step() {
     }
   } timer{stats_, t0, *cache_};
   if (!started_) {
+    replayed(StepKind::Initial, -1);
     placeInitialPanel();
     started_ = true;
+    logStep(StepKind::Initial, -1);
     emitProgress(false);
     return true;
   }
@@ -362,7 +365,9 @@ bool Grower::step() {
     return false;
   }
   if (options_.symmetric && onMirror(Z_.position(v))) {  // a chain end (symmetry mode)
+    replayed(StepKind::ChainEnd, v);  // searched again on resume
     SymmetricGrowth::growChainEnd(*this, v);
+    logStep(StepKind::ChainEnd, v);
     emitProgress(false);
     return true;
   }
@@ -384,7 +389,19 @@ bool Grower::step() {
     }
     observer_->segmentChosen(e);
   }
-  const FillResult r = optFill(Z_, seg, *cache_, options_, observer_, step);
+  // On resume the logged outcome of this search is used instead of searching (checkpoint.hpp).
+  const StepRecord* logged = replayed(StepKind::Fill, v);
+  FillResult r;
+  if (logged) {
+    r.found = logged->kind == StepKind::Fill;
+    r.panels = logged->panels;
+    r.candidates = logged->candidates;
+    r.pruned = logged->pruned;
+    r.budgetExhausted = logged->budgetExhausted;
+  } else {
+    r = optFill(Z_, seg, *cache_, options_, observer_, step);
+  }
+  StepKind outcome = StepKind::Fill;
   stats_.candidates += r.candidates;
   for (int i = 0; i < kNumPruneReasons; ++i) stats_.pruned[i] += r.pruned[i];
   if (r.budgetExhausted) ++stats_.budgetExhausted;
@@ -423,6 +440,7 @@ bool Grower::step() {
     for (int x : e.newNodes) push(x);
     if (observer_) observer_->fillCommitted(e);
   } else if (stoppedWhereTheModelEnds(r)) {
+    outcome = StepKind::Boundary;
     finishNodes(inner, true);
   } else {
     ++stats_.deadlocks;
@@ -436,7 +454,11 @@ bool Grower::step() {
       e.pruned = r.pruned;
       observer_->deadlock(e);
     }
-    if (!repair(seg)) finishNodes(inner, false);
+    outcome = StepKind::Repair;
+    if (!repair(seg)) {
+      outcome = StepKind::GiveUp;
+      finishNodes(inner, false);
+    }
   }
   // A node that failed but was not finished (e.g. popped convex node whose neighbour's segment
   // failed) must not spin: count the attempt.
@@ -444,8 +466,62 @@ bool Grower::step() {
     if (++attempts_[v] >= options_.maxAttemptsPerNode) finishNodes({v}, false);
     else push(v);
   }
+  if (logged && logged->kind != outcome)
+    throw InputError("the checkpoint does not match this run at step " + std::to_string(step) +
+                     " (the logged outcome differs): it was written for another input, options or engine version");
+  if (log_) {
+    StepRecord rec;
+    rec.kind = outcome;
+    rec.node = v;
+    rec.candidates = r.candidates;
+    rec.pruned = r.pruned;
+    rec.budgetExhausted = r.budgetExhausted;
+    if (r.found)
+      for (const PlannedPanel& p : r.panels) rec.panels.push_back({p.corners, p.panelClass});
+    log_->append(std::move(rec));
+  }
   emitProgress(false);
   return true;
+}
+
+const StepRecord* Grower::replayed(StepKind kind, int node) {
+  if (!replay_ || replayAt_ >= replay_->size()) return nullptr;
+  const StepRecord& r = (*replay_)[replayAt_++];
+  const bool segment = kind != StepKind::Initial && kind != StepKind::ChainEnd;
+  if (segment ? !r.isSegment() || r.node != node : r.kind != kind || r.node != node)
+    throw InputError("the checkpoint does not match this run at record " + std::to_string(replayAt_ - 1) +
+                     " (another front node or step kind): it was written for another input, options or engine version");
+  return &r;
+}
+
+void Grower::logStep(StepKind kind, int node) {
+  if (!log_) return;
+  StepRecord r;
+  r.kind = kind;
+  r.node = node;
+  log_->append(std::move(r));
+}
+
+void Grower::replay(const std::vector<StepRecord>& steps) {
+  if (steps.empty()) return;
+  if (started_) throw OptionsError("replay needs a grower that has not stepped yet");
+  Observer* observer = observer_;
+  observer_ = nullptr;
+  replay_ = &steps;
+  replayAt_ = 0;
+  try {
+    while (replayAt_ < steps.size())
+      if (!step())
+        throw InputError("the checkpoint does not match this run: the growth ended at record " +
+                         std::to_string(replayAt_) + " of " + std::to_string(steps.size()) +
+                         " (it was written for another input, options or engine version)");
+  } catch (...) {
+    observer_ = observer;
+    replay_ = nullptr;
+    throw;
+  }
+  observer_ = observer;
+  replay_ = nullptr;
 }
 
 void Grower::run(const RunLimits& limits) {
@@ -506,9 +582,12 @@ ZomeModel Grower::model() const {
                     {"radius", r.radius},
                     {"level", r.level},
                     {"panelsRemoved", r.panelsRemoved}});
-  // No timings in the model: same input and options give a byte-identical file.
+  // No timings in the model: same input and options give a byte-identical file. The cache-miss
+  // counts are work figures like the time (a resumed run starts with empty caches): report only.
   nlohmann::json stats = stats_.toJson();
   stats.erase("seconds");
+  stats.erase("projections");
+  stats.erase("costEvaluations");
   m.extra["engine"] = {{"parameters", options_.toJson()}, {"stats", stats}, {"repairs", reps},
                        {"nodeOrder", "arrival"}};
   m.extra["panel_classes"] = classes;

@@ -120,7 +120,8 @@ const Row kRows[] = {
     {ZOME_RUN(timeLimitSeconds, limits.timeLimitSeconds), K::Double, 0, kInf, true, "no limit", "seconds",
      "stop growing after this time and keep the partial model", "--time-limit", true},
     {ZOME_RUN(maxSteps, limits.maxSteps), K::Int, 1, kInf, false, "no limit", "steps",
-     "stop after this many segment fills attempted", nullptr, false},
+     "stop after this many segment fills attempted (a deterministic stop, e.g. to test --resume)", "--max-steps",
+     false},
     {ZOME_RUN(allowRemesh, allowRemesh), K::Bool, 0, 1, false, nullptr, "",
      "remesh a working copy where the input is coarse or irregular", nullptr, false},
 };

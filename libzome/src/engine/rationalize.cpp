@@ -23,6 +23,7 @@ void RationalizeOptions::validate() const {
   if (seedVertex && seedPoint) throw OptionsError("seedVertex and seedPoint were both given: choose one");
   if (seedPoint && !seedPoint->allFinite()) throw OptionsError("seedPoint is not a finite point");
   symmetry.validate();
+  checkpoint.validate();
   // Validate the engine parameters with a placeholder scale (the real one is derived later).
   GrowOptions g = grow;
   g.b0World = 1.0;

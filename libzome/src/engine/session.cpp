@@ -11,8 +11,10 @@
 #include <mutex>
 #include <thread>
 
+#include "zome/checkpoint.hpp"
 #include "zome/error.hpp"
 #include "zome/grower.hpp"
+#include "zome/io/atomic_file.hpp"
 #include "zome/io/physical.hpp"
 #include "zome/metrics.hpp"
 #include "zome/parameters.hpp"
@@ -236,6 +238,7 @@ struct Growth::Impl {
     std::vector<RepairRecord> repairs;
     std::exception_ptr error;
     bool measured = false;
+    std::unique_ptr<StepLog> log;  // with a checkpoint path: what every step decided
   };
 
   Session::Impl& session;
@@ -272,6 +275,23 @@ struct Growth::Impl {
   explicit Impl(Session::Impl& s) : session(s) {}
 
   Grower& observed() { return *tries[0].grower; }
+
+  // Checkpoints (checkpoint.hpp): the run's identity, and the time of the last save.
+  Checkpoint identity;
+  std::chrono::steady_clock::time_point lastCheckpoint;
+
+  // Saves every try's step log (driving thread only): when forced, or when the interval passed.
+  void saveCheckpoint(bool force) {
+    const CheckpointOptions& c = options.checkpoint;
+    if (c.path.empty()) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (!force && std::chrono::duration<double>(now - lastCheckpoint).count() < c.intervalSeconds) return;
+    Checkpoint k = identity;
+    k.tries.clear();
+    for (const Try& t : tries) k.tries.push_back(t.log ? t.log->copy() : std::vector<StepRecord>());
+    io::writeFileAtomically(c.path, k.serialize());
+    lastCheckpoint = now;
+  }
 
   bool cancelRequested() const {
     return cancel.load() || (externalCancel && externalCancel->load()) ||
@@ -324,8 +344,11 @@ struct Growth::Impl {
   void growInBackground(int k) {
     Try& t = tries[k];
     try {
-      Observer* watcher = options.tryObserver ? options.tryObserver(k) : nullptr;  // e.g. a trace per try
-      t.grower = std::make_unique<Grower>(*session.surface, t.options, watcher);
+      if (!t.grower) {  // (a resumed try was made and replayed by start())
+        Observer* watcher = options.tryObserver ? options.tryObserver(k) : nullptr;  // e.g. a trace per try
+        t.grower = std::make_unique<Grower>(*session.surface, t.options, watcher);
+        t.grower->recordSteps(t.log.get());
+      }
       RunLimits l = options.limits;
       l.cancel = &cancel;
       t.grower->run(l);
@@ -353,6 +376,7 @@ public:
   bool cancelRequested() override {
     // Polled between steps, where the model is consistent: the place to refresh the snapshot.
     g_.refreshSnapshot(false, g_.interval);
+    g_.saveCheckpoint(false);
     g_.waitWhilePaused();
     const bool stop = g_.cancelRequested();
     if (stop) g_.cancel.store(true);  // the background tries stop too
@@ -420,6 +444,40 @@ std::unique_ptr<Growth> Session::start(const RationalizeOptions& options, Observ
   }
   g.relay = std::make_unique<Relay>(g);
   g.tries[0].grower = std::make_unique<Grower>(*impl_->surface, g.tries[0].options, g.relay.get());
+
+  // Checkpoints: every try records its steps; a resume replays each try's log (all of them here,
+  // before any try grows on, so that a checkpoint of another run is refused up front).
+  const CheckpointOptions& ck = options.checkpoint;
+  if (!ck.path.empty() || !ck.resumeFrom.empty()) {
+    g.identity.inputIdentity = ck.inputIdentity;
+    g.identity.surface = meshFingerprint(impl_->input);
+    g.identity.options = checkpointOptionsJson(g.options);
+  }
+  if (!ck.path.empty())
+    for (auto& t : g.tries) t.log = std::make_unique<StepLog>();
+  g.tries[0].grower->recordSteps(g.tries[0].log.get());
+  if (!ck.resumeFrom.empty()) {
+    const Checkpoint saved = Checkpoint::read(ck.resumeFrom);
+    saved.requireSameRun(g.identity.inputIdentity, g.identity.surface, g.identity.options, ck.resumeFrom);
+    if ((int)saved.tries.size() != n)
+      throw InputError("checkpoint " + ck.resumeFrom + " is damaged (" + std::to_string(saved.tries.size()) +
+                       " tries logged, the options ask for " + std::to_string(n) + ")");
+    for (int k = 0; k < n; ++k) {
+      Growth::Impl::Try& t = g.tries[k];
+      if (k > 0) {
+        Observer* watcher = options.tryObserver ? options.tryObserver(k) : nullptr;
+        t.grower = std::make_unique<Grower>(*impl_->surface, t.options, watcher);
+        t.grower->recordSteps(t.log.get());
+      }
+      try {
+        t.grower->replay(saved.tries[k]);
+      } catch (const InputError& e) {
+        throw InputError("checkpoint " + ck.resumeFrom + ", try " + std::to_string(k) + ": " + e.what());
+      }
+    }
+  }
+  // Saved once now: an unwritable path fails before hours of growing, not after.
+  g.saveCheckpoint(true);
 
   g.startEvent.tryIndex = 0;
   g.startEvent.tries = n;
@@ -524,10 +582,12 @@ const RationalizeResult& Growth::finish() {
     while (m.backgroundLeft.load() > 0) {
       m.waitDone.wait_for(lock, std::chrono::milliseconds(50));
       if (m.cancelRequested()) m.cancel.store(true);
+      m.saveCheckpoint(false);
     }
   }
   for (auto& t : m.background) t.join();
   m.background.clear();
+  m.saveCheckpoint(true);  // at the stop (done, a limit or a cancel): every try's whole log
 
   const int n = (int)m.tries.size();
   if (!m.observedFailed) {
