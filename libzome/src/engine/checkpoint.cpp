@@ -95,6 +95,10 @@ StepRecord stepFrom(const nlohmann::json& j) {
 
 std::string shortValue(const nlohmann::json& v) {
   if (v.is_null()) return "not given";
+  if (v.is_number_float()) {  // 40, not 40.0
+    const double d = v.get<double>();
+    if (std::isfinite(d) && d == std::floor(d) && std::fabs(d) < 1e15) return std::to_string((long long)d);
+  }
   std::string s = v.dump();
   return s.size() > 60 ? s.substr(0, 57) + "..." : s;
 }
