@@ -90,6 +90,18 @@ TEST(ResumeCli, NefertitiTwoTriesResumedEqualsUninterrupted) {
   EXPECT_EQ(full.report["tries"].size(), 2u);
 }
 
+TEST(ResumeCli, SymmetryModeResumedEqualsUninterrupted) {
+  // The chain-end steps of the symmetry mode are logged as markers and searched again on resume.
+  const std::string flags = "--faces 60 --tries 2 --symmetry 0,0,0,1,0,0";
+  const Outcome full = uninterrupted(kHemisphere, flags, "sym");
+  expectSame(full, stoppedAndResumed(kHemisphere, flags, "sym", 15));
+  const nlohmann::json ck = readJson(tmp("sym.ckpt"));
+  int chainEnds = 0;
+  for (const auto& t : ck["tries"])
+    for (const auto& step : t["steps"]) chainEnds += step[0].get<int>() == 1 ? 1 : 0;
+  EXPECT_GT(chainEnds, 0);
+}
+
 TEST(ResumeCli, RepairsBeforeAndAfterTheStopAreReproduced) {
   // A narrow search with no distance or rim rule deadlocks: repairs at steps 8, 16 and 24 here,
   // so the log replays one and the resumed growth makes the others.
