@@ -282,6 +282,13 @@ int runRationalize(int argc, char** argv) {
     if (!opt.seedPoint->allFinite()) throw OptionsError("--seed-vertex: that vertex has a non-finite coordinate");
   }
 
+  // Holes filled inside the rim: those larger than a panel are left open after growing (libzome).
+  std::vector<size_t> holeIndex;  // opt.filledHoles[j] is prepared.holes[holeIndex[j]]
+  for (size_t k = 0; k < prepared.holes.size(); ++k)
+    if (!prepared.holes[k].beforeCut && !prepared.holes[k].patch.empty()) {
+      opt.filledHoles.push_back(prepared.holes[k].patch);
+      holeIndex.push_back(k);
+    }
   ProgressLine progress(args.has("--quiet"));
   std::unique_ptr<TraceFiles> trace;
   if (auto t = args.value("--trace")) {
@@ -310,18 +317,19 @@ int runRationalize(int argc, char** argv) {
   const CheckReport check = checkModel(r.model);
   r.report["check"] = check.toJson();
   r.report["input"] = prepared.toJson();
-  {
-    // A hole larger than a panel is covered by the model too: the validator accepts one rim only.
-    int large = 0;
-    for (size_t k = 0; k < prepared.holes.size(); ++k) {
-      const bool larger = !prepared.holes[k].beforeCut && prepared.holes[k].area > r.b0World * r.b0World;
-      r.report["input"]["holes_filled"][k]["larger_than_a_panel"] = larger;
-      large += larger ? 1 : 0;
+  for (size_t k = 0; k < prepared.holes.size(); ++k) r.report["input"]["holes_filled"][k]["larger_than_a_panel"] = false;
+  if (r.report.contains("holes")) {
+    // What was done with each hole filled inside the rim (left open, or covered and why).
+    for (const auto& h : r.report["holes"]["holes"]) {
+      const size_t k = holeIndex[h["hole"].get<size_t>()];
+      auto& entry = r.report["input"]["holes_filled"][k];
+      entry["larger_than_a_panel"] = h["larger_than_a_panel"];
+      entry["opened"] = h["opened"];
+      entry["what"] = h["what"];
+      if (h["larger_than_a_panel"].get<bool>() && !args.has("--quiet"))
+        std::cout << "input: hole " << k + 1 << " (area " << h["area"].get<double>()
+                  << ") is larger than a panel (b0^2): " << h["what"].get<std::string>() << "\n";
     }
-    if (large && !args.has("--quiet"))
-      std::cout << "input: " << large << " of the filled holes " << (large == 1 ? "is" : "are")
-                << " larger than a panel (b0^2); the model covers " << (large == 1 ? "it" : "them")
-                << " (a model has one rim)\n";
   }
   io::writeModel(r.model, *output);
   if (auto rp = args.value("--report")) io::writeFileAtomically(*rp, r.report.dump(2) + "\n");

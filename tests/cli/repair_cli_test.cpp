@@ -69,3 +69,30 @@ TEST(RepairCli, BadRepairFlagsAreUsageErrors) {
     EXPECT_EQ(r.err.rfind("zome: error: ", 0), 0u) << flags << ": " << r.err;
   }
 }
+
+TEST(RepairCli, AHoleLargerThanAPanelIsLeftOpenWhereTheModelStaysValid) {
+  // annulus.off: a 3 × 3 square with a 1 × 1 hole (area 1). At b0 = 0.4 (b0² = 0.16) panels lie
+  // entirely over the filled hole: they are removed and the model has two boundary loops.
+  const std::string annulus = "'" + std::string(ZOME_TEST_DATA) + "/broken/annulus.off'";
+  const std::string model = tmp("annulus.zome.json"), report = tmp("annulus.report.json");
+  const CliRun r = zome("rationalize " + annulus + " -o '" + model + "' --scale 0.4 --tries 1 --report '" + report + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("is larger than a panel (b0^2): left open: the "), std::string::npos) << r.out;
+  const CliRun c = zome("check '" + model + "' --surface " + annulus);
+  EXPECT_EQ(c.exitCode, 0) << c.out << c.err;
+  std::ifstream in(report);
+  const nlohmann::json rep = nlohmann::json::parse(in);
+  EXPECT_EQ(rep["holes"]["opened"], 1);
+  EXPECT_TRUE(rep["input"]["holes_filled"][0]["opened"].get<bool>());
+  EXPECT_GT(rep["holes"]["holes"][0]["panels_removed"].get<int>(), 0);
+  EXPECT_GE(rep["error"]["coverage"].get<double>(), 0.95);  // measured without the opened patch
+  std::ifstream mf(model);
+  EXPECT_EQ(nlohmann::json::parse(mf)["openHoles"], 1);
+
+  // Coarser (b0 = 0.84): no panel lies entirely over the hole, so it stays covered, and says so.
+  const CliRun coarse = zome("rationalize " + annulus + " -o '" + model + "' --faces 20 --tries 1 --report '" + report +
+                             "'");
+  ASSERT_EQ(coarse.exitCode, 0) << coarse.out << coarse.err;
+  EXPECT_NE(coarse.out.find("no panel lies entirely over it: covered"), std::string::npos) << coarse.out;
+  EXPECT_EQ(zome("check '" + model + "'").exitCode, 0);
+}

@@ -297,3 +297,30 @@ TEST(Check, LargeModelIsFast) {
   std::cout << "checkModel on 2025 panels: " << s << " s\n";
   EXPECT_LT(s, 5.0);  // well under a second on an idle machine; generous for sanitizer builds
 }
+
+TEST(Check, HolesLeftOpenAreCountedInExtraOpenHoles) {
+  // A 5 × 5 grid without two inner squares apart from each other: three boundary loops.
+  ZomeModel m = grid(5, 5, {{1, 1}, {3, 3}});
+  CheckReport r = checkModel(m);
+  EXPECT_TRUE(has(r, "boundary-loops")) << kinds(r);
+  EXPECT_TRUE(has(r, "euler")) << kinds(r);
+  m.extra["openHoles"] = 2;  // what open_holes.hpp writes when it opened two holes
+  r = checkModel(m);
+  EXPECT_TRUE(r.ok()) << kinds(r);
+  m.extra["openHoles"] = 1;  // a count that does not match the loops
+  r = checkModel(m);
+  EXPECT_TRUE(has(r, "boundary-loops")) << kinds(r);
+  EXPECT_NE(r.violations.front().message.find("a disk with 1 holes left open has 2"), std::string::npos)
+      << r.violations.front().message;
+  m.extra["openHoles"] = "two";
+  r = checkModel(m);
+  EXPECT_TRUE(has(r, "open-holes")) << kinds(r);
+  // A disk that claims an open hole is refused too.
+  ZomeModel disk = grid(3, 3);
+  disk.extra["openHoles"] = 1;
+  EXPECT_TRUE(has(checkModel(disk), "boundary-loops"));
+  // Two holes that touch at a node pinch it: refused whatever the count says.
+  ZomeModel pinched = grid(4, 4, {{1, 1}, {2, 2}});
+  pinched.extra["openHoles"] = 2;
+  EXPECT_TRUE(has(checkModel(pinched), "non-manifold-vertex")) << kinds(checkModel(pinched));
+}

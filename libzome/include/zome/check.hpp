@@ -22,8 +22,10 @@
 ///   "orientation"        two panels that use a shared edge in the same direction
 ///   "non-manifold-vertex" the panels around a node form more than one fan
 ///   "disconnected"       the panels form more than one edge-connected piece
-///   "boundary-loops"     the boundary is not exactly one loop
-///   "euler"              V − E + F ≠ 1 (a disk has Euler characteristic 1)
+///   "open-holes"         extra.openHoles is not a count (integer from 0 to the panel count)
+///   "boundary-loops"     the boundary is not exactly 1 + H loops, H = extra.openHoles (default 0:
+///                        a disk; H > 0: input holes larger than a panel left open, open_holes.hpp)
+///   "euler"              V − E + F ≠ 1 − H (a disk has Euler characteristic 1)
 ///   "slot-conflict"      two struts of one node in the same slot
 ///   "node-in-strut"      a node strictly inside a strut
 ///   "intersection"       two panels that share more than a node or a common edge

@@ -55,6 +55,9 @@ struct FilledHole {
   bool faired = true;     ///< CGAL fairing succeeded (else the patch is refined but not faired)
   bool beforeCut = false; ///< filled to close the surface before a cut (the cut may remove it again)
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< centroid of the loop's vertices
+  /// Face indices of the patch in PreparedSurface::mesh (empty for a hole filled before a cut:
+  /// the cut renumbers the faces). openLargeHoles (open_holes.hpp) reads them.
+  std::vector<int> patch;
 };
 
 /// The disk to grow on and what was done to get it.

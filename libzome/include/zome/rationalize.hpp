@@ -66,6 +66,11 @@ struct RationalizeOptions {
   /// Long runs (checkpoint.hpp, docs/robustness.md): save the growth state to a file, or continue
   /// from one to the same model as an uninterrupted run. Default: neither.
   CheckpointOptions checkpoint;
+  /// Holes of the input that were filled for growing: per hole, the face indices of its patch in
+  /// `input` (PreparedSurface's FilledHole::patch). After growing, the holes larger than a panel
+  /// are left open where the model stays valid (open_holes.hpp; not in the symmetry mode), and the
+  /// error is measured against the input without their patches. Default: none.
+  std::vector<std::vector<int>> filledHoles;
 
   /// Throws OptionsError naming the field, the value and the allowed range (parameters.hpp).
   void validate() const;

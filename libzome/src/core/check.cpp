@@ -140,6 +140,16 @@ private:
     if (count <= opt_.maxPerKind) report_.violations.push_back({kind, message, std::move(panels), std::move(nodes)});
   }
 
+  // extra.openHoles: input holes left open in the model (0 when absent); a bad value is a violation.
+  long openHoles() {
+    if (!model_.extra.is_object() || !model_.extra.contains("openHoles")) return 0;
+    const nlohmann::json& v = model_.extra["openHoles"];
+    if (v.is_number_integer() && v.get<long>() >= 0 && v.get<long>() <= (long)model_.panels.size()) return v.get<long>();
+    add("open-holes", "extra.openHoles must be the number of holes left open (an integer from 0 to the panel count), "
+                      "got " + v.dump(), {}, {});
+    return 0;
+  }
+
   const GVec3& node(int i) const { return model_.nodes[i]; }
   std::vector<GVec3> corners(int p) const {
     std::vector<GVec3> c;
@@ -323,17 +333,27 @@ private:
     for (const Edge& e : boundary) loops.unite(e.first, e.second);
     std::set<int> loopRoots;
     for (const Edge& e : boundary) loopRoots.insert(loops.find(e.first));
-    if (loopRoots.size() != 1)
-      add("boundary-loops", "the boundary has " + std::to_string(loopRoots.size()) +
-                                " loops (a disk has exactly one)",
+    // A model whose input holes larger than a panel were left open (open_holes.hpp) says how many
+    // in extra.openHoles: it has that many loops more than a disk, and its Euler characteristic
+    // is that much less.
+    const long open = openHoles();
+    if ((long)loopRoots.size() != 1 + open)
+      add("boundary-loops", "the boundary has " + std::to_string(loopRoots.size()) + " loops (" +
+                                (open == 0 ? std::string("a disk has exactly one")
+                                           : "a disk with " + std::to_string(open) + " holes left open has " +
+                                                 std::to_string(1 + open)) +
+                                ")",
           {}, {});
     std::set<int> usedNodes;
     for (size_t p = 0; p < model_.panels.size(); ++p)
       if (usable_[p]) usedNodes.insert(model_.panels[p].begin(), model_.panels[p].end());
     const long chi = (long)usedNodes.size() - (long)uses.size() + (long)faces;
-    if (chi != 1)
+    if (chi != 1 - open)
       add("euler", "V - E + F = " + std::to_string(usedNodes.size()) + " - " + std::to_string(uses.size()) + " + " +
-                       std::to_string(faces) + " = " + std::to_string(chi) + " (a disk has 1)",
+                       std::to_string(faces) + " = " + std::to_string(chi) +
+                       (open == 0 ? std::string(" (a disk has 1)")
+                                  : " (a disk with " + std::to_string(open) + " holes left open has " +
+                                        std::to_string(1 - open) + ")"),
           {}, {});
   }
 

@@ -17,6 +17,7 @@
 #include "zome/io/atomic_file.hpp"
 #include "zome/io/physical.hpp"
 #include "zome/metrics.hpp"
+#include "zome/open_holes.hpp"
 #include "zome/parameters.hpp"
 #include "zome/statistics.hpp"
 #include "zome/surface.hpp"
@@ -616,6 +617,13 @@ const RationalizeResult& Growth::finish() {
   result.metrics = best.metrics;
   result.b0World = m.session.b0;
   result.chosenTry = chosen;
+  // Holes of the input larger than a panel: left open where the model stays valid.
+  nlohmann::json holesJson;
+  if (!m.options.filledHoles.empty() && !m.session.symmetry) {
+    const OpenHolesResult oh = openLargeHoles(result.model, m.session.input, m.options.filledHoles, m.session.b0);
+    if (oh.opened > 0) result.metrics = measureModel(result.model, oh.surfaceWithoutOpened, m.session.b0);
+    holesJson = oh.toJson();
+  }
 
   nlohmann::json triesJson = nlohmann::json::array();
   for (int k = 0; k < n; ++k)
@@ -678,6 +686,7 @@ const RationalizeResult& Growth::finish() {
   rep["engine"] = result.stats.toJson();
   rep["chosenTry"] = chosen;
   rep["tries"] = triesJson;
+  if (!holesJson.is_null()) rep["holes"] = holesJson;
   if (m.session.symmetry) {
     rep["symmetry"] = m.session.symmetry->report(result.model, m.session.b0);
     result.model.extra["symmetry"] = rep["symmetry"];

@@ -35,6 +35,7 @@ FilledHole fillHole(TriMesh& mesh, TriMesh::HalfedgeHandle h) {
   // halfedge is a boundary halfedge (is_boundary(v) relies on it).
   for (auto v : mesh.vertices()) mesh.adjust_outgoing_halfedge(v);
   hole.patchFaces = (int)patch.size();
+  for (auto f : patch) hole.patch.push_back(f.idx());
   for (auto f : patch) {
     auto fh = mesh.halfedge_handle(f);
     const auto p0 = mesh.point(mesh.from_vertex_handle(fh));

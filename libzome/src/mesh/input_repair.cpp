@@ -399,6 +399,7 @@ PreparedSurface prepareSurface(const PolygonSoup& soupIn, const PrepareOptions& 
   if (opt.cut.mode != CutOptions::Mode::None) {
     fillHoles(false, "before the cut");
     cutSurface(out.mesh, file, opt.cut, cutVertex, out);
+    for (FilledHole& h : out.holes) h.patch.clear();  // the cut renumbered the faces
   } else if (detail::boundaryLoops(out.mesh).empty()) {
     refuse(file, "closed surface (no boundary); a Zome model grows over a disk: open it with --cut auto, "
                  "--cut-plane PX,PY,PZ,NX,NY,NZ or --cut-vertex I");
