@@ -73,6 +73,9 @@ private:
   void emitProgress(bool force);
   void finishNodes(const std::vector<int>& nodes, bool boundary);
   bool repair(const std::vector<int>& segment);
+  /// Is one of `inner` where the model may end: within kInteriorRimDistance · b0 of ∂S (or of
+  /// the mirror plane in symmetry mode)?
+  bool atModelEnd(const std::vector<int>& inner);
 
   const SurfaceQuery& surface_;
   GrowOptions options_;

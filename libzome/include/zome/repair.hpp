@@ -15,9 +15,11 @@ struct RemovedPanel {
   std::vector<GVec3> corners;
 };
 
-/// Removes (by peeling) the live panels having a corner within `radius` (lattice units) of one of
-/// `centres`, in ascending id order, repeated until nothing more can be peeled. Returns what was
-/// removed, in removal order. Z stays a disk with at least one panel.
-std::vector<RemovedPanel> peelAround(FrontMesh& Z, const std::vector<GVec3>& centres, double radius);
+/// Removes (by peeling) the live panels lying within `radius` (lattice units) of `centres` (each
+/// corner within `radius` of one of them), one at a time, nearest to a centre first, until nothing
+/// more can be peeled. Returns what was removed, in removal order. `maxPanels` > 0
+/// stops after that many. Z stays a disk with at least one panel.
+std::vector<RemovedPanel> peelAround(FrontMesh& Z, const std::vector<GVec3>& centres, double radius,
+                                     int maxPanels = 0);
 
 }  // namespace zome

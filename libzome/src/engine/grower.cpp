@@ -19,6 +19,9 @@
 namespace zome {
 
 namespace {
+// Largest deletion of one repair, per level (docs/engine.md, "Deadlocks and repair").
+constexpr int kRepairPanelsPerLevel = 8;
+
 double now() {
   using namespace std::chrono;
   return duration<double>(steady_clock::now().time_since_epoch()).count();
@@ -207,9 +210,11 @@ void Grower::finishNodes(const std::vector<int>& nodes, bool boundary) {
     finished_[v] = 1;
     ++attempts_[v];
     const double rim = cache_->at(Z_.position(v)).rimDistance;
+    // A hole: a node left on the front away from where the model ends (whatever the reason).
+    const bool hole = !atModelEnd({v});
     if (boundary) ++stats_.finishedBoundary;
     else ++stats_.finishedGivenUp;
-    if (boundary && rim > kInteriorRimDistance * options_.b0World) ++stats_.finishedInterior;
+    if (hole) ++stats_.finishedInterior;
     if (observer_) {
       FinishedEvent e;
       e.step = stats_.steps;
@@ -218,7 +223,7 @@ void Grower::finishNodes(const std::vector<int>& nodes, bool boundary) {
       e.boundary = boundary;
       e.rimDistance = rim;
       e.where = transform_.apply(Z_.position(v).toDouble());
-      e.interior = !boundary || rim > kInteriorRimDistance * options_.b0World;
+      e.interior = hole;
       observer_->nodeFinished(e);
     }
   }
@@ -259,8 +264,36 @@ bool Grower::repair(const std::vector<int>& segment) {
   if (level > options_.maxRepairLevel) return refuse(level, "level limit");
   if (tag) tag->level = level;
   else tags_.push_back({Z_.position(segment[segment.size() / 2]), level});
-  const double radius = level * longest;
-  const std::vector<RemovedPanel> removed = peelAround(Z_, centres, radius);
+  // §3.6: "a small radius (e.g. 1x longest strut) around the nodes of the non-fillable segment":
+  // the longest strut at the segment's nodes, not the longest of the system (b2, 2.6 b0), which
+  // cleared most of a coarse model (a 100-panel cow head lost 84 panels to two repairs).
+  double around = 0;
+  for (int v : segment)
+    for (int p : Z_.panelsAt(v)) {
+      const std::vector<GVec3> q = Z_.corners(p);
+      for (size_t i = 0; i < q.size(); ++i)
+        if (q[i] == Z_.position(v)) {
+          const Eigen::Vector3d a = q[i].toDouble();
+          around = std::max({around, (q[(i + 1) % q.size()].toDouble() - a).norm(),
+                             (q[(i + q.size() - 1) % q.size()].toDouble() - a).norm()});
+        }
+    }
+  if (!(around > 0)) around = longest;
+  const double radius = level * around;
+  // The bad configuration includes the part of Z the segment ran into: front nodes within one
+  // such strut of an inner node that are not its front neighbours (two fronts meeting in a slit).
+  const std::vector<int> loop = Z_.frontLoop();
+  for (size_t k = 1; k + 1 < segment.size(); ++k) {
+    const Eigen::Vector3d x = Z_.position(segment[k]).toDouble();
+    for (int y : loop) {
+      if (std::find(segment.begin(), segment.end(), y) != segment.end()) continue;
+      if (y == Z_.frontPrev(segment.front()) || y == Z_.frontNext(segment.back())) continue;
+      if ((Z_.position(y).toDouble() - x).norm() <= around) centres.push_back(Z_.position(y));
+    }
+  }
+  // A bite, not a clearing: at most kRepairPanelsPerLevel panels per level, nearest first (a
+  // refill that fails again leaves what was removed uncovered).
+  const std::vector<RemovedPanel> removed = peelAround(Z_, centres, radius, kRepairPanelsPerLevel * level);
   if (removed.empty()) return refuse(level, "nothing to remove");
   ++stats_.repairs;
   stats_.panelsRemoved += (int)removed.size();
@@ -277,7 +310,6 @@ bool Grower::repair(const std::vector<int>& segment) {
     for (const GVec3& p : r.corners) {
       const int v = Z_.findNode(p);
       if (v >= 0 && Z_.onFront(v)) {
-        push(v);
         if (v < (int)finished_.size()) finished_[v] = 0;
         push(v);
         reopened.push_back(v);
@@ -325,16 +357,20 @@ void Grower::emitProgress(bool force) {
   observer_->progress(e);
 }
 
-namespace {
-bool stoppedWhereTheModelEnds(const FillResult& r) {
-  // A candidate was refused for overhanging ∂S or for leaving the band around S: the segment is
-  // where the model ends. Near the rim that is the rim; deeper inside it is a hole the lattice
-  // cannot cover as one sheet at this scale (a thin part of S, fronts meeting in a slit), counted
-  // in GrowStats::finishedInterior. Treating those as deadlocks and repairing them was measured
-  // to lose far more than it gains (docs/engine.md).
-  return r.pruned[(int)PruneReason::Boundary] > 0 || r.pruned[(int)PruneReason::Distance] > 0;
+bool Grower::atModelEnd(const std::vector<int>& inner) {
+  // The model ends only where S does (its rim) or, in symmetry mode, at the mirror plane: a
+  // failed fill stops there when one of its inner nodes is within kInteriorRimDistance · b0 of ∂S
+  // along S, or of Σ. Elsewhere no reason of the search (boundary or distance prunes happen
+  // everywhere: hundreds of placements point every way) makes it the end: it is a deadlock.
+  const double reach = kInteriorRimDistance * options_.b0World;
+  for (int v : inner) {
+    const SurfacePoint& sp = cache_->at(Z_.position(v));
+    if (sp.onBoundary || sp.rimDistance <= reach) return true;
+    if (!std::isfinite(sp.rimDistance)) return true;  // a surface that cannot tell: every failure may be its end
+    if (options_.symmetric && std::abs(Z_.position(v).x.toDouble()) * transform_.scale <= reach) return true;
+  }
+  return false;
 }
-}  // namespace
 
 bool Grower::step() {
   if (done_) return false;
@@ -385,6 +421,7 @@ bool Grower::step() {
     observer_->segmentChosen(e);
   }
   const FillResult r = optFill(Z_, seg, *cache_, options_, observer_, step);
+  const std::vector<int> inner(seg.begin() + 1, seg.end() - 1);
   stats_.candidates += r.candidates;
   for (int i = 0; i < kNumPruneReasons; ++i) stats_.pruned[i] += r.pruned[i];
   if (r.budgetExhausted) ++stats_.budgetExhausted;
@@ -401,7 +438,6 @@ bool Grower::step() {
     e.budgetExhausted = r.budgetExhausted;
     observer_->fillSearched(e);
   }
-  const std::vector<int> inner(seg.begin() + 1, seg.end() - 1);
   if (r.found) {
     FillEvent e;
     e.step = step;
@@ -422,7 +458,8 @@ bool Grower::step() {
     }
     for (int x : e.newNodes) push(x);
     if (observer_) observer_->fillCommitted(e);
-  } else if (stoppedWhereTheModelEnds(r)) {
+  } else if (atModelEnd(inner) &&
+             (r.pruned[(int)PruneReason::Boundary] > 0 || r.pruned[(int)PruneReason::Distance] > 0)) {
     finishNodes(inner, true);
   } else {
     ++stats_.deadlocks;
