@@ -137,10 +137,12 @@ void checkTrace(const std::vector<json>& records, const ZomeModel& model, const 
         }
       }
       const json& cuts = r["cuts"];
-      for (const char* k : {"cost", "branching", "budget"}) ASSERT_TRUE(cuts.contains(k)) << k;
+      for (const char* k : {"cost", "branching", "budget", "bound"}) ASSERT_TRUE(cuts.contains(k)) << k;
       pruned[(int)PruneReason::Cost] += cuts["cost"].get<long>();
       pruned[(int)PruneReason::Budget] += cuts["branching"].get<long>() + cuts["budget"].get<long>();
-      counted += cuts["cost"].get<long>() + cuts["branching"].get<long>() + cuts["budget"].get<long>();
+      pruned[(int)PruneReason::Bound] += cuts["bound"].get<long>();
+      counted += cuts["cost"].get<long>() + cuts["branching"].get<long>() + cuts["budget"].get<long>() +
+                 cuts["bound"].get<long>();
       EXPECT_EQ(counted, r["examined"].get<long>()) << "every examined candidate is listed, filtered or cut";
       // The winner: accepted candidates forming one parent chain; its cost is the least of the
       // complete fills the search reached.

@@ -23,6 +23,36 @@ struct CostOptions {
   void validate() const;     ///< throws OptionsError naming the field
 };
 
+/// The §3.3 energy of one panel, accumulated sample by sample: the one definition that
+/// panelCost() and the engine's cached costs (SurfaceCache, optfill.hpp) both use.
+class PanelEnergy {
+public:
+  /// @param normal the panel's unit normal (CCW winding); b0World the normalisation c; alpha as CostOptions.
+  PanelEnergy(const Eigen::Vector3d& normal, double b0World, double alpha)
+      : n_(normal), b0_(b0World), alpha_(alpha) {}
+  /// Sample x of the panel with its projection π(x) (point) and the normal there.
+  void add(const Eigen::Vector3d& x, const Eigen::Vector3d& projected, const Eigen::Vector3d& surfaceNormal) {
+    const double d2 = (projected - x).squaredNorm();
+    close_ += d2;
+    orient_ += (surfaceNormal - n_).squaredNorm();
+    if (d2 > max2_) max2_ = d2;
+    ++count_;
+  }
+  /// (1 − α)·E_close + α·E_orient over the samples added (0 for none).
+  double value() const {
+    if (count_ == 0) return 0;
+    return (1.0 - alpha_) * (close_ / (count_ * b0_ * b0_)) + alpha_ * (orient_ / (4.0 * count_));
+  }
+  /// The largest |π(x) − x| over the samples added (world length).
+  double maxDistance() const;
+
+private:
+  Eigen::Vector3d n_;
+  double b0_, alpha_;
+  double close_ = 0, orient_ = 0, max2_ = 0;
+  int count_ = 0;
+};
+
 /// Cost of a planar convex panel given by its world-space corners (CCW seen from its normal side).
 /// The panel normal n is Newell's normal of the corner loop; one surface.project() per sample.
 /// @param b0World world length of a b0 strut (the normalisation c).

@@ -46,10 +46,11 @@ enum class PruneReason {
   Boundary,      ///< a new node lies beside or past the rim ∂S farther than GrowOptions::rimOverhang
   Budget,        ///< the search budget of the fill was exhausted
   Overlap,       ///< seen along the surface normal, lies over or under a nearby panel (a second sheet)
-  Distance,      ///< a new node is farther than GrowOptions::maxNodeDistance from S (inside the rim)
+  Distance,      ///< a new node (or a panel sample) is farther from S than the boundary rule allows
+  Bound,         ///< the lower bound of every fill through it (its cost plus the cheapest completion) reaches the best fill
 };
 const char* pruneReasonName(PruneReason r);  ///< "cost", "arrival", ...
-constexpr int kNumPruneReasons = 12;
+constexpr int kNumPruneReasons = 13;
 
 /// A growth is about to place its first panel (sent by zome::Growth, before any other event), so
 /// an observer can set up its view: scale, lattice → world map, where the model starts.
@@ -118,9 +119,10 @@ enum class CutReason {
   Cost,       ///< the rest of a level once the (sorted) cost bound was reached
   Branching,  ///< the rest of a level after maxBranching valid candidates (GrowStats: "budget")
   Budget,     ///< the search budget (fillBudget) was exhausted
+  Bound,      ///< the rest of a level once the (sorted) lower bound reached the best fill
 };
-const char* cutReasonName(CutReason r);  ///< "cost", "branching", "budget"
-constexpr int kNumCutReasons = 3;
+const char* cutReasonName(CutReason r);  ///< "cost", "branching", "budget", "bound"
+constexpr int kNumCutReasons = 4;
 
 /// The search of one segment ended (every step, before fillCommitted / deadlock).
 struct SearchEvent {

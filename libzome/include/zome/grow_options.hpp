@@ -33,13 +33,14 @@ struct GrowOptions {
   int costSamples = CostOptions{}.samplesPerEdge;
   /// Maximal number of panels in one segment fill (recursion depth of OptFill), 1..8. Default 5.
   int maxDepth = 5;
-  /// Valid candidate panels recursed into per level of a fill, the cheapest first (>= 1). The
-  /// paper searches exhaustively (minutes to hours per model). 4 found the greedy fill nearly
-  /// always but preferred small panels (quad:tri ≈ 1.2); 16 reaches quad:tri ≈ 1.6 at 1.3-2x the
-  /// time (docs/engine.md). Default 16.
-  int maxBranching = 16;
+  /// Valid candidate panels recursed into per level of a fill, the most promising first (>= 1): a
+  /// safety net only. The search is an exact branch and bound (docs/engine.md, "Exact fills");
+  /// a level has fewer than 500 candidates, so the default 1000 never cuts; a lower value trades
+  /// the optimum for time (fills it cut are counted in GrowStats::branchingCut).
+  int maxBranching = 1000;
   /// Candidate panels examined per fill before the search settles for the best fill found, >= 100.
-  /// Default 60000 (rarely reached; it bounds the worst case).
+  /// Default 60000: a safety net for the worst case, reached by few fills (counted in
+  /// GrowStats::budgetExhausted; docs/engine.md has the figures).
   long fillBudget = 60000;
   /// A panel whose normal is tilted more than this (degrees) against the surface normal at the
   /// active node is not tried. (0, 180]. Default 75 (50 halves the cost evaluations but loses
@@ -94,7 +95,8 @@ struct GrowStats {
   long fills = 0;                 ///< fills committed (the initial panel counts as one)
   long candidates = 0;            ///< candidate panels examined
   std::array<long, kNumPruneReasons> pruned{};  ///< candidates pruned per reason
-  long budgetExhausted = 0;       ///< fills whose search hit GrowOptions::fillBudget
+  long budgetExhausted = 0;       ///< fills whose search hit GrowOptions::fillBudget (maybe not optimal)
+  long branchingCut = 0;          ///< fills whose search GrowOptions::maxBranching cut (maybe not optimal)
   int deadlocks = 0;              ///< segments without a valid fill away from the boundary
   int repairs = 0;                ///< deletions performed (the "fixes" of the paper's Table 1)
   int panelsRemoved = 0;          ///< panels deleted by repairs

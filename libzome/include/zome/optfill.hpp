@@ -13,7 +13,9 @@
 /// SurfaceCache holds the projections of nodes and the costs of placed panels (a panel's cost
 /// depends only on its anchor node, strut and placement), shared by all fills of a run.
 #include <array>
+#include <atomic>
 #include <limits>
+#include <shared_mutex>
 #include <unordered_map>
 #include <vector>
 
@@ -26,8 +28,25 @@
 
 namespace zome {
 
+/// The boundary rule (docs/engine.md, "Where the surface ends") for one lattice point that would
+/// become a node, given its projection: PruneReason::None if admissible; Boundary if π lies on ∂S
+/// (the point is beside or past the rim) farther than rimOverhang·b0, or at all when
+/// `rimAllowed` is false (the initial panel starts away from the rim); Distance if π lies inside
+/// the rim farther than maxNodeDistance·b0. The one predicate of the rule: the fills, the
+/// lower bounds of the search and the initial panels all call it.
+PruneReason nodeVerdict(const SurfacePoint& sp, const GrowOptions& options, bool rimAllowed = true);
+
+/// How a placed panel fits S: its §3.3 cost and the largest distance of its cost samples to S.
+struct PanelFit {
+  double cost = 0;
+  double maxDistance = 0;  ///< world length
+};
+
 /// Projections of lattice points and costs of placed panels, cached for the whole run.
-/// The prefetch* calls evaluate missing entries in parallel (OpenMP); lookups are sequential.
+/// The prefetch* calls evaluate missing entries in parallel (OpenMP). While `setConcurrent(true)`
+/// every call may come from several threads at once (the parallel search, optfill.cpp); the
+/// values are functions of their keys, so the cache's content and its counters do not depend on
+/// which thread asked first.
 class SurfaceCache {
 public:
   SurfaceCache(const SurfaceQuery& surface, const Transform& transform, double b0World, const CostOptions& cost);
@@ -42,7 +61,9 @@ public:
   void prefetch(const std::vector<GVec3>& points);
 
   /// Cost of placement `placement` of strut `strut` anchored (corner 0) at lattice point `anchor`.
-  double cost(const GVec3& anchor, int strut, int placement);
+  double cost(const GVec3& anchor, int strut, int placement) { return fit(anchor, strut, placement).cost; }
+  /// Cost and largest sample distance of that placement (both from the same cached samples).
+  PanelFit fit(const GVec3& anchor, int strut, int placement);
   struct CostRequest {
     GVec3 anchor;
     int strut = -1;
@@ -63,6 +84,16 @@ public:
   };
   const Admissible& admissible(const GVec3& anchor, int strut, const GrowOptions& options);
 
+  /// The least cost of any panel that contains the directed edge anchor → anchor + strut vector
+  /// and satisfies the boundary rule on its corners other than that edge's ends: the placements
+  /// of `strut` anchored at `anchor`, without the tilt filter (which depends on the anchor a fill
+  /// places the panel from). +infinity when there is none. The branch and bound of optFill sums
+  /// these over the front edges a fill must still consume (docs/engine.md, "Exact fills").
+  double edgeLowerBound(const GVec3& anchor, int strut, const GrowOptions& options);
+
+  /// Whether calls may come from several threads (see the class comment). Set by optFill only.
+  void setConcurrent(bool on) { concurrent_ = on; }
+
   /// Symmetry mode (symmetry.hpp): new corners must lie in the half x ≥ 0 of the lattice (off
   /// the mirror plane x = 0, except the chain that optFillWithNewStrut grows). Default false.
   void setHalfSpace(bool on) { halfSpace_ = on; }
@@ -80,12 +111,13 @@ private:
   struct KeyHash {
     size_t operator()(const Key& k) const noexcept { return std::hash<GVec3>()(k.anchor) * 31 + (size_t)k.code; }
   };
+  int filterSlice(const GrowOptions& opt);
   // A panel's cost samples are exact lattice combinations of its corners: with k samples per
   // edge and K = k², sample x has the key K·x = Σ w_i c_i (integer weights summing to K), so a
   // sample shared by several panels (an edge point) is projected once. The corners are lattice
   // nodes and use at(); `keys` holds the other samples.
   void sampleKeys(const GVec3& anchor, int strut, int placement, std::vector<GVec3>& keys) const;
-  double costFromSamples(const GVec3& anchor, int strut, int placement, const std::vector<GVec3>& keys);
+  PanelFit fitFromSamples(const GVec3& anchor, int strut, int placement, const std::vector<GVec3>& keys);
   void projectSamples(const std::vector<GVec3>& keys);
 
   const SurfaceQuery& surface_;
@@ -96,11 +128,16 @@ private:
   std::unordered_map<GVec3, SurfacePoint> samples_;  // by key K·x
   std::vector<std::array<int, 4>> triWeights_, quadWeights_;
   int sampleScale_ = 1;  // K
-  std::unordered_map<Key, double, KeyHash> costs_;
+  std::unordered_map<Key, PanelFit, KeyHash> costs_;
   std::unordered_map<Key, Admissible, KeyHash> admissible_;
+  std::unordered_map<Key, double, KeyHash> edgeBounds_;
   std::vector<std::array<double, 3>> filters_;  // filter parameters of each admissible_ slice
   long projections_ = 0, costEvaluations_ = 0;
   bool halfSpace_ = false;
+  // Guards the maps and counters while concurrent_ (unordered_map keeps references to its
+  // elements valid across inserts, so a returned reference stays usable after the lock).
+  mutable std::shared_mutex mutex_;
+  bool concurrent_ = false;
 };
 
 /// Front angle A(v) in degrees, [0, 360): the angle at v on the uncovered side between the front
@@ -136,7 +173,8 @@ struct FillResult {
   std::array<long, kNumCutReasons> cuts{};
   /// Candidate ids (CandidateEvent::id) of the best fill's panels; only with a candidate observer.
   std::vector<long> winner;
-  bool budgetExhausted = false;
+  bool budgetExhausted = false;  ///< fillBudget reached: the result may not be the optimum
+  bool branchingCut = false;     ///< maxBranching cut a level: the result may not be the optimum
 };
 
 /// Computes the optimal fill of `segment` (node ids u0 … u(n+1), n >= 1) of Z.

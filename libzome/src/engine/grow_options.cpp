@@ -36,6 +36,7 @@ const char* cutReasonName(CutReason r) {
     case CutReason::Cost: return "cost";
     case CutReason::Branching: return "branching";
     case CutReason::Budget: return "budget";
+    case CutReason::Bound: return "bound";
   }
   return "?";
 }
@@ -54,6 +55,7 @@ const char* pruneReasonName(PruneReason r) {
     case PruneReason::Budget: return "budget";
     case PruneReason::Overlap: return "overlap";
     case PruneReason::Distance: return "distance";
+    case PruneReason::Bound: return "bound";
   }
   return "?";
 }
@@ -109,6 +111,7 @@ nlohmann::json GrowStats::toJson() const {
           {"candidates", candidates},
           {"pruned", pr},
           {"budgetExhausted", budgetExhausted},
+          {"branchingCut", branchingCut},
           {"deadlocks", deadlocks},
           {"repairs", repairs},
           {"panelsRemoved", panelsRemoved},

@@ -388,6 +388,7 @@ bool Grower::step() {
   stats_.candidates += r.candidates;
   for (int i = 0; i < kNumPruneReasons; ++i) stats_.pruned[i] += r.pruned[i];
   if (r.budgetExhausted) ++stats_.budgetExhausted;
+  if (r.branchingCut) ++stats_.branchingCut;
   if (observer_) {
     SearchEvent e;
     e.step = step;

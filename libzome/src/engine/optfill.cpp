@@ -2,6 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "zome/error.hpp"
 #include "zome/geometry.hpp"
@@ -10,6 +20,126 @@
 #include "zome/symmetry.hpp"
 
 namespace zome {
+
+namespace {
+// Workers for the search's parallel parts (the first level's subtrees, batches of projections):
+// std::threads that sleep on a condition variable between jobs. OpenMP's workers spin between
+// parallel regions, which on a loaded machine cost more CPU than the search did (measured: 12 s
+// instead of 4 s of CPU time for one model, docs/engine.md).
+class WavePool {
+public:
+  static WavePool& instance() {
+    static WavePool pool;
+    return pool;
+  }
+  // Runs task(0) … task(n − 1) on the caller and up to `threads` − 1 workers; returns when all
+  // are done. A second caller while the pool is busy runs its tasks itself (results do not
+  // depend on who runs a task). The first exception thrown by a task is rethrown here.
+  void run(int n, int threads, const std::function<void(int)>& task) {
+    std::unique_lock<std::mutex> busy(busy_, std::try_to_lock);
+    if (!busy.owns_lock() || threads <= 1 || n <= 1) {
+      for (int i = 0; i < n; ++i) task(i);
+      return;
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      while ((int)workers_.size() < threads - 1) workers_.emplace_back([this] { work(); });
+      task_ = &task;
+      count_ = n;
+      next_ = 0;
+      pending_ = n;
+      error_ = nullptr;
+      helpers_ = threads - 1;
+      ++generation_;
+    }
+    wake_.notify_all();
+    drain();
+    std::unique_lock<std::mutex> lock(mutex_);
+    done_.wait(lock, [this] { return pending_ == 0 && active_ == 0; });
+    task_ = nullptr;
+    if (error_) std::rethrow_exception(error_);
+  }
+  ~WavePool() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      quit_ = true;
+    }
+    wake_.notify_all();
+    for (std::thread& t : workers_) t.join();
+  }
+
+private:
+  void drain() {
+    while (true) {
+      int i;
+      const std::function<void(int)>* task;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!task_ || next_ >= count_) return;
+        i = next_++;
+        task = task_;
+      }
+      try {
+        (*task)(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!error_) error_ = std::current_exception();
+      }
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (--pending_ == 0) done_.notify_all();
+    }
+  }
+  void work() {
+    long seen = 0;
+    while (true) {
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        wake_.wait(lock, [&] { return quit_ || (generation_ != seen && helpers_ > 0); });
+        if (quit_) return;
+        seen = generation_;
+        --helpers_;
+        ++active_;
+      }
+      drain();
+      std::lock_guard<std::mutex> lock(mutex_);
+      --active_;
+      done_.notify_all();
+    }
+  }
+  std::mutex busy_, mutex_;
+  std::condition_variable wake_, done_;
+  std::vector<std::thread> workers_;
+  const std::function<void(int)>* task_ = nullptr;
+  int count_ = 0, next_ = 0, pending_ = 0, active_ = 0, helpers_ = 0;
+  long generation_ = 0;
+  bool quit_ = false;
+  std::exception_ptr error_;
+};
+
+
+// The thread count the caller asked for (GrowOptions::threads sets OpenMP's), 1 inside OpenMP.
+int searchThreads() {
+#ifdef _OPENMP
+  return omp_in_parallel() ? 1 : omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+
+// f(i) for i in [0, n), on the pool when n is large enough to pay for waking it.
+void parallelFor(long n, bool allowed, const std::function<void(long)>& f) {
+  const int threads = allowed && n >= 48 ? searchThreads() : 1;
+  if (threads <= 1) {
+    for (long i = 0; i < n; ++i) f(i);
+    return;
+  }
+  const int chunks = (int)std::min<long>(n, 8L * threads);
+  WavePool::instance().run(chunks, threads, [&](int c) {
+    for (long i = n * c / chunks; i < n * (c + 1) / chunks; ++i) f(i);
+  });
+}
+
+}  // namespace
 
 // ---------------------------------------------------------------------------------------------
 // SurfaceCache
@@ -33,26 +163,63 @@ SurfaceCache::SurfaceCache(const SurfaceQuery& surface, const Transform& transfo
     for (int j = 0; j <= k; ++j) add(quadWeights_, {(k - i) * (k - j), i * (k - j), i * j, (k - i) * j});
 }
 
+PruneReason nodeVerdict(const SurfacePoint& sp, const GrowOptions& o, bool rimAllowed) {
+  if (sp.onBoundary)
+    return rimAllowed && sp.distance <= o.rimOverhang * o.b0World ? PruneReason::None : PruneReason::Boundary;
+  return sp.distance <= o.maxNodeDistance * o.b0World ? PruneReason::None : PruneReason::Distance;
+}
+
+// Locks for the concurrent phase: no-ops while one thread uses the cache.
+namespace {
+struct ReadLock {
+  ReadLock(std::shared_mutex& m, bool on) : m_(on ? &m : nullptr) {
+    if (m_) m_->lock_shared();
+  }
+  ~ReadLock() {
+    if (m_) m_->unlock_shared();
+  }
+  std::shared_mutex* m_;
+};
+struct WriteLock {
+  WriteLock(std::shared_mutex& m, bool on) : m_(on ? &m : nullptr) {
+    if (m_) m_->lock();
+  }
+  ~WriteLock() {
+    if (m_) m_->unlock();
+  }
+  std::shared_mutex* m_;
+};
+}  // namespace
+
 const SurfacePoint& SurfaceCache::at(const GVec3& p) {
-  auto it = points_.find(p);
-  if (it != points_.end()) return it->second;
-  ++projections_;
-  return points_.emplace(p, surface_.project(world(p))).first->second;
+  {
+    ReadLock lock(mutex_, concurrent_);
+    auto it = points_.find(p);
+    if (it != points_.end()) return it->second;
+  }
+  const SurfacePoint sp = surface_.project(world(p));
+  WriteLock lock(mutex_, concurrent_);
+  auto r = points_.emplace(p, sp);
+  if (r.second) ++projections_;
+  return r.first->second;
 }
 
 void SurfaceCache::prefetch(const std::vector<GVec3>& points) {
   std::vector<GVec3> missing;
-  for (const GVec3& p : points)
-    if (!points_.count(p)) missing.push_back(p);
+  {
+    ReadLock lock(mutex_, concurrent_);
+    for (const GVec3& p : points)
+      if (!points_.count(p)) missing.push_back(p);
+  }
   std::sort(missing.begin(), missing.end());
   missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
   if (missing.empty()) return;
   std::vector<SurfacePoint> out(missing.size());
   const long n = (long)missing.size();
-#pragma omp parallel for schedule(dynamic, 4) if (n > 8)
-  for (long i = 0; i < n; ++i) out[i] = surface_.project(world(missing[i]));
-  for (long i = 0; i < n; ++i) points_.emplace(missing[i], out[i]);
-  projections_ += n;
+  parallelFor(n, !concurrent_, [&](long i) { out[i] = surface_.project(world(missing[i])); });
+  WriteLock lock(mutex_, concurrent_);
+  for (long i = 0; i < n; ++i)
+    if (points_.emplace(missing[i], out[i]).second) ++projections_;
 }
 
 void SurfaceCache::sampleKeys(const GVec3& anchor, int strut, int placement, std::vector<GVec3>& keys) const {
@@ -69,23 +236,27 @@ void SurfaceCache::sampleKeys(const GVec3& anchor, int strut, int placement, std
 
 void SurfaceCache::projectSamples(const std::vector<GVec3>& keys) {
   std::vector<GVec3> missing;
-  for (const GVec3& k : keys)
-    if (!samples_.count(k)) missing.push_back(k);
+  {
+    ReadLock lock(mutex_, concurrent_);
+    for (const GVec3& k : keys)
+      if (!samples_.count(k)) missing.push_back(k);
+  }
   if (missing.empty()) return;
   std::sort(missing.begin(), missing.end());
   missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
   std::vector<SurfacePoint> out(missing.size());
   const long n = (long)missing.size();
   const double inv = 1.0 / sampleScale_;
-#pragma omp parallel for schedule(dynamic, 8) if (n > 16)
-  for (long i = 0; i < n; ++i) out[i] = surface_.project(transform_.apply(Eigen::Vector3d(missing[i].toDouble() * inv)));
-  for (long i = 0; i < n; ++i) samples_.emplace(missing[i], out[i]);
-  projections_ += n;
+  parallelFor(n, !concurrent_, [&](long i) {
+    out[i] = surface_.project(transform_.apply(Eigen::Vector3d(missing[i].toDouble() * inv)));
+  });
+  WriteLock lock(mutex_, concurrent_);
+  for (long i = 0; i < n; ++i)
+    if (samples_.emplace(missing[i], out[i]).second) ++projections_;
 }
 
-double SurfaceCache::costFromSamples(const GVec3& anchor, int strut, int placement,
-                                     const std::vector<GVec3>& keys) {
-  // The same energy as panelCost() (cost.hpp) on the same samples, with cached projections.
+PanelFit SurfaceCache::fitFromSamples(const GVec3& anchor, int strut, int placement, const std::vector<GVec3>& keys) {
+  // The energy of panelCost() (cost.hpp, PanelEnergy) on the same samples, with cached projections.
   const Placement& pl = PanelTable::instance().placements(Strut::fromId(strut))[placement];
   std::array<Eigen::Vector3d, 4> c;
   for (int i = 0; i < pl.corners; ++i) c[i] = world(anchor + pl.offset[i]);
@@ -95,41 +266,42 @@ double SurfaceCache::costFromSamples(const GVec3& anchor, int strut, int placeme
   if (!(len > 0) || !std::isfinite(len)) throw InputError("panel is degenerate (zero area or non-finite corners)");
   n /= len;
   const double inv = 1.0 / sampleScale_;
-  double close = 0, orient = 0;
+  PanelEnergy energy(n, b0World_, costOptions_.alpha);
   for (int i = 0; i < pl.corners; ++i) {
     const SurfacePoint& p = at(anchor + pl.offset[i]);
-    close += (p.point - c[i]).squaredNorm();
-    orient += (p.normal - n).squaredNorm();
+    energy.add(c[i], p.point, p.normal);
   }
+  ReadLock lock(mutex_, concurrent_);
   for (const GVec3& k : keys) {
     const SurfacePoint& p = samples_.at(k);
-    const Eigen::Vector3d x = transform_.apply(Eigen::Vector3d(k.toDouble() * inv));
-    close += (p.point - x).squaredNorm();
-    orient += (p.normal - n).squaredNorm();
+    energy.add(transform_.apply(Eigen::Vector3d(k.toDouble() * inv)), p.point, p.normal);
   }
-  const double count = (double)(keys.size() + pl.corners);
-  const double eClose = close / (count * b0World_ * b0World_);
-  const double eOrient = orient / (4.0 * count);
-  return (1.0 - costOptions_.alpha) * eClose + costOptions_.alpha * eOrient;
+  return {energy.value(), energy.maxDistance()};
 }
 
-double SurfaceCache::cost(const GVec3& anchor, int strut, int placement) {
+PanelFit SurfaceCache::fit(const GVec3& anchor, int strut, int placement) {
   const Key key{anchor, strut * 4096 + placement};
-  auto it = costs_.find(key);
-  if (it != costs_.end()) return it->second;
-  ++costEvaluations_;
+  {
+    ReadLock lock(mutex_, concurrent_);
+    auto it = costs_.find(key);
+    if (it != costs_.end()) return it->second;
+  }
   std::vector<GVec3> keys;
   sampleKeys(anchor, strut, placement, keys);
   projectSamples(keys);
-  const double c = costFromSamples(anchor, strut, placement, keys);
-  costs_.emplace(key, c);
-  return c;
+  const PanelFit f = fitFromSamples(anchor, strut, placement, keys);
+  WriteLock lock(mutex_, concurrent_);
+  if (costs_.emplace(key, f).second) ++costEvaluations_;
+  return f;
 }
 
 void SurfaceCache::prefetchCosts(const std::vector<CostRequest>& requests) {
   std::vector<CostRequest> missing;
-  for (const CostRequest& r : requests)
-    if (!costs_.count(Key{r.anchor, r.strut * 4096 + r.placement})) missing.push_back(r);
+  {
+    ReadLock lock(mutex_, concurrent_);
+    for (const CostRequest& r : requests)
+      if (!costs_.count(Key{r.anchor, r.strut * 4096 + r.placement})) missing.push_back(r);
+  }
   if (missing.empty()) return;
   // Keys first (sequential), then the missing projections in parallel, then the costs in order.
   std::vector<std::vector<GVec3>> keys(missing.size());
@@ -142,21 +314,38 @@ void SurfaceCache::prefetchCosts(const std::vector<CostRequest>& requests) {
   }
   prefetch(corners);
   projectSamples(all);
+  std::vector<PanelFit> fits(missing.size());
   for (size_t i = 0; i < missing.size(); ++i)
-    costs_.emplace(Key{missing[i].anchor, missing[i].strut * 4096 + missing[i].placement},
-                   costFromSamples(missing[i].anchor, missing[i].strut, missing[i].placement, keys[i]));
-  costEvaluations_ += (long)missing.size();
+    fits[i] = fitFromSamples(missing[i].anchor, missing[i].strut, missing[i].placement, keys[i]);
+  WriteLock lock(mutex_, concurrent_);
+  for (size_t i = 0; i < missing.size(); ++i)
+    if (costs_.emplace(Key{missing[i].anchor, missing[i].strut * 4096 + missing[i].placement}, fits[i]).second)
+      ++costEvaluations_;
 }
 
-const SurfaceCache::Admissible& SurfaceCache::admissible(const GVec3& anchor, int strut, const GrowOptions& opt) {
+int SurfaceCache::filterSlice(const GrowOptions& opt) {
   // The verdicts depend on the filter parameters too (callers may pass other options): one cache
   // slice per distinct (maxTiltDeg, maxNodeDistance, rimOverhang).
   const std::array<double, 3> filter{opt.maxTiltDeg, opt.maxNodeDistance, opt.rimOverhang};
-  int slice = (int)(std::find(filters_.begin(), filters_.end(), filter) - filters_.begin());
-  if (slice == (int)filters_.size()) filters_.push_back(filter);
-  const Key key{anchor, slice * 1024 + strut};
-  auto it = admissible_.find(key);
-  if (it != admissible_.end()) return it->second;
+  {
+    ReadLock lock(mutex_, concurrent_);
+    const auto it = std::find(filters_.begin(), filters_.end(), filter);
+    if (it != filters_.end()) return (int)(it - filters_.begin());
+  }
+  WriteLock lock(mutex_, concurrent_);
+  const auto it = std::find(filters_.begin(), filters_.end(), filter);
+  if (it != filters_.end()) return (int)(it - filters_.begin());
+  filters_.push_back(filter);
+  return (int)filters_.size() - 1;
+}
+
+const SurfaceCache::Admissible& SurfaceCache::admissible(const GVec3& anchor, int strut, const GrowOptions& opt) {
+  const Key key{anchor, filterSlice(opt) * 1024 + strut};
+  {
+    ReadLock lock(mutex_, concurrent_);
+    auto it = admissible_.find(key);
+    if (it != admissible_.end()) return it->second;
+  }
   const std::vector<Placement>& places = PanelTable::instance().placements(Strut::fromId(strut));
   std::vector<GVec3> pts;
   for (const Placement& pl : places)
@@ -170,13 +359,10 @@ const SurfaceCache::Admissible& SurfaceCache::admissible(const GVec3& anchor, in
     const Placement& pl = places[i];
     PruneReason r = PruneReason::None;
     for (int j = 2; j < pl.corners && r == PruneReason::None; ++j) {
-      if (halfSpace_ && mirrorSide(anchor + pl.offset[j]) < 0) {  // symmetry mode: the other half
+      if (halfSpace_ && mirrorSide(anchor + pl.offset[j]) < 0)  // symmetry mode: the other half
         r = PruneReason::Boundary;
-        break;
-      }
-      const SurfacePoint& sp = at(anchor + pl.offset[j]);
-      if (sp.onBoundary ? !(sp.distance <= opt.rimOverhang * b0World_) : !(sp.distance <= opt.maxNodeDistance * b0World_))
-        r = sp.onBoundary ? PruneReason::Boundary : PruneReason::Distance;
+      else
+        r = nodeVerdict(at(anchor + pl.offset[j]), opt);
     }
     if (r == PruneReason::None && transform_.applyDirection(pl.normal.toDouble()).normalized().dot(nu) < cosTilt)
       r = PruneReason::Orientation;
@@ -189,7 +375,40 @@ const SurfaceCache::Admissible& SurfaceCache::admissible(const GVec3& anchor, in
       a.excluded.emplace_back(i, r);
     }
   }
+  WriteLock lock(mutex_, concurrent_);
   return admissible_.emplace(key, std::move(a)).first->second;
+}
+
+double SurfaceCache::edgeLowerBound(const GVec3& anchor, int strut, const GrowOptions& opt) {
+  const Key key{anchor, filterSlice(opt) * 1024 + strut};
+  {
+    ReadLock lock(mutex_, concurrent_);
+    auto it = edgeBounds_.find(key);
+    if (it != edgeBounds_.end()) return it->second;
+  }
+  // Every panel containing the edge is one of these placements (PanelTable lists each panel on
+  // each of its edges). Filters that hold whatever anchor the fill uses: the boundary rule on
+  // the corners off the edge (a corner that is a node passed it when it was made; the caller
+  // checks that), and the half space in symmetry mode. No tilt filter: it is measured at the
+  // anchor of the level that places the panel, which need not be this one.
+  const std::vector<Placement>& places = PanelTable::instance().placements(Strut::fromId(strut));
+  std::vector<GVec3> pts;
+  for (const Placement& pl : places)
+    for (int j = 2; j < pl.corners; ++j) pts.push_back(anchor + pl.offset[j]);
+  prefetch(pts);
+  std::vector<CostRequest> req;
+  for (int i = 0; i < (int)places.size(); ++i) {
+    const Placement& pl = places[i];
+    bool ok = true;
+    for (int j = 2; j < pl.corners && ok; ++j)
+      ok = !(halfSpace_ && mirrorSide(anchor + pl.offset[j]) < 0) && nodeVerdict(at(anchor + pl.offset[j]), opt) == PruneReason::None;
+    if (ok) req.push_back({anchor, strut, i});
+  }
+  prefetchCosts(req);
+  double least = std::numeric_limits<double>::infinity();
+  for (const CostRequest& r : req) least = std::min(least, fit(anchor, strut, r.placement).cost);
+  WriteLock lock(mutex_, concurrent_);
+  return edgeBounds_.emplace(key, least).first->second;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -275,6 +494,7 @@ struct ChainNode {
   GVec3 p;
   int id = -1;         // Z node id, or -1 for a node created by this fill
   bool inner = false;  // an original inner node of the segment, still to be covered
+  int seg = -1;        // index in the original segment u0 … u(n+1), -1 for a node of the fill
   Eigen::Vector3d world = Eigen::Vector3d::Zero();   // its world position ...
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); // ... and the surface normal at π (front angles)
 };
@@ -285,12 +505,15 @@ struct FillEdge {
   long owner = -1;  // candidate id of the panel that made it (traces only)
 };
 
+// One panel the search may place on the active strut x → u (anchored at u, corner 1 is x).
 struct Candidate {
-  int index;
-  int m;
-  int b;  // length of the closure tail
-  std::array<GVec3, 4> q;
-  double cost = 0;
+  int placement = -1;              // index into PanelTable::placements(strut)
+  int corners = 0;                 // 3 or 4
+  int closure = 0;                 // last corners that are the next chain nodes (the closure tail):
+                                   // the panel covers that many inner nodes (0: u stays uncovered)
+  std::array<GVec3, 4> positions;  // lattice positions of the corners (CCW)
+  double cost = 0;                 // Cost(p, S)
+  double bound = 0;                // lower bound of the raw cost of every complete fill through it
 };
 
 Eigen::AlignedBox3d boxOf(const std::vector<GVec3>& pts) {
@@ -312,86 +535,303 @@ bool nearSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen
   return (a + t * ab - p).squaredNorm() < 1e-8;
 }
 
+// What every search of one segment shares, read-only once built: the segment, the part of Z a
+// fill can reach, and the lower bounds of the branch and bound.
+struct Context {
+  Context(const FrontMesh& Z, const std::vector<int>& segment, SurfaceCache& cache, const GrowOptions& opt,
+          Observer* obs, long step, const GVec3* newEnd);
+
+  const FrontMesh& Z;
+  SurfaceCache& cache;
+  const GrowOptions& opt;
+  Observer* obs;
+  bool wantCandidates;
+  long step;
+  std::vector<ChainNode> chain;     // the segment u0 … u(n+1)
+  std::vector<FillEdge> edges;      // struts of the fill before its first panel (symmetry: the new strut)
+  std::vector<GVec3> fresh;         // nodes of the fill before its first panel (symmetry: the new node)
+  int inner = 0;                    // n
+  // rest[i] (i = 1 … n+1): a lower bound of the summed cost of the panels that must still
+  // consume the front edges e_i … e_n, e_i = (u_i → u_(i+1)), once u_1 … u_(i−1) are covered.
+  // Why it is a lower bound (docs/engine.md, "Exact fills"): the fill runs left to right, so the
+  // edges right of the first uncovered node u_i are still Z's front edges; each must become an
+  // edge of exactly one panel of the fill (u_i … u_n end covered), and only as the closure tail
+  // of a panel anchored at the first uncovered node, at most 2 of them per panel (a quad's tail
+  // has at most 2 corners). Every panel containing e_i reversed costs at least
+  // edgeLowerBound(e_i), so a panel taking e_i and e_(i+1) costs at least the larger of the two;
+  // rest is the cheapest split of e_i … e_n into runs of 1 or 2 (costs >= 0, the pointy penalty
+  // >= 1, so the penalised cost of the fill is at least its raw cost).
+  std::vector<double> rest;
+  double minG = 0;
+  GVec3 before, after;
+  Eigen::Vector3d beforeWorld, afterWorld;
+  double b0Lattice = 1;
+  std::vector<int> nbPanelIds;
+  std::vector<std::vector<GVec3>> nbPanels;
+  std::vector<Eigen::AlignedBox3d> nbBoxes;
+  std::vector<std::array<Eigen::Vector3d, 4>> nbPanelsD;
+  std::vector<Eigen::Vector3d> nbSurfaceNormal;
+  std::vector<int> nbNodeIds;
+  std::vector<GVec3> nbNodes;
+  std::vector<Eigen::Vector3d> nbNodesD;
+  std::vector<std::array<int, 2>> nbStrutIds;
+  std::vector<std::pair<GVec3, GVec3>> nbStruts;
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> nbStrutsD;
+  CellGrid nodeGrid{Lattice::instance().longestStrut()}, strutGrid{Lattice::instance().longestStrut()};
+};
+
+Context::Context(const FrontMesh& Z_, const std::vector<int>& segment, SurfaceCache& cache_, const GrowOptions& opt_,
+                 Observer* obs_, long step_, const GVec3* newEnd)
+    : Z(Z_), cache(cache_), opt(opt_), obs(obs_), wantCandidates(obs_ && obs_->wantsCandidates()), step(step_) {
+  const Lattice& L = Lattice::instance();
+  ZOME_ASSERT(segment.size() >= 3, "a segment has at least one inner node");
+  auto posOf = [&](int v) { return v >= 0 ? Z.position(v) : *newEnd; };
+  std::vector<GVec3> segPos;
+  for (size_t i = 0; i < segment.size(); ++i) {
+    const int v = segment[i];
+    chain.push_back({posOf(v), v, i > 0 && i + 1 < segment.size(), (int)i, cache.world(posOf(v)), {}});
+    segPos.push_back(posOf(v));
+  }
+  inner = (int)segment.size() - 2;
+  if (newEnd) {
+    // The new strut (chain end → new node) is part of the fill from the start: its slots are
+    // taken and the new node may only be the closure of the fill.
+    const GVec3& s = segment.front() < 0 ? segPos[1] : segPos[segPos.size() - 2];
+    const int d = L.strutFor(*newEnd - s)->direction;
+    edges.push_back({s, *newEnd, d, L.direction(d).opposite});
+    fresh.push_back(*newEnd);
+  }
+  cache.prefetch(segPos);
+  for (ChainNode& c : chain) c.normal = cache.at(c.p).normal;
+  minG = std::numeric_limits<double>::infinity();
+  for (const GVec3& p : segPos) minG = std::min(minG, cache.at(p).field);
+  // Beyond a new chain end comes the chain node it hangs from (the front after the fill).
+  before = segment.front() >= 0 ? Z.position(Z.frontPrev(segment.front())) : segPos[1];
+  after = segment.back() >= 0 ? Z.position(Z.frontNext(segment.back())) : segPos[segPos.size() - 2];
+  cache.prefetch({before, after});
+  beforeWorld = cache.world(before);
+  afterWorld = cache.world(after);
+  // The neighbourhood a fill can reach: new nodes lie within a quad diagonal (< 2 longest struts)
+  // of a segment node.
+  Eigen::AlignedBox3d region = boxOf(segPos);
+  const double reach = 2.05 * L.longestStrut();
+  region = Eigen::AlignedBox3d(region.min().array() - reach, region.max().array() + reach);
+  for (int p : Z.panelsNear(region)) {
+    nbPanelIds.push_back(p);
+    nbPanels.push_back(Z.corners(p));
+    nbBoxes.push_back(Z.panel(p).box);
+  }
+  // For the footprint test: each neighbour panel in lattice doubles, with the surface normal at
+  // the projection of its first corner (a Z node, so the projection is cached).
+  const Eigen::Matrix3d toLattice = cache.transform().rotation.transpose();
+  for (const auto& corners : nbPanels) {
+    std::array<Eigen::Vector3d, 4> q;
+    for (size_t j = 0; j < corners.size(); ++j) q[j] = corners[j].toDouble();
+    nbPanelsD.push_back(q);
+    nbSurfaceNormal.push_back(toLattice * cache.at(corners[0]).normal);
+  }
+  b0Lattice = cache.b0World() / cache.transform().scale;
+  bool nodesAdmissible = !newEnd;  // the new chain node of symmetry mode passed no boundary rule
+  for (int v : Z.nodesIn(region)) {
+    nbNodeIds.push_back(v);
+    nbNodes.push_back(Z.position(v));
+    nbNodesD.push_back(Z.position(v).toDouble());
+    nodeGrid.insert(Eigen::AlignedBox3d(nbNodesD.back(), nbNodesD.back()), (int)nbNodes.size() - 1);
+    if (nodeVerdict(cache.at(Z.position(v)), opt) != PruneReason::None) nodesAdmissible = false;
+  }
+  for (const auto& e : Z.strutsNear(region)) {
+    nbStrutIds.push_back({{e.first, e.second}});
+    nbStruts.push_back({Z.position(e.first), Z.position(e.second)});
+    nbStrutsD.push_back({Z.position(e.first).toDouble(), Z.position(e.second).toDouble()});
+    Eigen::AlignedBox3d sb(nbStrutsD.back().first, nbStrutsD.back().first);
+    sb.extend(nbStrutsD.back().second);
+    strutGrid.insert(sb, (int)nbStruts.size() - 1);
+  }
+  // The lower bounds. edgeLowerBound filters by the boundary rule on the corners off the edge,
+  // which every corner of a placed panel satisfies if every node it may reuse does (new nodes
+  // are tested when placed); otherwise (a node made under other rules) no bound is used.
+  const int n = inner;
+  rest.assign(n + 3, 0.0);
+  if (nodesAdmissible) {
+    std::vector<double> lb(n + 2, 0.0);
+    for (int i = 1; i <= n; ++i) {
+      const auto s = L.strutFor(chain[i].p - chain[i + 1].p);
+      ZOME_ASSERT(s.has_value(), "front edge is not a strut");
+      lb[i] = cache.edgeLowerBound(chain[i + 1].p, s->id(), opt);
+    }
+    for (int i = n; i >= 1; --i) {
+      const double one = lb[i] + rest[i + 1];
+      const double two = i < n ? std::max(lb[i], lb[i + 1]) + rest[i + 2] : one;
+      rest[i] = std::min(one, two);
+    }
+    // Costs are sums of doubles in another order than the fill's: keep the bound a hair below.
+    for (double& r : rest) r *= 1.0 - 1e-9;
+  }
+}
+
+// Size of wave w of the first level's subtrees (see Search::run): fixed, so that the search, its
+// counts and its result do not depend on the number of threads.
+int waveSize(int w) { return w == 0 ? 1 : 4; }
+
 class Search {
 public:
-  // newEnd: symmetry mode's new chain node, standing for the segment end given as -1 (see
-  // optFillWithNewStrut); nullptr otherwise.
-  Search(const FrontMesh& Z, const std::vector<int>& segment, SurfaceCache& cache, const GrowOptions& opt,
-         Observer* obs, long step, const GVec3* newEnd = nullptr)
-      : Z_(Z), cache_(cache), opt_(opt), obs_(obs), wantCandidates_(obs && obs->wantsCandidates()), step_(step) {
-    const Lattice& L = Lattice::instance();
-    ZOME_ASSERT(segment.size() >= 3, "a segment has at least one inner node");
-    auto posOf = [&](int v) { return v >= 0 ? Z.position(v) : *newEnd; };
-    std::vector<GVec3> segPos;
-    for (size_t i = 0; i < segment.size(); ++i) {
-      const int v = segment[i];
-      chain_.push_back({posOf(v), v, i > 0 && i + 1 < segment.size(), cache_.world(posOf(v)), {}});
-      segPos.push_back(posOf(v));
-    }
-    if (newEnd) {
-      // The new strut (chain end → new node) is part of the fill from the start: its slots are
-      // taken and the new node may only be the closure of the fill.
-      const GVec3& s = segment.front() < 0 ? segPos[1] : segPos[segPos.size() - 2];
-      const int d = L.strutFor(*newEnd - s)->direction;
-      fillEdges_.push_back({s, *newEnd, d, L.direction(d).opposite});
-      fresh_.push_back(*newEnd);
-    }
-    cache_.prefetch(segPos);
-    for (ChainNode& c : chain_) c.normal = cache_.at(c.p).normal;
-    minG_ = std::numeric_limits<double>::infinity();
-    for (const GVec3& p : segPos) minG_ = std::min(minG_, cache_.at(p).field);
-    // Beyond a new chain end comes the chain node it hangs from (the front after the fill).
-    before_ = segment.front() >= 0 ? Z.position(Z.frontPrev(segment.front())) : segPos[1];
-    after_ = segment.back() >= 0 ? Z.position(Z.frontNext(segment.back())) : segPos[segPos.size() - 2];
-    cache_.prefetch({before_, after_});
-    beforeWorld_ = cache_.world(before_);
-    afterWorld_ = cache_.world(after_);
-    cosTilt_ = std::cos(opt.maxTiltDeg * M_PI / 180.0);
-    // The neighbourhood a fill can reach: new nodes lie within a quad diagonal (< 2 longest struts)
-    // of a segment node.
-    Eigen::AlignedBox3d region = boxOf(segPos);
-    const double reach = 2.05 * L.longestStrut();
-    region = Eigen::AlignedBox3d(region.min().array() - reach, region.max().array() + reach);
-    for (int p : Z.panelsNear(region)) {
-      nbPanelIds_.push_back(p);
-      nbPanels_.push_back(Z.corners(p));
-      nbBoxes_.push_back(Z.panel(p).box);
-    }
-    // For the footprint test: each neighbour panel in lattice doubles, with the surface normal at
-    // the projection of its first corner (a Z node, so the projection is cached).
-    const Eigen::Matrix3d toLattice = cache_.transform().rotation.transpose();
-    for (const auto& corners : nbPanels_) {
-      std::array<Eigen::Vector3d, 4> q;
-      for (size_t j = 0; j < corners.size(); ++j) q[j] = corners[j].toDouble();
-      nbPanelsD_.push_back(q);
-      nbSurfaceNormal_.push_back(toLattice * cache_.at(corners[0]).normal);
-    }
-    b0Lattice_ = cache_.b0World() / cache_.transform().scale;
-    for (int v : Z.nodesIn(region)) {
-      nbNodeIds_.push_back(v);
-      nbNodes_.push_back(Z.position(v));
-      nbNodesD_.push_back(Z.position(v).toDouble());
-      nodeGrid_.insert(Eigen::AlignedBox3d(nbNodesD_.back(), nbNodesD_.back()), (int)nbNodes_.size() - 1);
-    }
-    for (const auto& e : Z.strutsNear(region)) {
-      nbStrutIds_.push_back({{e.first, e.second}});
-      nbStruts_.push_back({Z.position(e.first), Z.position(e.second)});
-      nbStrutsD_.push_back({Z.position(e.first).toDouble(), Z.position(e.second).toDouble()});
-      Eigen::AlignedBox3d sb(nbStrutsD_.back().first, nbStrutsD_.back().first);
-      sb.extend(nbStrutsD_.back().second);
-      strutGrid_.insert(sb, (int)nbStruts_.size() - 1);
-    }
-    hardLimit_ = 4 * opt.fillBudget;
+  explicit Search(const Context& cx)
+      : cx_(cx), Z_(cx.Z), cache_(cx.cache), opt_(cx.opt), obs_(cx.obs), wantCandidates_(cx.wantCandidates),
+        step_(cx.step), chain_(cx.chain), fresh_(cx.fresh), fillEdges_(cx.edges) {
+    freshOwner_.assign(fresh_.size(), -1);
+    hardLimit_ = 4 * opt_.fillBudget;
   }
 
+  // The whole search. The first level's valid candidates are searched in waves (waveSize):
+  // every subtree of a wave starts from the best fill of the waves before it and keeps its own
+  // best; the waves' subtrees run in parallel (OpenMP) and are merged in candidate order, a tie
+  // going to the earlier one. So the winner is the one a sequential search in that order finds
+  // (the cheapest complete fill, the first in order among equals), and everything counted is the
+  // same whatever the thread count. With a candidate observer the subtrees run one after the
+  // other (the same searches), so the events arrive in a fixed order.
   FillResult run() {
-    recurse(0);
+    const int k = firstInner();
+    ZOME_ASSERT(k > 0, "a segment has an inner node");
+    if (opt_.maxDepth < 1) return std::move(result_);
+    Level lv = prepare(0, k);
+    std::vector<std::pair<size_t, long>> wave;  // (candidate index, candidate id)
+    size_t ci = 0;
+    int waves = 0;
+    const int threads = searchThreads();
+    const bool parallel = !wantCandidates_ && threads > 1;
+    while (ci < lv.kept.size() && !stop_) {
+      wave.clear();
+      while (ci < lv.kept.size() && (int)wave.size() < waveSize(waves)) {
+        const Candidate& c = lv.kept[ci];
+        if (branches_ >= opt_.maxBranching) {
+          result_.branchingCut = true;
+          cut(CutReason::Branching, PruneReason::Budget, (long)(lv.kept.size() - ci));
+          ci = lv.kept.size();
+          break;
+        }
+        if (!spend()) {
+          ++ci;
+          continue;
+        }
+        if (c.bound >= best_) {
+          boundCut(lv, ci);
+          ci = lv.kept.size();
+          break;
+        }
+        Collision hit;
+        const PruneReason r = validate(c, lv.place(c.placement), k, lv.anchorNormal, wantCandidates_ ? &hit : nullptr);
+        if (r != PruneReason::None) {
+          emit(0, lv.strut, c, c.cost, c.cost, r, hit.kind == Collision::Kind::None ? nullptr : &hit);
+        } else {
+          ++branches_;
+          wave.push_back({ci, emit(0, lv.strut, c, c.cost, c.cost, PruneReason::None)});
+        }
+        ++ci;
+      }
+      if (wave.empty()) break;
+      ++waves;
+      std::vector<std::unique_ptr<Search>> subtrees;
+      for (size_t i = 0; i < wave.size(); ++i) {
+        subtrees.push_back(std::make_unique<Search>(cx_));
+        Search& s = *subtrees.back();
+        s.best_ = best_;
+        s.expensive_ = expensive_;
+        s.nextId_ = nextId_;
+      }
+      if (parallel) {
+        cache_.setConcurrent(true);
+        try {
+          WavePool::instance().run((int)wave.size(), threads, [&](int i) {
+            subtrees[i]->subtree(lv, lv.kept[wave[i].first], k, wave[i].second);
+          });
+        } catch (...) {
+          cache_.setConcurrent(false);
+          throw;
+        }
+        cache_.setConcurrent(false);
+        const long spentBefore = expensive_;
+        for (auto& s : subtrees) merge(*s, spentBefore);
+      } else {
+        // The same searches one after the other, each merged at once: a subtree's pruning bound
+        // is still the wave's (best_ as copied above), only the events' newBest flags and ids
+        // follow the running best.
+        const long spentBefore = expensive_;
+        for (size_t i = 0; i < wave.size(); ++i) {
+          subtrees[i]->nextId_ = nextId_;
+          subtrees[i]->reportedBest_ = best_;
+          subtrees[i]->subtree(lv, lv.kept[wave[i].first], k, wave[i].second);
+          nextId_ = subtrees[i]->nextId_;
+          merge(*subtrees[i], spentBefore);
+        }
+      }
+    }
+    if (stop_ && ci < lv.kept.size()) cut(CutReason::Budget, PruneReason::Budget, (long)(lv.kept.size() - ci));
     return std::move(result_);
   }
 
 private:
+  // The candidates of one level, on the active strut into chain node k.
+  struct Level {
+    int strut = -1;
+    const std::vector<Placement>* places = nullptr;  // PanelTable::placements(strut)
+    std::vector<Candidate> kept;                      // by increasing bound, then placement
+    Eigen::Vector3d anchorNormal = Eigen::Vector3d::UnitZ();  // at π(anchor), lattice axes
+    const Placement& place(int i) const { return (*places)[i]; }
+  };
+
+  int firstInner() const {
+    for (int i = 0; i < (int)chain_.size(); ++i)
+      if (chain_[i].inner) return i;
+    return -1;
+  }
+
+  // One subtree of the first level: candidate c (already validated, id `id`) and what follows.
+  void subtree(const Level& lv, const Candidate& c, int k, long id) {
+    if (wantCandidates_) pathIds_.push_back(id);
+    apply(c, lv.place(c.placement), k, lv.strut, id);
+  }
+
+  // Takes a finished subtree's counts and best fill (called in candidate order).
+  void merge(const Search& s, long spentBefore) {
+    result_.candidates += s.result_.candidates;
+    for (int i = 0; i < kNumPruneReasons; ++i) result_.pruned[i] += s.result_.pruned[i];
+    for (int i = 0; i < kNumCutReasons; ++i) result_.cuts[i] += s.result_.cuts[i];
+    result_.budgetExhausted = result_.budgetExhausted || s.result_.budgetExhausted;
+    result_.branchingCut = result_.branchingCut || s.result_.branchingCut;
+    expensive_ += s.expensive_ - spentBefore;
+    if (s.stop_) stop_ = true;
+    if (s.result_.found && s.result_.cost < best_) {
+      best_ = s.result_.cost;
+      result_.found = true;
+      result_.cost = s.result_.cost;
+      result_.rawCost = s.result_.rawCost;
+      result_.panels = s.result_.panels;
+      result_.winner = s.result_.winner;
+    }
+  }
+
+  // One more candidate examined in full: false (and counted) once the budget is spent.
+  bool spend() {
+    ++expensive_;
+    if (expensive_ > hardLimit_ || (expensive_ > opt_.fillBudget && best_ < kInf)) {
+      stop_ = true;
+      result_.budgetExhausted = true;
+      cut(CutReason::Budget, PruneReason::Budget, 1);
+      return false;
+    }
+    return true;
+  }
+
+  // Candidate ci of the level reached the bound; the level is sorted by bound, so the rest too.
+  void boundCut(const Level& lv, size_t ci) {
+    const Candidate& c = lv.kept[ci];
+    const double partial = sum_ + c.cost;
+    emit((int)fill_.size(), lv.strut, c, c.cost, partial, partial >= best_ ? PruneReason::Cost : PruneReason::Bound);
+    cut(CutReason::Bound, PruneReason::Bound, (long)(lv.kept.size() - ci - 1));
+  }
+
   // Reports one candidate (with a candidate observer) and returns its id (-1 without one).
-  long emit(int depth, int strut, int index, const Candidate& c, double cost, double fillCost, PruneReason r,
+  long emit(int depth, int strut, const Candidate& c, double cost, double fillCost, PruneReason r,
             Collision* collision = nullptr) {
     if (r != PruneReason::None) ++result_.pruned[(int)r];
     if (!wantCandidates_) return -1;
@@ -401,9 +841,9 @@ private:
     e.parent = pathIds_.empty() ? -1 : pathIds_.back();
     e.depth = depth;
     e.strut = strut;
-    e.placement = index;
-    e.corners = c.m;
-    e.positions = c.q;
+    e.placement = c.placement;
+    e.corners = c.corners;
+    e.positions = c.positions;
     e.cost = cost;
     e.fillCost = fillCost;
     e.reason = r;
@@ -440,15 +880,15 @@ private:
   Collision fillEdgeHit(const FillEdge& e) const {
     return strutHit(e.a, Z_.findNode(e.a), e.b, Z_.findNode(e.b), e.owner);
   }
-  // Panel i of the neighbourhood (i < nbPanels_.size()) or fill panel i − nbPanels_.size().
+  // Panel i of the neighbourhood (i < nbPanels.size()) or fill panel i − nbPanels.size().
   Collision panelHit(size_t i) const {
     Collision c;
     c.kind = Collision::Kind::Panel;
-    if (i < nbPanels_.size()) {
-      c.ids = {{nbPanelIds_[i], -1}};
-      c.corners = nbPanels_[i];
+    if (i < cx_.nbPanels.size()) {
+      c.ids = {{cx_.nbPanelIds[i], -1}};
+      c.corners = cx_.nbPanels[i];
     } else {
-      const size_t f = i - nbPanels_.size();
+      const size_t f = i - cx_.nbPanels.size();
       c.corners = fill_[f].corners;
       if (f < pathIds_.size()) c.candidate = pathIds_[f];
     }
@@ -484,21 +924,23 @@ private:
 
   void complete() {
     const double total0 = sum_;
-    const bool newBest = !result_.found;
     // Front angles of the new front nodes (the chain), each in the tangent plane at its projection.
     double amin = 360, amax = 0;
     const int n = (int)chain_.size();
     for (int i = 0; i < n; ++i) {
-      const Eigen::Vector3d& prev = i == 0 ? beforeWorld_ : chain_[i - 1].world;
-      const Eigen::Vector3d& next = i == n - 1 ? afterWorld_ : chain_[i + 1].world;
+      const Eigen::Vector3d& prev = i == 0 ? cx_.beforeWorld : chain_[i - 1].world;
+      const Eigen::Vector3d& next = i == n - 1 ? cx_.afterWorld : chain_[i + 1].world;
       const double a = frontAngle(prev, chain_[i].world, next, chain_[i].normal);
       amin = std::min(amin, a);
       amax = std::max(amax, a);
     }
     const double penalty = anglePenalty(amin) * anglePenalty(amax);
     const double total = total0 * penalty;
-    const bool better = newBest || total < result_.cost;
+    const bool better = total < best_;
+    const bool reported = total < reportedBest_;  // cheaper than every fill reached before (traces)
+    if (reported) reportedBest_ = total;
     if (better) {
+      best_ = total;
       result_.found = true;
       result_.cost = total;
       result_.rawCost = total0;
@@ -514,135 +956,142 @@ private:
       e.maxAngle = amax;
       e.penalty = penalty;
       e.cost = total;
-      e.newBest = better;
+      e.newBest = reported;
       obs_->fillCompleted(e);
     }
   }
 
-  void recurse(int depth) {
-    int k = -1;
-    for (int i = 0; i < (int)chain_.size(); ++i)
-      if (chain_[i].inner) {
-        k = i;
-        break;
-      }
-    if (k < 0) {
-      complete();
-      return;
-    }
-    if (depth >= opt_.maxDepth || stop_) return;
+  // The candidates of the level at `depth` on the active strut into chain node k, with the
+  // anchor-only filters, topology and arrival applied (and counted), by increasing bound.
+  Level prepare(int depth, int k) {
     const Lattice& L = Lattice::instance();
     const PanelTable& T = PanelTable::instance();
     const ChainNode x = chain_[k - 1], u = chain_[k];
     const auto s = L.strutFor(x.p - u.p);
     ZOME_ASSERT(s.has_value(), "front edge is not a strut");
-    const int strut = s->id();
-    const std::vector<Placement>& places = T.placements(*s);
+    Level lv;
+    lv.strut = s->id();
+    lv.places = &T.placements(*s);
+    const std::vector<Placement>& places = *lv.places;
 
     // Anchor-only filters (tilt, boundary rule) come cached per (anchor, strut).
-    const SurfaceCache::Admissible& adm = cache_.admissible(u.p, strut, opt_);
+    const SurfaceCache::Admissible& adm = cache_.admissible(u.p, lv.strut, opt_);
     result_.candidates += (long)adm.excluded.size();
     for (const auto& ex : adm.excluded) {
       ++result_.pruned[(int)ex.second];
       if (wantCandidates_) {
         Candidate c;
-        c.index = ex.first;
-        c.m = places[ex.first].corners;
-        c.b = 0;
-        for (int j = 0; j < c.m; ++j) c.q[j] = u.p + places[ex.first].offset[j];
+        c.placement = ex.first;
+        c.corners = places[ex.first].corners;
+        for (int j = 0; j < c.corners; ++j) c.positions[j] = u.p + places[ex.first].offset[j];
         --result_.pruned[(int)ex.second];
-        emit(depth, strut, ex.first, c, NAN, NAN, ex.second);
+        emit(depth, lv.strut, c, NAN, NAN, ex.second);
       }
     }
     // Topology (exact hash lookups) and arrival time of the new nodes.
-    std::vector<Candidate> kept;
     std::vector<SurfaceCache::CostRequest> requests;
     for (size_t t = 0; t < adm.placements.size(); ++t) {
       const int i = adm.placements[t];
       const Placement& pl = places[i];
       Candidate c;
-      c.index = i;
-      c.m = pl.corners;
-      for (int j = 0; j < c.m; ++j) c.q[j] = u.p + pl.offset[j];
+      c.placement = i;
+      c.corners = pl.corners;
+      const int m = c.corners;
+      for (int j = 0; j < m; ++j) c.positions[j] = u.p + pl.offset[j];
       int b = 0;
-      while (b + 1 <= c.m - 2 && k + b + 1 < (int)chain_.size() && chain_[k + b].inner &&
-             c.q[c.m - 1 - b] == chain_[k + b + 1].p)
+      while (b + 1 <= m - 2 && k + b + 1 < (int)chain_.size() && chain_[k + b].inner &&
+             c.positions[m - 1 - b] == chain_[k + b + 1].p)
         ++b;
-      c.b = b;
+      c.closure = b;
       ++result_.candidates;
       PruneReason r = PruneReason::None;
       Collision hit;
-      for (int j = 2; j <= c.m - 1 - b && r == PruneReason::None; ++j) {
-        const int existing = Z_.findNode(c.q[j]);
-        if (existing >= 0 || isFillNode(c.q[j])) {
+      for (int j = 2; j <= m - 1 - b && r == PruneReason::None; ++j) {
+        const int existing = Z_.findNode(c.positions[j]);
+        if (existing >= 0 || isFillNode(c.positions[j])) {
           r = PruneReason::Topology;
-          if (wantCandidates_) hit = nodeHit(c.q[j], existing);
+          if (wantCandidates_) hit = nodeHit(c.positions[j], existing);
         }
       }
       if (cache_.halfSpace()) {
         // Symmetry mode: new nodes lie strictly off the mirror plane, and no new strut joins two
         // symmetry nodes (only the chain ends grow the chain, optFillWithNewStrut).
-        for (int j = 2; j <= c.m - 1 - b && r == PruneReason::None; ++j)
-          if (onMirror(c.q[j])) r = PruneReason::Boundary;
-        for (int j = 1; j <= c.m - 1 - b && r == PruneReason::None; ++j)
-          if (onMirror(c.q[j]) && onMirror(c.q[(j + 1) % c.m])) r = PruneReason::Boundary;
+        for (int j = 2; j <= m - 1 - b && r == PruneReason::None; ++j)
+          if (onMirror(c.positions[j])) r = PruneReason::Boundary;
+        for (int j = 1; j <= m - 1 - b && r == PruneReason::None; ++j)
+          if (onMirror(c.positions[j]) && onMirror(c.positions[(j + 1) % m])) r = PruneReason::Boundary;
       }
-      if (r == PruneReason::None && c.m - 1 - b == 1) {  // a single new strut between two existing nodes
+      if (r == PruneReason::None && m - 1 - b == 1) {  // a single new strut between two existing nodes
         const ChainNode& end = chain_[k + b];
         if (edgeExists(x.p, x.id, end.p, end.id)) {
           r = PruneReason::Topology;
           if (wantCandidates_) hit = strutHit(x.p, x.id, end.p, end.id, -1);
         }
       }
-      for (int j = 2; j <= c.m - 1 - b && r == PruneReason::None; ++j)
-        if (!(adm.fields[t][j] > minG_)) r = PruneReason::Arrival;
+      for (int j = 2; j <= m - 1 - b && r == PruneReason::None; ++j)
+        if (!(adm.fields[t][j] > cx_.minG)) r = PruneReason::Arrival;
       if (r != PruneReason::None) {
-        emit(depth, strut, i, c, NAN, NAN, r, hit.kind == Collision::Kind::None ? nullptr : &hit);
+        emit(depth, lv.strut, c, NAN, NAN, r, hit.kind == Collision::Kind::None ? nullptr : &hit);
         continue;
       }
-      kept.push_back(c);
-      requests.push_back({u.p, strut, i});
+      lv.kept.push_back(c);
+      requests.push_back({u.p, lv.strut, i});
     }
     cache_.prefetchCosts(requests);
-    for (Candidate& c : kept) c.cost = cache_.cost(u.p, strut, c.index);
-    std::sort(kept.begin(), kept.end(), [](const Candidate& a, const Candidate& b) {
-      return a.cost != b.cost ? a.cost < b.cost : a.index < b.index;
+    // Bounds: this panel, plus the least the panels that must follow can cost (Context::rest),
+    // or +inf when they cannot fit in the depth left (each takes at most 2 front edges).
+    const int pendingFrom = u.seg;  // original index of u: edges e_(u.seg + closure) … e_n stay
+    for (Candidate& c : lv.kept) {
+      c.cost = cache_.cost(u.p, lv.strut, c.placement);
+      const int next = pendingFrom + c.closure;
+      const int pending = cx_.inner + 1 - next;
+      if (pending > 0 && depth + 1 + (pending + 1) / 2 > opt_.maxDepth)
+        c.bound = kInf;
+      else
+        c.bound = sum_ + c.cost + cx_.rest[next];
+    }
+    std::sort(lv.kept.begin(), lv.kept.end(), [](const Candidate& a, const Candidate& b) {
+      return a.bound != b.bound ? a.bound < b.bound : a.placement < b.placement;
     });
+    lv.anchorNormal = cache_.transform().rotation.transpose() * cache_.at(u.p).normal;
+    return lv;
+  }
 
-    const Eigen::Vector3d anchorNormal = cache_.transform().rotation.transpose() * cache_.at(u.p).normal;
-    // Pass 3: by increasing cost; bound, exact validity, recursion into at most maxBranching
-    // valid candidates per level (the cheapest ones).
+  void recurse(int depth) {
+    const int k = firstInner();
+    if (k < 0) {
+      complete();
+      return;
+    }
+    if (depth >= opt_.maxDepth || stop_) return;
+    const Level lv = prepare(depth, k);
+    // By increasing bound: exact validity, recursion. maxBranching (a safety net) caps the valid
+    // candidates recursed into per level.
     int branches = 0;
-    for (size_t ci = 0; ci < kept.size(); ++ci) {
-      const Candidate& c = kept[ci];
-      const Placement& pl = places[c.index];
+    for (size_t ci = 0; ci < lv.kept.size(); ++ci) {
+      const Candidate& c = lv.kept[ci];
+      const Placement& pl = lv.place(c.placement);
       if (stop_ || branches >= opt_.maxBranching) {
-        cut(stop_ ? CutReason::Budget : CutReason::Branching, PruneReason::Budget, (long)(kept.size() - ci));
+        if (!stop_) result_.branchingCut = true;
+        cut(stop_ ? CutReason::Budget : CutReason::Branching, PruneReason::Budget, (long)(lv.kept.size() - ci));
         return;
       }
-      ++expensive_;
-      if (expensive_ > hardLimit_ || (expensive_ > opt_.fillBudget && result_.found)) {
-        stop_ = true;
-        result_.budgetExhausted = true;
-        cut(CutReason::Budget, PruneReason::Budget, 1);
-        continue;
+      if (!spend()) continue;
+      if (c.bound >= best_) {
+        boundCut(lv, ci);
+        return;
       }
       const double partial = sum_ + c.cost;
-      if (result_.found && partial >= result_.cost) {
-        emit(depth, strut, c.index, c, c.cost, partial, PruneReason::Cost);
-        cut(CutReason::Cost, PruneReason::Cost, (long)(kept.size() - ci - 1));
-        return;  // sorted: every later candidate costs at least as much
-      }
       Collision hit;
-      const PruneReason r = validate(c, pl, k, anchorNormal, wantCandidates_ ? &hit : nullptr);
+      const PruneReason r = validate(c, pl, k, lv.anchorNormal, wantCandidates_ ? &hit : nullptr);
       if (r != PruneReason::None) {
-        emit(depth, strut, c.index, c, c.cost, partial, r, hit.kind == Collision::Kind::None ? nullptr : &hit);
+        emit(depth, lv.strut, c, c.cost, partial, r, hit.kind == Collision::Kind::None ? nullptr : &hit);
         continue;
       }
-      const long id = emit(depth, strut, c.index, c, c.cost, partial, PruneReason::None);
+      const long id = emit(depth, lv.strut, c, c.cost, partial, PruneReason::None);
       ++branches;
       if (wantCandidates_) pathIds_.push_back(id);
-      apply(c, pl, k, strut, id);
+      apply(c, pl, k, lv.strut, id);
       if (wantCandidates_) pathIds_.pop_back();
     }
   }
@@ -651,7 +1100,8 @@ private:
   // `hit` (may be nullptr) receives what the candidate collided with.
   PruneReason validate(const Candidate& c, const Placement& pl, int k, const Eigen::Vector3d& anchorNormal,
                        Collision* hit) const {
-    const int m = c.m, b = c.b;
+    const int m = c.corners, b = c.closure;
+    const auto& q = c.positions;
     auto idOf = [&](int j) -> int {  // Z id of corner j if it is a chain node, -1 otherwise
       if (j == 0) return chain_[k].id;
       if (j == 1) return chain_[k - 1].id;
@@ -664,28 +1114,28 @@ private:
       const int j1 = (j + 1) % m;
       const int d = pl.edges[j].direction;
       const int o = Lattice::instance().direction(d).opposite;
-      if (preExisting(j) && slotUsed(c.q[j], idOf(j), d)) {
-        if (hit) *hit = slotHit(c.q[j], idOf(j), d);
+      if (preExisting(j) && slotUsed(q[j], idOf(j), d)) {
+        if (hit) *hit = slotHit(q[j], idOf(j), d);
         return PruneReason::Slot;
       }
-      if (preExisting(j1) && slotUsed(c.q[j1], idOf(j1), o)) {
-        if (hit) *hit = slotHit(c.q[j1], idOf(j1), o);
+      if (preExisting(j1) && slotUsed(q[j1], idOf(j1), o)) {
+        if (hit) *hit = slotHit(q[j1], idOf(j1), o);
         return PruneReason::Slot;
       }
     }
     // Struts through nodes and nodes inside struts.
     for (int j = 1; j <= m - 1 - b; ++j) {
-      const GVec3& a = c.q[j];
-      const GVec3& e = c.q[(j + 1) % m];
+      const GVec3& a = q[j];
+      const GVec3& e = q[(j + 1) % m];
       const Eigen::Vector3d ad = a.toDouble(), ed = e.toDouble();
       Eigen::AlignedBox3d sb(ad, ad);
       sb.extend(ed);
       int node = -1;
-      if (nodeGrid_.any(sb, [&](int i) {
+      if (cx_.nodeGrid.any(sb, [&](int i) {
             node = i;
-            return nearSegment(nbNodesD_[i], ad, ed) && strictlyInsideSegment(nbNodes_[i], a, e);
+            return nearSegment(cx_.nbNodesD[i], ad, ed) && strictlyInsideSegment(cx_.nbNodes[i], a, e);
           })) {
-        if (hit) *hit = nodeHit(nbNodes_[node], nbNodeIds_[node]);
+        if (hit) *hit = nodeHit(cx_.nbNodes[node], cx_.nbNodeIds[node]);
         return PruneReason::Strut;
       }
       for (const GVec3& f : fresh_)
@@ -695,25 +1145,25 @@ private:
         }
     }
     for (int j = 2; j <= m - 1 - b; ++j) {
-      const Eigen::Vector3d qd = c.q[j].toDouble();
+      const Eigen::Vector3d qd = q[j].toDouble();
       int strut = -1;
-      if (strutGrid_.any(Eigen::AlignedBox3d(qd, qd), [&](int i) {
+      if (cx_.strutGrid.any(Eigen::AlignedBox3d(qd, qd), [&](int i) {
             strut = i;
-            return nearSegment(qd, nbStrutsD_[i].first, nbStrutsD_[i].second) &&
-                   strictlyInsideSegment(c.q[j], nbStruts_[i].first, nbStruts_[i].second);
+            return nearSegment(qd, cx_.nbStrutsD[i].first, cx_.nbStrutsD[i].second) &&
+                   strictlyInsideSegment(q[j], cx_.nbStruts[i].first, cx_.nbStruts[i].second);
           })) {
         if (hit)
-          *hit = strutHit(nbStruts_[strut].first, nbStrutIds_[strut][0], nbStruts_[strut].second,
-                          nbStrutIds_[strut][1], -1);
+          *hit = strutHit(cx_.nbStruts[strut].first, cx_.nbStrutIds[strut][0], cx_.nbStruts[strut].second,
+                          cx_.nbStrutIds[strut][1], -1);
         return PruneReason::Strut;
       }
       for (const FillEdge& e : fillEdges_)
-        if (strictlyInsideSegment(c.q[j], e.a, e.b)) {
+        if (strictlyInsideSegment(q[j], e.a, e.b)) {
           if (hit) *hit = fillEdgeHit(e);
           return PruneReason::Strut;
         }
     }
-    const std::vector<GVec3> poly(c.q.begin(), c.q.begin() + m);
+    const std::vector<GVec3> poly(q.begin(), q.begin() + m);
     const int under = overlappedPanel(c, anchorNormal);
     if (under >= 0) {
       if (hit) *hit = panelHit((size_t)under);
@@ -722,14 +1172,14 @@ private:
     // Intersections with the neighbourhood and with the fill itself (exact).
     Eigen::AlignedBox3d box = boxOf(poly);
     box = Eigen::AlignedBox3d(box.min().array() - 1e-6, box.max().array() + 1e-6);
-    for (size_t i = 0; i < nbPanels_.size(); ++i)
-      if (nbBoxes_[i].intersects(box) && panelsIntersect(poly, nbPanels_[i])) {
+    for (size_t i = 0; i < cx_.nbPanels.size(); ++i)
+      if (cx_.nbBoxes[i].intersects(box) && panelsIntersect(poly, cx_.nbPanels[i])) {
         if (hit) *hit = panelHit(i);
         return PruneReason::Intersection;
       }
     for (size_t i = 0; i < fill_.size(); ++i)
       if (fillBoxes_[i].intersects(box) && panelsIntersect(poly, fill_[i].corners)) {
-        if (hit) *hit = panelHit(nbPanels_.size() + i);
+        if (hit) *hit = panelHit(cx_.nbPanels.size() + i);
         return PruneReason::Intersection;
       }
     return PruneReason::None;
@@ -742,20 +1192,20 @@ private:
   // faces away from n (the other side of a thin part of S), are a different part of S and are
   // skipped. This is a test against the surface, in doubles, like the cost; a margin of b0/50
   // lets panels that share an edge or a node touch. Returns the first panel overlapped (index
-  // into nbPanels_, or nbPanels_.size() + index into fill_), -1 for none.
+  // into nbPanels, or nbPanels.size() + index into fill_), -1 for none.
   int overlappedPanel(const Candidate& c, const Eigen::Vector3d& n) const {
     const Eigen::Vector3d e1 = n.unitOrthogonal(), e2 = n.cross(e1);
     std::array<Eigen::Vector3d, 4> q;
     Footprint a;
     Eigen::AlignedBox3d box;
-    for (int j = 0; j < c.m; ++j) {
-      q[j] = c.q[j].toDouble();
+    for (int j = 0; j < c.corners; ++j) {
+      q[j] = c.positions[j].toDouble();
       a[j] = {e1.dot(q[j]), e2.dot(q[j])};
       box.extend(q[j]);
     }
-    const double reach = 2 * opt_.maxNodeDistance * b0Lattice_;
+    const double reach = 2 * opt_.maxNodeDistance * cx_.b0Lattice;
     const Eigen::AlignedBox3d near(box.min().array() - reach, box.max().array() + reach);
-    const double margin = 0.02 * b0Lattice_;
+    const double margin = 0.02 * cx_.b0Lattice;
     const Eigen::Vector3d centre = box.center();
     auto test = [&](const std::array<Eigen::Vector3d, 4>& p, int np) {
       Footprint b;
@@ -765,17 +1215,17 @@ private:
         height += n.dot(p[j] - centre) / np;
       }
       if (std::abs(height) > reach) return false;
-      return footprintsOverlap(a, c.m, b, np, margin);
+      return footprintsOverlap(a, c.corners, b, np, margin);
     };
-    for (size_t i = 0; i < nbPanelsD_.size(); ++i) {
-      if (!nbBoxes_[i].intersects(near) || nbSurfaceNormal_[i].dot(n) <= 0) continue;
-      if (test(nbPanelsD_[i], (int)nbPanels_[i].size())) return (int)i;
+    for (size_t i = 0; i < cx_.nbPanelsD.size(); ++i) {
+      if (!cx_.nbBoxes[i].intersects(near) || cx_.nbSurfaceNormal[i].dot(n) <= 0) continue;
+      if (test(cx_.nbPanelsD[i], (int)cx_.nbPanels[i].size())) return (int)i;
     }
     for (size_t i = 0; i < fill_.size(); ++i) {
       const PlannedPanel& f = fill_[i];
       std::array<Eigen::Vector3d, 4> p;
       for (size_t j = 0; j < f.corners.size(); ++j) p[j] = f.corners[j].toDouble();
-      if (test(p, (int)f.corners.size())) return (int)(nbPanels_.size() + i);
+      if (test(p, (int)f.corners.size())) return (int)(cx_.nbPanels.size() + i);
     }
     return -1;
   }
@@ -783,21 +1233,21 @@ private:
   // Adds candidate `id` (-1 without traces) to the fill, searches on, and takes it back.
   void apply(const Candidate& c, const Placement& pl, int k, int strut, long id) {
     const int depth = (int)fill_.size();
-    const int m = c.m, b = c.b;
-    const std::vector<GVec3> poly(c.q.begin(), c.q.begin() + m);
+    const int m = c.corners, b = c.closure;
+    const std::vector<GVec3> poly(c.positions.begin(), c.positions.begin() + m);
     // Save state.
     const std::vector<ChainNode> savedChain = chain_;
     const size_t freshSize = fresh_.size(), edgeSize = fillEdges_.size();
     // New nodes, struts, chain.
     std::vector<ChainNode> mid;
     for (int j = 2; j <= m - 1 - b; ++j) {
-      fresh_.push_back(c.q[j]);
+      fresh_.push_back(c.positions[j]);
       freshOwner_.push_back(id);
-      mid.push_back({c.q[j], -1, false, cache_.world(c.q[j]), cache_.at(c.q[j]).normal});
+      mid.push_back({c.positions[j], -1, false, -1, cache_.world(c.positions[j]), cache_.at(c.positions[j]).normal});
     }
     for (int j = 1; j <= m - 1 - b; ++j) {
       const int d = pl.edges[j].direction;
-      fillEdges_.push_back({c.q[j], c.q[(j + 1) % m], d, Lattice::instance().direction(d).opposite, id});
+      fillEdges_.push_back({c.positions[j], c.positions[(j + 1) % m], d, Lattice::instance().direction(d).opposite, id});
     }
     std::vector<ChainNode> next(chain_.begin(), chain_.begin() + k);
     next.insert(next.end(), mid.begin(), mid.end());
@@ -807,7 +1257,7 @@ private:
     pp.corners = poly;
     pp.panelClass = pl.panelClass;
     pp.strut = strut;
-    pp.placement = c.index;
+    pp.placement = c.placement;
     pp.cost = c.cost;
     fill_.push_back(pp);
     Eigen::AlignedBox3d box = boxOf(poly);
@@ -825,28 +1275,14 @@ private:
     fillEdges_.resize(edgeSize);
   }
 
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  const Context& cx_;
   const FrontMesh& Z_;
   SurfaceCache& cache_;
   const GrowOptions& opt_;
   Observer* obs_;
   bool wantCandidates_;
   long step_;
-  double minG_ = 0, cosTilt_ = 0;
-  GVec3 before_, after_;
-  Eigen::Vector3d beforeWorld_, afterWorld_;
-  std::vector<int> nbPanelIds_;
-  std::vector<std::vector<GVec3>> nbPanels_;
-  std::vector<Eigen::AlignedBox3d> nbBoxes_;
-  std::vector<std::array<Eigen::Vector3d, 4>> nbPanelsD_;
-  std::vector<Eigen::Vector3d> nbSurfaceNormal_;
-  double b0Lattice_ = 1;
-  std::vector<int> nbNodeIds_;
-  std::vector<GVec3> nbNodes_;
-  std::vector<Eigen::Vector3d> nbNodesD_;
-  std::vector<std::array<int, 2>> nbStrutIds_;
-  std::vector<std::pair<GVec3, GVec3>> nbStruts_;
-  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> nbStrutsD_;
-  CellGrid nodeGrid_{Lattice::instance().longestStrut()}, strutGrid_{Lattice::instance().longestStrut()};
   std::vector<ChainNode> chain_;
   std::vector<PlannedPanel> fill_;
   std::vector<Eigen::AlignedBox3d> fillBoxes_;
@@ -856,7 +1292,10 @@ private:
   long nextId_ = 0;
   std::vector<long> pathIds_;  // ids of the accepted candidates on the current path (traces only)
   double sum_ = 0;
+  double best_ = kInf;  // cost of the best complete fill known to this search (pruning bound)
+  double reportedBest_ = kInf;  // with a candidate observer: the best of every fill reached so far
   long expensive_ = 0, hardLimit_ = 0;
+  int branches_ = 0;    // valid first-level candidates (run)
   bool stop_ = false;
   FillResult result_;
 };
@@ -865,16 +1304,16 @@ private:
 
 FillResult optFill(const FrontMesh& Z, const std::vector<int>& segment, SurfaceCache& cache,
                    const GrowOptions& options, Observer* observer, long step) {
-  Search search(Z, segment, cache, options, observer, step);
-  return search.run();
+  const Context cx(Z, segment, cache, options, observer, step, nullptr);
+  return Search(cx).run();
 }
 
 FillResult optFillWithNewStrut(const FrontMesh& Z, const std::vector<int>& segment, const GVec3& newEnd,
                                SurfaceCache& cache, const GrowOptions& options, Observer* observer, long step) {
   ZOME_ASSERT(segment.size() == 3 && (segment.front() < 0) != (segment.back() < 0),
               "a chain-end fill is (new, end, neighbour) or (neighbour, end, new)");
-  Search search(Z, segment, cache, options, observer, step, &newEnd);
-  return search.run();
+  const Context cx(Z, segment, cache, options, observer, step, &newEnd);
+  return Search(cx).run();
 }
 
 }  // namespace zome

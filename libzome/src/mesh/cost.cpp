@@ -73,19 +73,15 @@ double panelCost(const SurfaceQuery& surface, const std::vector<Eigen::Vector3d>
   if (!(b0World > 0) || !std::isfinite(b0World))
     throw OptionsError("panel cost: b0World = " + std::to_string(b0World) + " is invalid (a positive length)");
   options.validate();
-  const Eigen::Vector3d n = panelNormal(corners);
-  double close = 0, orient = 0;
-  int count = 0;
+  PanelEnergy energy(panelNormal(corners), b0World, options.alpha);
   forEachSample(corners, options.samplesPerEdge, [&](const Eigen::Vector3d& x) {
     const SurfacePoint p = surface.project(x);
-    close += (p.point - x).squaredNorm();
-    orient += (p.normal - n).squaredNorm();
-    ++count;
+    energy.add(x, p.point, p.normal);
   });
-  const double eClose = close / (count * b0World * b0World);
-  const double eOrient = orient / (4.0 * count);
-  return (1.0 - options.alpha) * eClose + options.alpha * eOrient;
+  return energy.value();
 }
+
+double PanelEnergy::maxDistance() const { return std::sqrt(max2_); }
 
 double anglePenalty(double angleDeg) {
   if (!std::isfinite(angleDeg)) throw NumericError("angle penalty of a non-finite angle");
