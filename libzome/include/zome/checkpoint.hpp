@@ -60,11 +60,13 @@ struct StepRecord {
   StepKind kind = StepKind::Initial;
   int node = -1;  ///< the popped front node (segment and chain-end steps), checked on replay
   /// The search outcome (segment steps): committed panels (corners + panelClass), candidates,
-  /// pruned counts (the boundary rule reads them) and whether the budget was exhausted.
+  /// pruned counts (the boundary rule reads them), whether the budget was exhausted and whether
+  /// maxBranching cut a level (both counted in GrowStats).
   std::vector<PlannedPanel> panels;
   long candidates = 0;
   std::array<long, kNumPruneReasons> pruned{};
   bool budgetExhausted = false;
+  bool branchingCut = false;
   bool isSegment() const { return kind != StepKind::Initial && kind != StepKind::ChainEnd; }
 };
 

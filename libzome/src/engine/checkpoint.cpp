@@ -42,13 +42,14 @@ std::string checksumOf(const nlohmann::json& j) {
   return f.hex();
 }
 
-// A step as a compact array: [kind, node, candidates, [pruned...], budget, [[class, a,b, a,b, a,b, ...], ...]].
+// A step as a compact array: [kind, node, candidates, [pruned...], flags, [[class, a,b, a,b, a,b, ...], ...]],
+// flags = 1 (budget exhausted) | 2 (branching cut).
 nlohmann::json stepJson(const StepRecord& r) {
   nlohmann::json j = nlohmann::json::array({(int)r.kind, r.node});
   if (!r.isSegment()) return j;
   j.push_back(r.candidates);
   j.push_back(r.pruned);
-  j.push_back(r.budgetExhausted ? 1 : 0);
+  j.push_back((r.budgetExhausted ? 1 : 0) | (r.branchingCut ? 2 : 0));
   nlohmann::json panels = nlohmann::json::array();
   for (const PlannedPanel& p : r.panels) {
     nlohmann::json q = nlohmann::json::array({p.panelClass});
@@ -72,10 +73,13 @@ StepRecord stepFrom(const nlohmann::json& j) {
   r.node = j[1].get<int>();
   if (!r.isSegment()) return r;
   if (j.size() != 6 || !j[3].is_array() || j[3].size() != kNumPruneReasons || !j[5].is_array())
-    throw std::runtime_error("a segment step needs [kind, node, candidates, pruned, budget, panels]");
+    throw std::runtime_error("a segment step needs [kind, node, candidates, pruned, flags, panels]");
   r.candidates = j[2].get<long>();
   for (int i = 0; i < kNumPruneReasons; ++i) r.pruned[i] = j[3][i].get<long>();
-  r.budgetExhausted = j[4].get<int>() != 0;
+  const int flags = j[4].get<int>();
+  if (flags < 0 || flags > 3) throw std::runtime_error("unknown step flags " + std::to_string(flags));
+  r.budgetExhausted = (flags & 1) != 0;
+  r.branchingCut = (flags & 2) != 0;
   for (const nlohmann::json& q : j[5]) {
     if (!q.is_array() || q.size() < 1 + 3 * 6 || (q.size() - 1) % 6 != 0)
       throw std::runtime_error("a panel is not [class, 3 or 4 corners of 6 integers]");
