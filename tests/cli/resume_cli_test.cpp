@@ -103,17 +103,18 @@ TEST(ResumeCli, SymmetryModeResumedEqualsUninterrupted) {
 }
 
 TEST(ResumeCli, RepairsBeforeAndAfterTheStopAreReproduced) {
-  // A narrow search with no distance or rim rule deadlocks: repairs at steps 8, 16 and 24 here,
-  // so the log replays one and the resumed growth makes the others.
-  const std::string flags =
-      kSmall + " --set maxNodeDistance=100,rimOverhang=100,maxDepth=5,maxBranching=1";
+  // A narrow search with no distance or rim rule deadlocks and repairs; the run is stopped between
+  // its first and its last repair, so the log replays one and the resumed growth makes the others.
+  const std::string flags = kSmall + " --set maxNodeDistance=100,rimOverhang=100,maxDepth=5,maxBranching=1";
   const Outcome full = uninterrupted(kHemisphere, flags, "repair");
-  const Outcome resumed = stoppedAndResumed(kHemisphere, flags, "repair", 12);
-  expectSame(full, resumed);
   const nlohmann::json& reps = full.report["repairs"];
-  ASSERT_GE(reps.size(), 2u);
-  EXPECT_LT(reps.front()["step"].get<long>(), 12);
-  EXPECT_GT(reps.back()["step"].get<long>(), 12);
+  ASSERT_GE(reps.size(), 2u) << "this setting no longer repairs twice: choose another";
+  const long first = reps.front()["step"].get<long>(), last = reps.back()["step"].get<long>();
+  ASSERT_LT(first + 1, last);
+  const long stop = (first + last) / 2;
+  expectSame(full, stoppedAndResumed(kHemisphere, flags, "repair", stop));
+  const nlohmann::json ck = readJson(tmp("repair.ckpt"));
+  EXPECT_GE(ck["tries"][0]["steps"].size(), (size_t)stop);
 }
 
 TEST(ResumeCli, ResumingTwiceAndATimeLimitStopAlsoEqualUninterrupted) {
