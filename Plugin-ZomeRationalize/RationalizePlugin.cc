@@ -200,6 +200,10 @@ void RationalizePlugin::pluginsInitialized() {
   tabs->addTab(debugger_, "Debugger");
   tabs->addTab(inspector_, "Inspector");
   emit addToolbox(QStringLiteral("Rationalize"), tabs);
+  // The host has put the tabs in its window by now (a direct connection); the host's window may
+  // also be made later (it takes the toolboxes registered before it): then the first show does it.
+  toolbox_->attachShortcuts(tabs->window());
+  tabs->installEventFilter(this);
   emit addPickMode(kSeedMode);
 
   // Every script slot, described with the parameter table's words.
@@ -256,6 +260,13 @@ void RationalizePlugin::pluginsInitialized() {
            {"folder path"});
   describe("exportModel(int,QString)", "Save the model through the export plugins (.vZome, .csv, ...)",
            {"modelId", "path"}, {"model object id", "output file"});
+}
+
+bool RationalizePlugin::eventFilter(QObject* watched, QEvent* event) {
+  auto* tabs = qobject_cast<QWidget*>(watched);
+  if (event->type() == QEvent::ParentChange && toolbox_ && tabs && tabs->objectName() == "rationalizeTabs")
+    toolbox_->attachShortcuts(tabs->window());
+  return QObject::eventFilter(watched, event);
 }
 
 // ---------------------------------------------------------------------------------------------

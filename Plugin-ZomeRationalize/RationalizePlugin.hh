@@ -139,6 +139,10 @@ public slots:
   /// The surface files (.obj .off .ply .stl) of a folder, sorted (scripts have no directory listing).
   QStringList listSurfaces(QString folder);
 
+protected:
+  /// The tabs moved into a window: the toolbox's shortcuts go with them (RationalizeToolbox::attachShortcuts).
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
 private:
   struct SurfaceState;
   struct Run;

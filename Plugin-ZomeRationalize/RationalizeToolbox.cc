@@ -28,18 +28,25 @@ bool isScaleOrHidden(const std::string& name) {
 // Spin boxes hold ints: a table's unbounded integer range is shown up to the widget's limit.
 int spinLimit(double v) { return (int)std::clamp(v, -2147483647.0, 2147483647.0); }
 
-QPushButton* button(const QString& text, const QString& shortcut, QWidget* parent) {
+}  // namespace
+
+QPushButton* RationalizeToolbox::button(const QString& text, const QString& shortcut, QWidget* parent) {
   auto* b = new QPushButton(text, parent);
   if (!shortcut.isEmpty()) {
     b->setToolTip(QString("%1 (%2)").arg(text, shortcut));
-    // Application-wide: the toolbox need not have the focus (the viewer usually has it).
+    // Application-wide: the toolbox need not have the focus (the viewer usually has it). A
+    // shortcut only fires while its parent is visible: attachShortcuts moves them to the window.
     auto* sc = new QShortcut(QKeySequence(shortcut), parent, nullptr, nullptr, Qt::ApplicationShortcut);
     QObject::connect(sc, &QShortcut::activated, b, &QPushButton::click);
+    shortcuts_.push_back(sc);
   }
   return b;
 }
 
-}  // namespace
+void RationalizeToolbox::attachShortcuts(QWidget* window) {
+  if (!window || window == this) return;
+  for (QShortcut* sc : shortcuts_) sc->setParent(window);
+}
 
 RationalizeToolbox::RationalizeToolbox(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);

@@ -6,6 +6,7 @@
 /// calling its own script slot (one code path for buttons and scripts).
 #include <map>
 #include <string>
+#include <vector>
 
 #include <QLabel>
 #include <QWidget>
@@ -32,6 +33,9 @@ public:
   void setSeedText(const QString& text) { seed_->setText(text); }
   /// Grow, Step... enabled when idle; Pause/Resume/Cancel while growing.
   void setGrowing(bool growing, bool paused);
+  /// The shortcuts (Ctrl+G, ...) fire only while their parent widget is visible, and the toolbox
+  /// is hidden whenever another toolbox page or tab shows: give them the window instead.
+  void attachShortcuts(QWidget* window);
   int stepCount() const;
   /// Reflects the pick mode (the Pick seed button stays down while "seed" picking is on).
   void setPicking(bool on);
@@ -60,6 +64,7 @@ signals:
   void traceToggled(bool on);
 
 private:
+  QPushButton* button(const QString& text, const QString& shortcut, QWidget* parent);
   void addParameterRows(class QFormLayout* form);
   void emitScale();
 
@@ -71,5 +76,6 @@ private:
   QSpinBox* stepCount_ = nullptr;
   QCheckBox *showField_ = nullptr, *showDistance_ = nullptr, *trace_ = nullptr;
   QLabel *status_ = nullptr, *figures_ = nullptr, *seed_ = nullptr;
+  std::vector<class QShortcut*> shortcuts_;  // parented to their group box, or to the window
   bool updating_ = false;
 };

@@ -75,13 +75,10 @@ MainWindow::MainWindow(Core& core, ObjectStore& store, PluginManager& plugins, Q
   connect(&plugins_, &PluginManager::jobStarted, this, &MainWindow::jobStarted);
   connect(&plugins_, &PluginManager::jobStateChanged, this, &MainWindow::jobState);
   connect(&plugins_, &PluginManager::jobFinished, this, &MainWindow::jobFinished);
-  connect(&plugins_, &PluginManager::pickModeAdded, this, [this](QString mode) {
-    QAction* a = pickMenu_->addAction(mode);
-    connect(a, &QAction::triggered, this, [this, mode] {
-      PluginFunctions::setPickMode(mode.toStdString());  // the viewer tells the plugins (pickModeChanged)
-      PluginFunctions::setActionMode(ActionMode::Picking);
-    });
-  });
+  connect(&plugins_, &PluginManager::pickModeAdded, this, &MainWindow::addPickMode);
+  // The plugins are loaded before the window exists (main.cc): take what they registered already.
+  for (const PluginManager::Toolbox& t : plugins_.toolboxes()) addToolbox(t.pluginName, t.name, t.widget);
+  for (const std::string& mode : plugins_.pickModes()) addPickMode(QString::fromStdString(mode));
   connect(&core_, &Core::viewerResizeRequested, this, [this](int w, int h) {
     // The window grows or shrinks by the difference, so the viewer gets exactly w × h.
     resize(size() + QSize(w, h) - viewer_->size());
@@ -227,6 +224,16 @@ void MainWindow::objectItemChanged(QListWidgetItem* item) {
 void MainWindow::addToolbox(QString pluginName, QString name, QWidget* widget) {
   if (!widget) return;
   toolbox_->addItem(widget, name.isEmpty() ? pluginName : name);
+}
+
+void MainWindow::addPickMode(QString mode) {
+  QAction* a = pickMenu_->addAction(mode);
+  a->setObjectName(QStringLiteral("pickMode:") + mode);
+  connect(a, &QAction::triggered, this, [mode] {
+    // Picking first: the plugins, told of the new pick mode (pickModeChanged), see the mode active.
+    PluginFunctions::setActionMode(ActionMode::Picking);
+    PluginFunctions::setPickMode(mode.toStdString());
+  });
 }
 
 void MainWindow::jobStarted(QString jobId, QString description, int min, int max) {

@@ -53,6 +53,7 @@ private slots:
   void refreshObjects();
   void objectItemChanged(QListWidgetItem* item);
   void addToolbox(QString pluginName, QString name, QWidget* widget);
+  void addPickMode(QString mode);
   void jobStarted(QString jobId, QString description, int min, int max);
   void jobState(QString jobId, int value);
   void jobFinished(QString jobId);

@@ -41,8 +41,8 @@ PluginManager::PluginManager(ObjectStore& store, bool batch, QObject* parent)
 }
 
 PluginManager::~PluginManager() {
-  for (const QPointer<QWidget>& w : toolboxes_)
-    if (w && !w->parent()) delete w.data();
+  for (const Toolbox& t : toolboxes_)
+    if (t.widget && !t.widget->parent()) delete t.widget.data();
 }
 
 QStringList PluginManager::pluginFolders() {
@@ -266,7 +266,7 @@ void PluginManager::slotSetSlotDescription(QString slot, QString description, QS
 }
 
 void PluginManager::slotAddToolbox(QString name, QWidget* widget) {
-  toolboxes_.emplace_back(widget);
+  toolboxes_.push_back({senderName(), name, widget});
   emit toolboxAdded(senderName(), name, widget);
 }
 void PluginManager::slotAddToolbox(QString name, QWidget* widget, QIcon*) { slotAddToolbox(name, widget); }

@@ -74,6 +74,12 @@ public:
 
   /// Pick modes plugins registered (addPickMode), in order; hidden ones are not listed.
   const std::vector<std::string>& pickModes() const { return pickModes_; }
+  /// A toolbox a plugin added (addToolbox), kept so a window made after loadAll() shows it too.
+  struct Toolbox {
+    QString pluginName, name;
+    QPointer<QWidget> widget;
+  };
+  const std::vector<Toolbox>& toolboxes() const { return toolboxes_; }
 
 signals:
   void toolboxAdded(QString pluginName, QString name, QWidget* widget);
@@ -119,7 +125,7 @@ private:
   bool batch_;
   std::vector<PluginInfo> plugins_;
   std::vector<std::string> pickModes_;
-  std::vector<QPointer<QWidget>> toolboxes_;  // owned by the window's toolbox dock once shown
+  std::vector<Toolbox> toolboxes_;  // widgets owned by the window's toolbox dock once shown
 };
 
 }  // namespace studio

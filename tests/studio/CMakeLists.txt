@@ -23,3 +23,8 @@ if(ZOME_SANITIZE)
   list(APPEND _env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 endif()
 gtest_discover_tests(test_studio DISCOVERY_TIMEOUT 60 PROPERTIES LABELS studio ENVIRONMENT "${_env}")
+
+# The real window driven with QTest (under xvfb-run): tests/studio/gui.
+if(TARGET zome_studio_host AND TARGET studio_viewer AND TARGET Plugin-ZomeRationalize)
+  add_subdirectory(gui)
+endif()

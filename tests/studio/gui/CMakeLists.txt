@@ -1,0 +1,21 @@
+# test_studio_gui: the real host window (studio::Host, the plugins loaded from <build>/plugins)
+# driven with QTest: a click in pick mode "seed" at a pixel computed from the camera, the seed
+# marker in the frame, Grow/Pause/Step/Resume by their keyboard shortcuts, the model in the pixels,
+# the window's model equal to the CLI's. Needs an X display: CTest runs it under `xvfb-run -a`
+# (Mesa llvmpipe); without one it skips.
+find_package(Qt5 COMPONENTS Widgets Test REQUIRED)
+add_executable(test_studio_gui gui_test.cpp gui_test_main.cpp)
+target_link_libraries(test_studio_gui PRIVATE zome_studio_host GTest::gtest Qt5::Test)
+target_include_directories(test_studio_gui PRIVATE "${PROJECT_SOURCE_DIR}")
+target_compile_definitions(test_studio_gui PRIVATE
+  ZOME_MESHES="${ZOME_MESHES}"
+  ZOME_CLI="$<TARGET_FILE:zome>"
+  ZOME_STUDIO_PLUGINS="${ZOME_STUDIO_PLUGIN_DIR}")
+add_dependencies(test_studio_gui zome Plugin-ZomeExport Plugin-ZomeRationalize Plugin-ZomeSymmetry)
+find_program(ZOME_GUI_XVFB_RUN xvfb-run)
+if(ZOME_GUI_XVFB_RUN)
+  add_test(NAME studio_gui COMMAND "${ZOME_GUI_XVFB_RUN}" -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:test_studio_gui>)
+else()
+  add_test(NAME studio_gui COMMAND test_studio_gui)
+endif()
+set_tests_properties(studio_gui PROPERTIES LABELS studio TIMEOUT 300)

@@ -1,0 +1,342 @@
+// Zome Studio's window under Xvfb, driven like a user (tests/studio/gui/CMakeLists.txt): the host
+// with its plugins, a bundled surface, the Picking menu's "seed" mode, a QTest click at the pixel
+// where the camera projects a chosen ORIGINAL vertex (the expectation never uses the picking code),
+// the seed marker in the frame, then Grow / Pause / Step / Resume by their keyboard shortcuts while
+// another toolbox page is showing, the model in the pixels, and the window's model equal to the CLI's.
+#include <cmath>
+#include <memory>
+
+#include <QAction>
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QProcess>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <QToolBox>
+#include <gtest/gtest.h>
+
+#include "Host.hh"
+#include "MainWindow.hh"
+#include "PluginManager.hh"
+#include "studio/common/ObjectStore.hh"
+#include "studio/common/PluginFunctions.hh"
+#include "studio/common/SurfaceObject.hh"
+#include "studio/common/ZomeModelObject.hh"
+#include "studio/viewer/GLViewer.hh"
+#include "zome/io/bom.hpp"
+#include "zome/io/palette.hpp"
+
+extern bool guiHaveDisplay;
+
+namespace {
+
+#define REQUIRE_DISPLAY() \
+  if (!guiHaveDisplay) GTEST_SKIP() << "no X display (run under xvfb-run -a)"
+
+// One host for the whole process: plugin instances are process-wide (QPluginLoader). It goes
+// before the QApplication does (a gtest environment's TearDown).
+std::unique_ptr<studio::Host> h;
+struct HostEnvironment : ::testing::Environment {
+  void TearDown() override { h.reset(); }
+};
+const ::testing::Environment* const kHostEnvironment = ::testing::AddGlobalTestEnvironment(new HostEnvironment);
+
+studio::Host& host() {
+  if (!h) {
+    h = std::make_unique<studio::Host>(/*batch=*/false);
+    h->window()->resize(1280, 800);
+    h->window()->show();
+    EXPECT_TRUE(QTest::qWaitForWindowExposed(h->window()));
+    h->window()->activateWindow();
+    EXPECT_TRUE(QTest::qWaitForWindowActive(h->window()));
+  }
+  return *h;
+}
+
+QObject* plugin(const char* rpcName) {
+  const studio::PluginInfo* p = host().plugins().find(rpcName);
+  return p ? p->plugin : nullptr;
+}
+
+template <class R, class... A>
+R call(const char* rpcName, const char* slot, A... args) {
+  R r{};
+  EXPECT_TRUE(QMetaObject::invokeMethod(plugin(rpcName), slot, Qt::DirectConnection,
+                                        QReturnArgument<R>(QMetaType::typeName(qMetaTypeId<R>()), r), args...))
+      << slot;
+  return r;
+}
+
+studio::GLViewer* viewer() { return qobject_cast<studio::GLViewer*>(host().viewerWidget()); }
+
+QWidget* rationalizeTabs() { return host().window()->findChild<QTabWidget*>("rationalizeTabs"); }
+
+QPushButton* button(const QString& text) {
+  for (QPushButton* b : rationalizeTabs()->findChildren<QPushButton*>())
+    if (b->text() == text) return b;
+  return nullptr;
+}
+
+// Where the viewer's camera puts a world point, in widget pixels (origin top left): the camera's
+// own matrices, so the expectation does not go through the ID pass that picking renders.
+QPointF project(const QVector3D& p) {
+  studio::GLViewer* v = viewer();
+  const studio::Camera& c = v->camera();
+  const QVector4D clip = c.projectionMatrix(float(v->width()) / float(v->height())) * c.viewMatrix() * QVector4D(p, 1);
+  return {(clip.x() / clip.w() + 1) * 0.5 * v->width(), (1 - clip.y() / clip.w()) * 0.5 * v->height()};
+}
+
+QVector3D point(const zome::TriMesh& m, zome::TriMesh::VertexHandle v) {
+  const auto p = m.point(v);
+  return {float(p[0]), float(p[1]), float(p[2])};
+}
+
+// The ORIGINAL vertex to click: facing the eye (on the hemisphere seen along -z every point is
+// visible), nearest the `target` pixel, with all its neighbours at least 8 pixels away on screen
+// (a click there can only mean that vertex).
+int vertexNear(const zome::TriMesh& m, QPointF target) {
+  int best = -1;
+  double bestDistance = 1e30;
+  for (auto v : m.vertices()) {
+    if (m.is_boundary(v) || m.normal(v)[2] < 0.5) continue;
+    const QPointF p = project(point(m, v));
+    bool apart = true;
+    for (auto w : m.vv_range(v)) apart = apart && QLineF(p, project(point(m, w))).length() >= 8;
+    const double d = QLineF(p, target).length();
+    if (apart && d < bestDistance) best = v.idx(), bestDistance = d;
+  }
+  return best;
+}
+
+QImage frame() {
+  QTest::qWait(60);  // the store's change signals reach the viewer, which repaints
+  return viewer()->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+}
+
+bool seedRed(QRgb p) { return qRed(p) > 180 && qGreen(p) < 110 && qBlue(p) < 110; }
+
+// The default surface colour shaded: green above red and blue, low saturation.
+bool surfaceColored(QRgb p) {
+  const int r = qRed(p), g = qGreen(p), b = qBlue(p);
+  return g > r + 12 && g > b + 12 && g - std::min(r, b) < 70 && g > 60;
+}
+
+// A Zome colour shaded by the head light is k·c plus a little white: compare directions in RGB.
+bool nearColor(QRgb p, zome::io::Rgb c, double maxDegrees = 12) {
+  const double a[3] = {double(qRed(p)), double(qGreen(p)), double(qBlue(p))};
+  const double b[3] = {double(c.r), double(c.g), double(c.b)};
+  double dot = 0, na = 0, nb = 0;
+  for (int i = 0; i < 3; ++i) dot += a[i] * b[i], na += a[i] * a[i], nb += b[i] * b[i];
+  if (na < 400 || nb == 0) return false;
+  const double spread = std::max({a[0], a[1], a[2]}) - std::min({a[0], a[1], a[2]});
+  if (spread < 70) return false;  // greys are never strut colours
+  return std::acos(std::min(1.0, dot / std::sqrt(na * nb))) * 180 / M_PI < maxDegrees;
+}
+
+bool ballWhite(QRgb p) {
+  const int lo = std::min({qRed(p), qGreen(p), qBlue(p)}), hi = std::max({qRed(p), qGreen(p), qBlue(p)});
+  return lo > 185 && hi - lo < 22;
+}
+
+struct Counts {
+  int seed = 0, seedElsewhere = 0, silhouette = 0, blue = 0, yellow = 0, red = 0, white = 0;
+  int struts() const { return blue + yellow + red; }
+};
+
+// Pixels of `img` inside `region` (the surface's pixels of the frame before growing), the seed
+// marker's red counted within 7 pixels of `seed` and elsewhere; struts and balls outside that disc.
+Counts count(const QImage& img, const QImage& region, QPointF seed) {
+  Counts c;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      const QRgb p = img.pixel(x, y);
+      const bool nearSeed = QLineF(QPointF(x + 0.5, y + 0.5), seed).length() <= 7;
+      if (seedRed(p)) ++(nearSeed ? c.seed : c.seedElsewhere);
+      if (nearSeed || !surfaceColored(region.pixel(x, y))) continue;
+      ++c.silhouette;
+      if (nearColor(p, zome::io::strutColor(zome::Color::Blue))) ++c.blue;
+      else if (nearColor(p, zome::io::strutColor(zome::Color::Yellow))) ++c.yellow;
+      else if (nearColor(p, zome::io::strutColor(zome::Color::Red))) ++c.red;
+      else if (ballWhite(p)) ++c.white;
+    }
+  return c;
+}
+
+int modelPanels(int id) {
+  auto* m = PluginFunctions::zomeModel(id);
+  return m ? (int)m->model.panels.size() : -1;
+}
+
+}  // namespace
+
+TEST(StudioWindow, ToolboxesAndPickModesOfThePluginsAreInTheWindow) {
+  REQUIRE_DISPLAY();
+  auto* toolbox = host().window()->findChild<QToolBox*>();
+  ASSERT_NE(toolbox, nullptr);
+  QStringList pages;
+  for (int i = 0; i < toolbox->count(); ++i) pages << toolbox->itemText(i);
+  EXPECT_TRUE(pages.contains("Rationalize")) << pages.join(", ").toStdString();
+  EXPECT_TRUE(pages.contains("Zome symmetry")) << pages.join(", ").toStdString();
+  EXPECT_NE(rationalizeTabs(), nullptr);
+  EXPECT_NE(host().window()->findChild<QAction*>("pickMode:seed"), nullptr) << "Picking > seed";
+}
+
+TEST(StudioWindow, ClickPicksTheVertexUnderThePixelThenShortcutsGrowPauseStepResume) {
+  REQUIRE_DISPLAY();
+  studio::MainWindow& window = *host().window();
+  const int s = window.openFile(ZOME_MESHES "/hemisphere_disk.obj");  // the first object: viewAll
+  ASSERT_GT(s, 0);
+  viewer()->setView(studio::GLViewer::ViewPreset::Front);  // along -z onto the pole
+  auto* surface = PluginFunctions::surface(s);
+  ASSERT_NE(surface, nullptr);
+  zome::TriMesh& mesh = surface->mesh;
+  mesh.request_face_normals();
+  mesh.request_vertex_normals();
+  mesh.update_normals();
+  const QImage before = frame();
+  ASSERT_EQ(before.size(), viewer()->size());
+
+  // Picking > seed, from the menu.
+  QAction* seedMode = window.findChild<QAction*>("pickMode:seed");
+  ASSERT_NE(seedMode, nullptr);
+  seedMode->trigger();
+  EXPECT_EQ(PluginFunctions::actionMode(), studio::ActionMode::Picking);
+  EXPECT_EQ(PluginFunctions::pickMode(), "seed");
+  ASSERT_NE(button("Pick seed"), nullptr);
+  EXPECT_TRUE(button("Pick seed")->isChecked()) << "the toolbox follows the pick mode";
+
+  // Two clicks, at the pixels of two chosen vertices: each becomes the seed.
+  const QSize size = viewer()->size();
+  int seed = -1;
+  QPointF seedPixel;
+  for (QPointF target : {QPointF(0.62 * size.width(), 0.40 * size.height()), QPointF(0.42 * size.width(), 0.58 * size.height())}) {
+    const int v = vertexNear(mesh, target);
+    ASSERT_GE(v, 0);
+    const QPointF p = project(point(mesh, mesh.vertex_handle(v)));
+    ASSERT_LT(QLineF(p, target).length(), 40) << "a vertex near the target pixel";
+    QTest::mouseClick(viewer(), Qt::LeftButton, Qt::NoModifier, QPoint(int(p.x()), int(p.y())));
+    EXPECT_EQ(call<int>("zomerationalize", "seedVertex", Q_ARG(int, s)), v) << "clicked at " << p.x() << "," << p.y();
+    seed = v;
+    seedPixel = p;
+  }
+  // The marker: red under the click, nowhere else; not there before.
+  const QImage marked = frame();
+  const Counts m = count(marked, before, seedPixel);
+  EXPECT_GE(m.seed, 60) << "the red seed marker (11 px) at the click";
+  EXPECT_LE(m.seedElsewhere, 5);
+  EXPECT_EQ(count(before, before, seedPixel).seed, 0);
+  // A click on the background leaves the seed alone; the camera did not move in pick mode.
+  QTest::mouseClick(viewer(), Qt::LeftButton, Qt::NoModifier, QPoint(3, 3));
+  EXPECT_EQ(call<int>("zomerationalize", "seedVertex", Q_ARG(int, s)), seed);
+  EXPECT_LT(QLineF(project(point(mesh, mesh.vertex_handle(seed))), seedPixel).length(), 0.01);
+
+  // The shortcuts work whatever toolbox page shows: show the Symmetry page.
+  auto* toolbox = window.findChild<QToolBox*>();
+  for (int i = 0; i < toolbox->count(); ++i)
+    if (toolbox->itemText(i) == "Zome symmetry") toolbox->setCurrentIndex(i);
+  ASSERT_TRUE(call<bool>("zomerationalize", "setFaces", Q_ARG(int, 60)));
+
+  // Ctrl+G grows (the call returns when the growth is done); a 10 ms poll inside its event loop
+  // presses Ctrl+P once the growth shows its first panel, checks the pause holds, presses Ctrl+. until a
+  // fill is committed, then Ctrl+R.
+  QPushButton *pauseB = button("Pause"), *resumeB = button("Resume");
+  ASSERT_TRUE(pauseB && resumeB);
+  int stage = 0, model = -1, heldPanels = -1, stepsPressed = 0, steppedPanels = -1;
+  bool pauseHeld = false, statusPaused = false;
+  QElapsedTimer clock, growing;
+  int framesAfterResume = 0;
+  double resumedMs = 0;
+  QSignalSpy frames(viewer(), &studio::GLViewer::frameRendered);
+  QTimer poll;
+  poll.setInterval(10);
+  QObject::connect(&poll, &QTimer::timeout, [&] {
+    if (stage == 0 && pauseB->isEnabled() && modelPanels(host().store().ids().back()) > 0) {
+      model = host().store().ids().back();
+      QTest::keyClick(&window, Qt::Key_P, Qt::ControlModifier);
+      stage = 1;
+      clock.start();
+    } else if (stage == 1 && resumeB->isEnabled() && !pauseB->isEnabled() && clock.elapsed() > 300) {
+      // The pause holds from the end of the step that was running (a fill takes milliseconds).
+      heldPanels = modelPanels(model);
+      for (QLabel* l : rationalizeTabs()->findChildren<QLabel*>()) statusPaused = statusPaused || l->text().startsWith("paused:");
+      stage = 2;
+      clock.start();
+    } else if (stage == 2 && clock.elapsed() > 400) {
+      pauseHeld = modelPanels(model) == heldPanels;
+      stage = 3;
+    } else if (stage == 3 && stepsPressed < 20) {
+      if (modelPanels(model) > heldPanels) {
+        steppedPanels = modelPanels(model);
+        QTest::keyClick(&window, Qt::Key_R, Qt::ControlModifier);
+        frames.clear();
+        growing.start();
+        stage = 4;
+      } else if (clock.elapsed() > 200 * stepsPressed) {
+        QTest::keyClick(&window, Qt::Key_Period, Qt::ControlModifier);
+        ++stepsPressed;
+      }
+    } else if (stage == 3) {
+      QTest::keyClick(&window, Qt::Key_R, Qt::ControlModifier);  // give up stepping; let it end
+      stage = 5;
+    }
+  });
+  poll.start();
+  QTest::keyClick(&window, Qt::Key_G, Qt::ControlModifier);
+  poll.stop();
+  if (stage == 4) {
+    framesAfterResume = frames.count();
+    resumedMs = growing.elapsed();
+  }
+  ASSERT_GE(stage, 1) << "Ctrl+G started a live growth (Pause enabled while it ran)";
+  EXPECT_TRUE(statusPaused) << "Ctrl+P paused it: the status says so";
+  EXPECT_TRUE(pauseHeld) << "no panel was committed while paused";
+  EXPECT_EQ(stage, 4) << "Ctrl+. let a fill through while paused (" << stepsPressed << " presses)";
+  EXPECT_GT(steppedPanels, heldPanels);
+  ASSERT_GT(model, s);
+  EXPECT_FALSE(pauseB->isEnabled()) << "the growth ended";
+  std::printf("[gui] seed %d at (%.1f, %.1f); paused at %d panels, %d Step presses -> %d panels; after Ctrl+R "
+              "%d frames in %.0f ms\n",
+              seed, seedPixel.x(), seedPixel.y(), heldPanels, stepsPressed, steppedPanels, framesAfterResume, resumedMs);
+  if (resumedMs > 500) {
+    EXPECT_GE(framesAfterResume * 1000.0 / resumedMs, 10.0) << "the live view refreshes >= 10 Hz";
+  }
+
+  // The model in the pixels: strut colours and white balls over the surface, none before.
+  const QImage grown = frame();
+  const Counts b = count(before, before, seedPixel), a = count(grown, before, seedPixel);
+  const zome::ZomeModel& result = PluginFunctions::zomeModel(model)->model;
+  double strutPixels = 0;  // the struts' projected lengths: each strut is at least a pixel wide
+  for (const zome::io::ModelStrut& st : zome::io::modelStruts(result)) {
+    const Eigen::Vector3d p = result.transform.apply(result.nodes[st.from]), q = result.transform.apply(result.nodes[st.to]);
+    strutPixels += QLineF(project(QVector3D(p.x(), p.y(), p.z())), project(QVector3D(q.x(), q.y(), q.z()))).length();
+  }
+  std::printf("[gui] silhouette %d px; before: struts %d, white %d; after: blue %d, yellow %d, red %d, white %d; "
+              "projected strut length %.0f px\n",
+              b.silhouette, b.struts(), b.white, a.blue, a.yellow, a.red, a.white, strutPixels);
+  EXPECT_LE(b.struts() + b.white, b.silhouette / 1000) << "the bare surface has no Zome colours";
+  EXPECT_GE(a.struts(), 0.5 * strutPixels) << "at least half the struts' length shows, a pixel wide";
+  EXPECT_GE(a.white, 10 * (int)result.nodes.size()) << "a ball is a few pixels across";
+  EXPECT_GE(a.struts() + a.white, b.silhouette / 20) << "the model covers part of the surface";
+
+  // The window's paused, stepped and resumed model equals the CLI's for the same seed and faces.
+  QTemporaryDir dir;
+  const QString cliModel = dir.filePath("cli.zome.json");
+  QProcess cli;
+  cli.start(ZOME_CLI, {"rationalize", ZOME_MESHES "/hemisphere_disk.obj", "--faces", "60", "--seed-vertex",
+                       QString::number(seed), "-o", cliModel, "--quiet"});
+  ASSERT_TRUE(cli.waitForFinished(120000));
+  ASSERT_EQ(cli.exitCode(), 0) << cli.readAllStandardError().toStdString();
+  QFile f(cliModel);
+  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+  EXPECT_EQ(call<QString>("zomerationalize", "modelJson", Q_ARG(int, model)).toStdString(), f.readAll().toStdString());
+  const QString report = call<QString>("zomerationalize", "report", Q_ARG(int, model));
+  EXPECT_TRUE(report.contains(QString("\"seedVertex\": %1").arg(seed))) << "grown from the clicked seed";
+}
