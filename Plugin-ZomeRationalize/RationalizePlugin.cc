@@ -8,7 +8,10 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMouseEvent>
+#include <QCoreApplication>
+#include <QImage>
 #include <QTabWidget>
+#include <QTreeWidget>
 
 #include "DebuggerWidget.hh"
 #include "InspectorWidget.hh"
@@ -195,6 +198,7 @@ void RationalizePlugin::pluginsInitialized() {
   connect(inspector_, &InspectorWidget::refusedSelected, this, &RationalizePlugin::showInspected);
   connect(inspector_, &InspectorWidget::holeSelected, this, &RationalizePlugin::showInspected);
   auto* tabs = new QTabWidget();
+  tabs_ = tabs;
   tabs->setObjectName("rationalizeTabs");
   tabs->addTab(toolbox_, "Grow");
   tabs->addTab(debugger_, "Debugger");
@@ -251,6 +255,12 @@ void RationalizePlugin::pluginsInitialized() {
            {"modelId", "k"}, {"model object id", "fill (grow step) index"});
   describe("rewindTo(int)", "Replay the debugged model's growth to the end of fill k (a new model); returns its id",
            {"k"}, {"fill (grow step) index"});
+  describe("inspectorCount(QString)", "Rows of an Inspector group of the debugged model", {"group"},
+           {"repairs, refused or holes"});
+  describe("inspectRepair(int)", "Select repair k in the Inspector (ghosts its removed panels); returns its trace record",
+           {"k"}, {"row of the repairs group"});
+  describe("saveTabImage(QString,QString,int,int)", "Save a picture of a Rationalize tab (Grow, Debugger, Inspector) as PNG",
+           {"tab", "path", "width", "height"}, {"tab name", "output .png", "pixels", "pixels"});
   describe("debugModel()", "The model the Debugger and Inspector tabs show (-1 before a traced growth)");
   describe("modelJson(int)", "The model as .zome.json text", {"modelId"}, {"model object id"});
   describe("chosenTry(int)", "Which try won (0 = the one shown live)", {"modelId"}, {"model object id"});
@@ -919,6 +929,49 @@ void RationalizePlugin::showInspected(const QString& entryJson) {
     return fail(QString("inspector: %1").arg(ex.what()));
   }
   setDebugOverlay(kInspected, o);
+}
+
+int RationalizePlugin::inspectorCount(QString group) {
+  if (!inspector_) return -1;
+  QTreeWidgetItem* g = group == "repairs"   ? inspector_->repairsGroup()
+                       : group == "refused" ? inspector_->refusedGroup()
+                       : group == "holes"   ? inspector_->holesGroup()
+                                            : nullptr;
+  if (!g) return fail("inspectorCount: no group '" + group + "' (repairs, refused or holes)"), -1;
+  return g->childCount();
+}
+
+QString RationalizePlugin::inspectRepair(int k) {
+  if (!inspector_ || k < 0 || k >= inspector_->repairsGroup()->childCount())
+    return fail(QString("inspectRepair: no repair %1 in the Inspector").arg(k)), QString();
+  QString selected;
+  auto c = connect(inspector_, &InspectorWidget::repairSelected, this, [&selected](const QString& j) { selected = j; });
+  inspector_->view()->setCurrentItem(inspector_->repairsGroup()->child(k));
+  disconnect(c);
+  if (tabs_) tabs_->setCurrentWidget(inspector_);
+  return selected;
+}
+
+bool RationalizePlugin::saveTabImage(QString tab, QString path, int width, int height) {
+  if (!tabs_) return false;
+  int index = -1;
+  for (int i = 0; i < tabs_->count(); ++i)
+    if (tabs_->tabText(i) == tab) index = i;
+  if (index < 0) return fail("saveTabImage: no tab '" + tab + "' (Grow, Debugger, Inspector)"), false;
+  if (width <= 0 || height <= 0) return fail("saveTabImage: the size must be positive"), false;
+  tabs_->setCurrentIndex(index);
+  inspector_->view()->expandAll();
+  // Batch mode: the tabs are in no window; a widget is laid out only once shown.
+  const bool wasShown = tabs_->isVisible();
+  if (!tabs_->window() || tabs_->window() == tabs_) {
+    tabs_->resize(width, height);
+    if (!wasShown) tabs_->show();
+  }
+  QCoreApplication::processEvents();
+  const QImage image = tabs_->grab().toImage();
+  if (!wasShown && tabs_->window() == tabs_) tabs_->hide();
+  if (image.isNull() || !image.save(path)) return fail("saveTabImage: cannot write " + path), false;
+  return true;
 }
 
 int RationalizePlugin::rewindTo(int k) {

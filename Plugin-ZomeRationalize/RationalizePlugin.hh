@@ -35,6 +35,7 @@ class EngineBridge;
 class Job;
 struct Overlay;
 }  // namespace studio
+class QTabWidget;
 class RationalizeToolbox;
 class DebuggerWidget;
 class InspectorWidget;
@@ -130,6 +131,15 @@ public slots:
   /// of fill k (start + step until fill k is recorded: the growth is deterministic). Returns the new model id.
   int rewindTo(int k);
 
+  /// Rows of an Inspector group ("repairs", "refused" or "holes") for the debugged model; -1 for another name.
+  int inspectorCount(QString group);
+  /// What selecting row k of the Inspector's repairs does (the removed panels ghosted, the place
+  /// marked on the model); returns that repair's trace record (JSON text), "" if there is no row k.
+  QString inspectRepair(int k);
+  /// A picture of one tab of the Rationalize toolbox ("Grow", "Debugger", "Inspector"), width × height
+  /// pixels, the Inspector's groups expanded, as PNG (docs screenshots from batch scripts).
+  bool saveTabImage(QString tab, QString path, int width, int height);
+
   // ---- results
   QString report(int modelId);
   QString modelJson(int modelId);
@@ -178,6 +188,7 @@ private:
   zome::Growth* live_ = nullptr;  // the growth a job is driving now (GUI thread reads)
   int liveModel_ = -1;
   studio::Job* job_ = nullptr;
+  QTabWidget* tabs_ = nullptr;
   QTimer refresh_;
   int jobCounter_ = 0;
   int currentSurface_ = -1;

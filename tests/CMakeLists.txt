@@ -40,7 +40,7 @@ endif()
 # Plugin-ZomeRationalize's batch scripts (zome-studio -b, no window), when the studio is built.
 if(TARGET zome-studio AND TARGET Plugin-ZomeRationalize)
   set(OUT "${CMAKE_CURRENT_BINARY_DIR}")
-  foreach(script slots equality pick debugger)
+  foreach(script slots equality pick debugger inspector)
     configure_file("${PROJECT_SOURCE_DIR}/Plugin-ZomeRationalize/tests/${script}.ofs.in"
                    "${CMAKE_CURRENT_BINARY_DIR}/rationalize_${script}.ofs" @ONLY)
   endforeach()
@@ -50,6 +50,10 @@ if(TARGET zome-studio AND TARGET Plugin-ZomeRationalize)
            COMMAND $<TARGET_FILE:zome-studio> -b "${CMAKE_CURRENT_BINARY_DIR}/rationalize_debugger.ofs")
   add_test(NAME studio.rationalize.equality
            COMMAND sh -c "'$<TARGET_FILE:zome>' rationalize '${ZOME_MESHES}/nefertiti_disk.off' --faces 60 --seed-vertex 11 -o '${OUT}/rationalize_equality_cli.zome.json' --quiet && '$<TARGET_FILE:zome-studio>' -b '${CMAKE_CURRENT_BINARY_DIR}/rationalize_equality.ofs'")
+  # The Inspector lists the repairs of a narrow growth; their number is the CLI's for the same options.
+  set(_narrow "maxDepth=4,maxBranching=1,maxNodeDistance=100,rimOverhang=100")
+  add_test(NAME studio.rationalize.inspector
+           COMMAND sh -c "'$<TARGET_FILE:zome>' rationalize '${ZOME_MESHES}/hemisphere_disk.obj' --faces 60 --tries 1 --set ${_narrow} --report '${OUT}/rationalize_inspector_cli.json' -o '${OUT}/rationalize_inspector_cli.zome.json' --quiet && '$<TARGET_FILE:zome-studio>' -b '${CMAKE_CURRENT_BINARY_DIR}/rationalize_inspector.ofs' > '${OUT}/rationalize_inspector.out' && cat '${OUT}/rationalize_inspector.out' && n=$(grep -o '\"fixes\": [0-9]*' '${OUT}/rationalize_inspector_cli.json' | grep -o '[0-9]*$') && [ \"$n\" -gt 0 ] && grep -q \"fixes=$n listed\" '${OUT}/rationalize_inspector.out'")
   # docs/examples/rationalize_folder.ofs on a folder of one small surface (its folder, output and
   # scale substituted): it must write the vZome file, the parts list and the model of each surface.
   set(EX "${OUT}/rationalize_example")
@@ -63,7 +67,7 @@ if(TARGET zome-studio AND TARGET Plugin-ZomeRationalize)
                      "${CMAKE_CURRENT_BINARY_DIR}/rationalize_pick.ofs")
     set_tests_properties(studio.rationalize.pick PROPERTIES LABELS studio TIMEOUT 300)
   endif()
-  set_tests_properties(studio.rationalize.slots studio.rationalize.debugger studio.rationalize.equality studio.rationalize.example PROPERTIES
+  set_tests_properties(studio.rationalize.slots studio.rationalize.debugger studio.rationalize.inspector studio.rationalize.equality studio.rationalize.example PROPERTIES
                        LABELS studio ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
 endif()
 

@@ -1,8 +1,9 @@
 // Plugin-ZomeRationalize's Debugger and Inspector tabs inside the plugin (offscreen, no host):
 // a traced start + step fills the debugger's history from the TraceRecorder; selecting a fill
 // highlights its winner panels, selecting a candidate ghosts its corners on the model object;
-// "Rewind to here" replays the growth into a new model. With ZOME_WRITE_DOCS_IMAGES=1 the tabs
-// are also written to docs/images (rationalize_debugger.png, rationalize_inspector.png).
+// "Rewind to here" replays the growth into a new model. With ZOME_WRITE_DOCS_IMAGES=1 the
+// Debugger tab is also written to docs/images/rationalize_debugger.png (the Inspector's picture,
+// with real repairs, comes from docs/examples/screenshot_inspector.ofs).
 #include <gtest/gtest.h>
 
 #include <QCoreApplication>
@@ -126,7 +127,6 @@ TEST(RationalizeDebugger, TabsFollowATracedGrowthAndDrawOverlays) {
   EXPECT_GT(history->count(), 3);
   tabs->setCurrentIndex(2);
   tabs->widget(2)->findChild<QTreeWidget*>()->expandAll();
-  writeDocsImage(tabs, "rationalize_inspector.png");
 
   ASSERT_TRUE(QMetaObject::invokeMethod(plugin, "reset", Qt::DirectConnection));
   delete tabs;
