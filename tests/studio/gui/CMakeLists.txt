@@ -9,6 +9,7 @@ target_link_libraries(test_studio_gui PRIVATE zome_studio_host GTest::gtest Qt5:
 target_include_directories(test_studio_gui PRIVATE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(test_studio_gui PRIVATE
   ZOME_MESHES="${ZOME_MESHES}"
+  ZOME_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ZOME_CLI="$<TARGET_FILE:zome>"
   ZOME_STUDIO_PLUGINS="${ZOME_STUDIO_PLUGIN_DIR}")
 add_dependencies(test_studio_gui zome Plugin-ZomeExport Plugin-ZomeRationalize Plugin-ZomeSymmetry)

@@ -326,6 +326,16 @@ TEST(StudioWindow, ClickPicksTheVertexUnderThePixelThenShortcutsGrowPauseStepRes
   EXPECT_GE(a.white, 10 * (int)result.nodes.size()) << "a ball is a few pixels across";
   EXPECT_GE(a.struts() + a.white, b.silhouette / 20) << "the model covers part of the surface";
 
+  // ZOME_WRITE_DOCS_IMAGES=1: the whole window (docs/images/studio_window.png), the Rationalize
+  // toolbox showing the figures of this growth.
+  if (qgetenv("ZOME_WRITE_DOCS_IMAGES") == "1") {
+    for (int i = 0; i < toolbox->count(); ++i)
+      if (toolbox->itemText(i) == "Rationalize") toolbox->setCurrentIndex(i);
+    qobject_cast<QTabWidget*>(rationalizeTabs())->setCurrentIndex(0);
+    QTest::qWait(200);
+    EXPECT_TRUE(window.grab().save(ZOME_SOURCE_DIR "/docs/images/studio_window.png"));
+  }
+
   // The window's paused, stepped and resumed model equals the CLI's for the same seed and faces.
   QTemporaryDir dir;
   const QString cliModel = dir.filePath("cli.zome.json");
