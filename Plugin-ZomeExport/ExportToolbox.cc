@@ -10,6 +10,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QTableWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include "ExportPlugin.hh"
@@ -19,6 +20,10 @@
 #include "zome/io/physical.hpp"
 
 ExportToolbox::ExportToolbox(ExportPlugin* plugin, QWidget* parent) : QWidget(parent), plugin_(plugin) {
+  tableTimer_ = new QTimer(this);
+  tableTimer_->setSingleShot(true);
+  tableTimer_->setInterval(500);
+  connect(tableTimer_, &QTimer::timeout, this, &ExportToolbox::refreshTable);
   auto* layout = new QVBoxLayout(this);
   auto* form = new QFormLayout;
   models_ = new QComboBox;
@@ -58,8 +63,17 @@ ExportToolbox::ExportToolbox(ExportPlugin* plugin, QWidget* parent) : QWidget(pa
 int ExportToolbox::currentModel() const { return models_->currentIndex() < 0 ? -1 : models_->currentData().toInt(); }
 
 void ExportToolbox::objectChanged(int id) {
-  if (models_->findData(id) < 0) refreshObjects();
-  else if (id == currentModel()) refreshTable();
+  if (models_->findData(id) < 0) {
+    refreshObjects();
+  } else if (id == currentModel()) {
+    if (!isVisible()) tableStale_ = true;
+    else if (!tableTimer_->isActive()) tableTimer_->start();
+  }
+}
+
+void ExportToolbox::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  if (tableStale_) refreshTable();
 }
 
 void ExportToolbox::refreshObjects() {
@@ -74,6 +88,7 @@ void ExportToolbox::refreshObjects() {
 }
 
 void ExportToolbox::refreshTable() {
+  tableStale_ = false;
   table_->setRowCount(0);
   studio::ZomeModelObject* object = PluginFunctions::zomeModel(currentModel());
   if (!object) {

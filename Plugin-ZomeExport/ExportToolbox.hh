@@ -22,9 +22,15 @@ public:
   QString tableText() const;
 
 public slots:
+  /// An object changed. The current model's table (the parts list runs the validator) is
+  /// refreshed at most twice a second while shown, and only when shown: a growing model changes
+  /// 20 times a second, and the validator on the GUI thread took CPU from the growth.
   void objectChanged(int id);
   void refreshObjects();
   void refreshTable();
+
+protected:
+  void showEvent(QShowEvent* event) override;
 
 private slots:
   void saveClicked();
@@ -36,4 +42,6 @@ private:
   QLineEdit* size_;
   QLabel* summary_;
   QTableWidget* table_;
+  class QTimer* tableTimer_;
+  bool tableStale_ = false;  // the current model changed while the toolbox was hidden
 };
