@@ -9,6 +9,7 @@
 #include <QPluginLoader>
 #include <QSignalSpy>
 #include <QTableWidget>
+#include <QTest>
 
 #include "studio/BasePlugin/BaseInterface.hh"
 #include "studio/BasePlugin/FileInterface.hh"
@@ -123,6 +124,45 @@ TEST(Plugins, ToolboxShowsThePartsListAtTheChosenSize) {
   store.remove(id);
   QMetaObject::invokeMethod(plugin, "slotAllCleared", Qt::DirectConnection);
   EXPECT_EQ(table->rowCount(), 0);
+  delete toolbox;
+  PluginFunctions::setObjectStore(nullptr);
+}
+
+// A model that changes while the toolbox is hidden (another toolbox page, or batch mode) is
+// listed again only when the toolbox is shown; while shown, at most twice a second (the parts
+// list runs the validator, and a growing model changes 20 times a second).
+TEST(Plugins, ToolboxRefreshesAChangingModelOnlyWhenShown) {
+  QObject* plugin = exportPlugin();
+  ASSERT_NE(plugin, nullptr);
+  studio::ObjectStore store;
+  PluginFunctions::setObjectStore(&store);
+  auto object = std::make_unique<studio::ZomeModelObject>();
+  object->model = zome::io::readModel(ZOME_TEST_DATA "/export/grid3x2.zome.json");
+  studio::ZomeModelObject* model = object.get();
+  const int id = store.add(std::move(object));
+  QSignalSpy spy(plugin, SIGNAL(addToolbox(QString, QWidget*)));
+  ASSERT_TRUE(QMetaObject::invokeMethod(plugin, "pluginsInitialized", Qt::DirectConnection));
+  ASSERT_EQ(spy.count(), 1);
+  QWidget* toolbox = qvariant_cast<QWidget*>(spy.at(0).at(1));
+  auto* table = toolbox->findChild<QTableWidget*>();
+  ASSERT_TRUE(table);
+  ASSERT_EQ(row(table, "ball"), "ball|PZB-BAL-W|12|");
+
+  const zome::ZomeModel example = zome::io::readModel(ZOME_TEST_DATA "/models/example.zome.json");
+  const QString exampleBalls = QString("ball|PZB-BAL-W|%1|").arg(example.nodes.size());
+  ASSERT_NE(exampleBalls, row(table, "ball"));
+  model->model = example;
+  QMetaObject::invokeMethod(plugin, "slotObjectUpdated", Qt::DirectConnection, Q_ARG(int, id));
+  EXPECT_EQ(row(table, "ball"), "ball|PZB-BAL-W|12|") << "hidden: not recomputed";
+  toolbox->show();
+  QCoreApplication::processEvents();
+  EXPECT_EQ(row(table, "ball"), exampleBalls) << "shown: the current parts";
+
+  model->model = zome::io::readModel(ZOME_TEST_DATA "/export/grid3x2.zome.json");
+  QMetaObject::invokeMethod(plugin, "slotObjectUpdated", Qt::DirectConnection, Q_ARG(int, id));
+  EXPECT_EQ(row(table, "ball"), exampleBalls) << "shown: coalesced, not at once";
+  QTest::qWait(700);
+  EXPECT_EQ(row(table, "ball"), "ball|PZB-BAL-W|12|") << "within half a second";
   delete toolbox;
   PluginFunctions::setObjectStore(nullptr);
 }
