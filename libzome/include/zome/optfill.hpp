@@ -42,6 +42,9 @@ struct PanelFit {
   double maxDistance = 0;  ///< world length
 };
 
+/// The boundary rule for a whole panel: every cost sample within maxPanelDistance·b0 of S.
+bool panelAdmissible(const PanelFit& fit, const GrowOptions& options);
+
 /// Projections of lattice points and costs of placed panels, cached for the whole run.
 /// The prefetch* calls evaluate missing entries in parallel (OpenMP). While `setConcurrent(true)`
 /// every call may come from several threads at once (the parallel search, optfill.cpp); the
@@ -85,7 +88,8 @@ public:
   const Admissible& admissible(const GVec3& anchor, int strut, const GrowOptions& options);
 
   /// The least cost of any panel that contains the directed edge anchor → anchor + strut vector
-  /// and satisfies the boundary rule on its corners other than that edge's ends: the placements
+  /// and satisfies the boundary rule on its corners other than that edge's ends and on its
+  /// samples (maxPanelDistance): the placements
   /// of `strut` anchored at `anchor`, without the tilt filter (which depends on the anchor a fill
   /// places the panel from). +infinity when there is none. The branch and bound of optFill sums
   /// these over the front edges a fill must still consume (docs/engine.md, "Exact fills").
@@ -131,7 +135,7 @@ private:
   std::unordered_map<Key, PanelFit, KeyHash> costs_;
   std::unordered_map<Key, Admissible, KeyHash> admissible_;
   std::unordered_map<Key, double, KeyHash> edgeBounds_;
-  std::vector<std::array<double, 3>> filters_;  // filter parameters of each admissible_ slice
+  std::vector<std::array<double, 4>> filters_;  // filter parameters of each admissible_ slice
   long projections_ = 0, costEvaluations_ = 0;
   bool halfSpace_ = false;
   // Guards the maps and counters while concurrent_ (unordered_map keeps references to its
@@ -182,6 +186,13 @@ struct FillResult {
 ///   nullptr). The result is the same with and without an observer.
 FillResult optFill(const FrontMesh& Z, const std::vector<int>& segment, SurfaceCache& cache,
                    const GrowOptions& options, Observer* observer = nullptr, long step = 0);
+
+/// The reference optFill must agree with (tests): every valid fill of at most maxDepth panels
+/// enumerated without any bound, depth rule or maxBranching; the cheapest wins (the first in the
+/// search order among equals). Exponential: fillBudget caps the candidates examined in full, and
+/// a search that reaches it says so (budgetExhausted) and proves nothing.
+FillResult optFillExhaustive(const FrontMesh& Z, const std::vector<int>& segment, SurfaceCache& cache,
+                             const GrowOptions& options, Observer* observer = nullptr);
 
 /// Symmetry mode: the fill around a chain end e = segment[1] that also adds the new in-plane strut
 /// e → newEnd (a free lattice point on the mirror plane). segment is (−1, e, next) when newEnd goes

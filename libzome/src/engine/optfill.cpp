@@ -169,6 +169,10 @@ PruneReason nodeVerdict(const SurfacePoint& sp, const GrowOptions& o, bool rimAl
   return sp.distance <= o.maxNodeDistance * o.b0World ? PruneReason::None : PruneReason::Distance;
 }
 
+bool panelAdmissible(const PanelFit& fit, const GrowOptions& o) {
+  return fit.maxDistance <= o.maxPanelDistance * o.b0World;
+}
+
 // Locks for the concurrent phase: no-ops while one thread uses the cache.
 namespace {
 struct ReadLock {
@@ -325,8 +329,8 @@ void SurfaceCache::prefetchCosts(const std::vector<CostRequest>& requests) {
 
 int SurfaceCache::filterSlice(const GrowOptions& opt) {
   // The verdicts depend on the filter parameters too (callers may pass other options): one cache
-  // slice per distinct (maxTiltDeg, maxNodeDistance, rimOverhang).
-  const std::array<double, 3> filter{opt.maxTiltDeg, opt.maxNodeDistance, opt.rimOverhang};
+  // slice per distinct (maxTiltDeg, maxNodeDistance, rimOverhang, maxPanelDistance).
+  const std::array<double, 4> filter{opt.maxTiltDeg, opt.maxNodeDistance, opt.rimOverhang, opt.maxPanelDistance};
   {
     ReadLock lock(mutex_, concurrent_);
     const auto it = std::find(filters_.begin(), filters_.end(), filter);
@@ -406,7 +410,10 @@ double SurfaceCache::edgeLowerBound(const GVec3& anchor, int strut, const GrowOp
   }
   prefetchCosts(req);
   double least = std::numeric_limits<double>::infinity();
-  for (const CostRequest& r : req) least = std::min(least, fit(anchor, strut, r.placement).cost);
+  for (const CostRequest& r : req) {
+    const PanelFit f = fit(anchor, strut, r.placement);
+    if (panelAdmissible(f, opt)) least = std::min(least, f.cost);
+  }
   WriteLock lock(mutex_, concurrent_);
   return edgeBounds_.emplace(key, least).first->second;
 }
@@ -540,6 +547,8 @@ bool nearSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen
 struct Context {
   Context(const FrontMesh& Z, const std::vector<int>& segment, SurfaceCache& cache, const GrowOptions& opt,
           Observer* obs, long step, const GVec3* newEnd);
+
+  bool exhaustive = false;          // optFillExhaustive: no bounds, no limits
 
   const FrontMesh& Z;
   SurfaceCache& cache;
@@ -703,7 +712,7 @@ public:
       wave.clear();
       while (ci < lv.kept.size() && (int)wave.size() < waveSize(waves)) {
         const Candidate& c = lv.kept[ci];
-        if (branches_ >= opt_.maxBranching) {
+        if (branches_ >= opt_.maxBranching && !cx_.exhaustive) {
           result_.branchingCut = true;
           cut(CutReason::Branching, PruneReason::Budget, (long)(lv.kept.size() - ci));
           ci = lv.kept.size();
@@ -713,7 +722,7 @@ public:
           ++ci;
           continue;
         }
-        if (c.bound >= best_) {
+        if (c.bound >= best_ && !cx_.exhaustive) {
           boundCut(lv, ci);
           ci = lv.kept.size();
           break;
@@ -813,7 +822,7 @@ private:
   // One more candidate examined in full: false (and counted) once the budget is spent.
   bool spend() {
     ++expensive_;
-    if (expensive_ > hardLimit_ || (expensive_ > opt_.fillBudget && best_ < kInf)) {
+    if (expensive_ > hardLimit_ || (expensive_ > opt_.fillBudget && (best_ < kInf || cx_.exhaustive))) {
       stop_ = true;
       result_.budgetExhausted = true;
       cut(CutReason::Budget, PruneReason::Budget, 1);
@@ -1041,15 +1050,25 @@ private:
     // Bounds: this panel, plus the least the panels that must follow can cost (Context::rest),
     // or +inf when they cannot fit in the depth left (each takes at most 2 front edges).
     const int pendingFrom = u.seg;  // original index of u: edges e_(u.seg + closure) … e_n stay
+    size_t admitted = 0;
     for (Candidate& c : lv.kept) {
-      c.cost = cache_.cost(u.p, lv.strut, c.placement);
+      const PanelFit fit = cache_.fit(u.p, lv.strut, c.placement);
+      if (!panelAdmissible(fit, opt_)) {  // a sample of the panel too far from S
+        emit(depth, lv.strut, c, fit.cost, sum_ + fit.cost, PruneReason::Distance);
+        continue;
+      }
+      c.cost = fit.cost;
       const int next = pendingFrom + c.closure;
       const int pending = cx_.inner + 1 - next;
-      if (pending > 0 && depth + 1 + (pending + 1) / 2 > opt_.maxDepth)
+      if (cx_.exhaustive)
+        c.bound = sum_ + c.cost;
+      else if (pending > 0 && depth + 1 + (pending + 1) / 2 > opt_.maxDepth)
         c.bound = kInf;
       else
         c.bound = sum_ + c.cost + cx_.rest[next];
+      lv.kept[admitted++] = c;
     }
+    lv.kept.resize(admitted);
     std::sort(lv.kept.begin(), lv.kept.end(), [](const Candidate& a, const Candidate& b) {
       return a.bound != b.bound ? a.bound < b.bound : a.placement < b.placement;
     });
@@ -1071,13 +1090,13 @@ private:
     for (size_t ci = 0; ci < lv.kept.size(); ++ci) {
       const Candidate& c = lv.kept[ci];
       const Placement& pl = lv.place(c.placement);
-      if (stop_ || branches >= opt_.maxBranching) {
+      if (stop_ || (branches >= opt_.maxBranching && !cx_.exhaustive)) {
         if (!stop_) result_.branchingCut = true;
         cut(stop_ ? CutReason::Budget : CutReason::Branching, PruneReason::Budget, (long)(lv.kept.size() - ci));
         return;
       }
       if (!spend()) continue;
-      if (c.bound >= best_) {
+      if (c.bound >= best_ && !cx_.exhaustive) {
         boundCut(lv, ci);
         return;
       }
@@ -1305,6 +1324,13 @@ private:
 FillResult optFill(const FrontMesh& Z, const std::vector<int>& segment, SurfaceCache& cache,
                    const GrowOptions& options, Observer* observer, long step) {
   const Context cx(Z, segment, cache, options, observer, step, nullptr);
+  return Search(cx).run();
+}
+
+FillResult optFillExhaustive(const FrontMesh& Z, const std::vector<int>& segment, SurfaceCache& cache,
+                             const GrowOptions& options, Observer* observer) {
+  Context cx(Z, segment, cache, options, observer, 0, nullptr);
+  cx.exhaustive = true;
   return Search(cx).run();
 }
 

@@ -89,6 +89,8 @@ const Row kRows[] = {
      "largest tilt of a panel's normal against the surface normal at the active node", nullptr, true},
     {ZOME_GROW(maxNodeDistance), K::Double, 0, kInf, true, nullptr, "b0",
      "boundary rule: largest distance of a new node to the surface", nullptr, true},
+    {ZOME_GROW(maxPanelDistance), K::Double, 0, kInf, true, nullptr, "b0",
+     "boundary rule: largest distance of a panel's cost samples to the surface", nullptr, true},
     {ZOME_GROW(rimOverhang), K::Double, 0, kInf, false, nullptr, "b0",
      "boundary rule: how far the model may overhang the rim of the surface", nullptr, true},
     {ZOME_GROW(maxRepairs), K::Int, 0, kInf, false, nullptr, "repairs", "deadlock repairs allowed in one run", nullptr,
