@@ -276,7 +276,7 @@ int runRationalize(int argc, char** argv) {
   if (trace) trace->keep(r.chosenTry);
 
   if (r.model.panels.empty()) {
-    error("no panel was grown (" + r.stats.stopReason + "): nothing written");
+    error(std::string("no panel was grown (") + stopReasonName(r.stats.stopReason) + "): nothing written");
     return kFailure;
   }
   // Every grown model must pass the validator; one that does not is an engine bug.
@@ -313,7 +313,7 @@ int runRationalize(int argc, char** argv) {
                 rep["faces"].get<long>(), rep["triangles"].get<int>(), rep["quads"].get<int>(),
                 rep["quadToTri"].get<double>(), rep["fixes"].get<int>(), 100.0 * r.metrics.coverage, r.metrics.sheets,
                 r.metrics.meanDistance, rep["seconds"].get<double>(),
-                r.stats.stopReason == "done" ? "" : (" (stopped: " + r.stats.stopReason + ")").c_str());
+                r.stats.stopReason == StopReason::Done ? "" : (std::string(" (stopped: ") + stopReasonName(r.stats.stopReason) + ")").c_str());
   std::cout << line;
   if (rep.contains("symmetry")) {
     const auto& s = rep["symmetry"];
@@ -335,7 +335,7 @@ int runRationalize(int argc, char** argv) {
             << io::formatMillimetres(size.heightMm()) << " high x " << io::formatMillimetres(size.depthMm())
             << " deep (ball centres; b0 = " << io::formatMillimetres(size.b0Mm) << ")\n";
   // A partial model is valid but unfinished: a batch script must be able to tell it from a finished one.
-  return r.stats.stopReason == "done" ? kOk : kStopped;
+  return r.stats.stopReason == StopReason::Done ? kOk : kStopped;
 }
 
 }  // namespace zome::cli

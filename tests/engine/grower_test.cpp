@@ -198,7 +198,7 @@ TEST(Grower, GrowsAValidDiskOnAPlane) {
   Recorder rec;
   Grower g(plane, planeOptions(), &rec);
   g.run();
-  EXPECT_EQ(g.stats().stopReason, "done");
+  EXPECT_EQ(g.stats().stopReason, StopReason::Done);
   EXPECT_EQ(rec.reason, "done");
   const ZomeModel m = g.model();
   EXPECT_EQ(test::validateModel(m), "");
@@ -272,7 +272,7 @@ TEST(Grower, CancellationLeavesAValidPartialModel) {
   rec.cancelAfterFills = 4;
   Grower g(plane, planeOptions(), &rec);
   g.run();
-  EXPECT_EQ(g.stats().stopReason, "cancelled");
+  EXPECT_EQ(g.stats().stopReason, StopReason::Cancelled);
   EXPECT_EQ(rec.reason, "cancelled");
   const ZomeModel m = g.model();
   EXPECT_EQ(test::validateModel(m), "");
@@ -281,11 +281,11 @@ TEST(Grower, CancellationLeavesAValidPartialModel) {
   std::atomic<bool> cancel{true};
   Grower g2(plane, planeOptions());
   g2.run(RunLimits{0, 0, &cancel});
-  EXPECT_EQ(g2.stats().stopReason, "cancelled");
+  EXPECT_EQ(g2.stats().stopReason, StopReason::Cancelled);
   EXPECT_TRUE(g2.model().panels.empty());
   Grower g3(plane, planeOptions());
   g3.run(RunLimits{0, 3, nullptr});
-  EXPECT_EQ(g3.stats().stopReason, "step limit");
+  EXPECT_EQ(g3.stats().stopReason, StopReason::StepLimit);
   EXPECT_EQ(test::validateModel(g3.model()), "");
 }
 

@@ -29,7 +29,7 @@ TEST_P(DiskSurfaces, GrowsAValidModelCoveringTheSurface) {
   const RationalizeResult r = rationalize(input, opt);
   const CheckReport check = checkModel(r.model);
   EXPECT_TRUE(check.ok()) << check.toJson().dump();
-  EXPECT_EQ(r.stats.stopReason, "done");
+  EXPECT_EQ(r.stats.stopReason, StopReason::Done);
   EXPECT_GT(r.model.panels.size(), 100u);
   EXPECT_LT(r.model.panels.size(), 400u);
   // Goal: >= 90 % everywhere. Known shortfall: cow_head_disk reaches 86-88 % at this scale (the
@@ -109,7 +109,7 @@ TEST(Rationalize, TimeLimitGivesAValidPartialModel) {
   opt.faces = 400;
   opt.limits.maxSteps = 6;
   const RationalizeResult r = rationalize(input, opt);
-  EXPECT_EQ(r.stats.stopReason, "step limit");
+  EXPECT_EQ(r.stats.stopReason, StopReason::StepLimit);
   EXPECT_FALSE(r.model.panels.empty());
   EXPECT_TRUE(checkModel(r.model).ok());
   EXPECT_LT(r.metrics.coverage, 0.9);

@@ -128,13 +128,13 @@ TEST(Session, StepwiseGrowthEqualsOneGoAndTheCli) {
   RunLimits l;
   l.maxSteps = 12;
   g->run(l);
-  EXPECT_EQ(g->stats().stopReason, "step limit");
+  EXPECT_EQ(g->stats().stopReason, StopReason::StepLimit);
   while (g->step()) {
   }
   EXPECT_TRUE(g->done());
   const RationalizeResult stepped = g->finish();
   expectSameModel(stepped.model, oneGo.model, "stepped vs one go");
-  EXPECT_EQ(stepped.stats.stopReason, "done");
+  EXPECT_EQ(stepped.stats.stopReason, StopReason::Done);
 
   // The CLI writes the same model, byte for byte.
   const std::string file = (std::filesystem::temp_directory_path() / "session_cli.zome.json").string();
@@ -205,7 +205,7 @@ TEST(Session, SnapshotFromAnotherThreadIsAlwaysAValidModel) {
   EXPECT_GE(checked, 3);
   const GrowthSnapshot last = g->snapshot();
   EXPECT_TRUE(last.done);
-  EXPECT_EQ(last.stats.stopReason, "done");
+  EXPECT_EQ(last.stats.stopReason, StopReason::Done);
   // The last snapshot is the observed try's final model.
   if (r.chosenTry == 0) {
     EXPECT_TRUE(last.model.panels == r.model.panels);
@@ -219,7 +219,7 @@ TEST(Session, CancelStopsAtAValidModel) {
   g->step(4);
   g->cancel();
   const RationalizeResult r = g->finish();
-  EXPECT_EQ(r.stats.stopReason, "cancelled");
+  EXPECT_EQ(r.stats.stopReason, StopReason::Cancelled);
   EXPECT_FALSE(r.model.panels.empty());
   EXPECT_TRUE(checkModel(r.model).ok());
 }

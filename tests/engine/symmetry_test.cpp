@@ -186,7 +186,7 @@ TEST_P(SymmetricSurfaces, GrowAValidExactlyMirrorSymmetricModel) {
   const RationalizeResult r = rationalize(input, opt);
   const CheckReport check = checkModel(r.model);
   EXPECT_TRUE(check.ok()) << check.toJson().dump();
-  EXPECT_EQ(r.stats.stopReason, "done");
+  EXPECT_EQ(r.stats.stopReason, StopReason::Done);
   EXPECT_GT(r.model.panels.size(), 40u);
   EXPECT_TRUE(test::validateModel(r.model).empty()) << test::validateModel(r.model);
   // Exact symmetry: the node set is its own mirror image, and so is the panel set (as node sets).

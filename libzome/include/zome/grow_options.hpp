@@ -18,6 +18,11 @@
 
 namespace zome {
 
+/// Why a run stopped.
+enum class StopReason { Running, Done, TimeLimit, StepLimit, Cancelled };
+/// "" (running), "done", "time limit", "step limit", "cancelled": the report's and observers' words.
+const char* stopReasonName(StopReason r);
+
 struct GrowOptions {
   /// World length of a b0 strut (centre to centre). Required (> 0); no default scale is guessed.
   double b0World = 0.0;
@@ -106,7 +111,7 @@ struct GrowStats {
   long costEvaluations = 0;       ///< panel costs computed (cache misses)
   long projections = 0;           ///< node projections computed (cache misses)
   double seconds = 0;             ///< wall clock spent in step()
-  std::string stopReason;         ///< "done", "time limit", "step limit", "cancelled" (empty while running)
+  StopReason stopReason = StopReason::Running;  ///< why run() stopped (Running while it runs or before)
   nlohmann::json toJson() const;
 };
 

@@ -10,6 +10,10 @@
 
 namespace zome {
 
+/// Largest deletion of one deadlock repair, per level (a bite, not a clearing: a refill that
+/// fails again leaves what was removed uncovered; docs/engine.md).
+constexpr int kRepairPanelsPerLevel = 8;
+
 struct RemovedPanel {
   int id = -1;
   std::vector<GVec3> corners;

@@ -103,6 +103,17 @@ const std::vector<std::string>& GrowOptions::settableNames() {
   return names;
 }
 
+const char* stopReasonName(StopReason r) {
+  switch (r) {
+    case StopReason::Running: return "";
+    case StopReason::Done: return "done";
+    case StopReason::TimeLimit: return "time limit";
+    case StopReason::StepLimit: return "step limit";
+    case StopReason::Cancelled: return "cancelled";
+  }
+  return "";
+}
+
 nlohmann::json GrowStats::toJson() const {
   nlohmann::json pr = nlohmann::json::object();
   for (int i = 1; i < kNumPruneReasons; ++i) pr[pruneReasonName((PruneReason)i)] = pruned[i];
@@ -121,7 +132,7 @@ nlohmann::json GrowStats::toJson() const {
           {"costEvaluations", costEvaluations},
           {"projections", projections},
           {"seconds", seconds},
-          {"stopReason", stopReason}};
+          {"stopReason", stopReasonName(stopReason)}};
 }
 
 }  // namespace zome

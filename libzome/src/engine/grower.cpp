@@ -19,9 +19,6 @@
 namespace zome {
 
 namespace {
-// Largest deletion of one repair, per level (docs/engine.md, "Deadlocks and repair").
-constexpr int kRepairPanelsPerLevel = 8;
-
 double now() {
   using namespace std::chrono;
   return duration<double>(steady_clock::now().time_since_epoch()).count();
@@ -298,7 +295,7 @@ bool Grower::repair(const std::vector<int>& segment) {
   ++stats_.repairs;
   stats_.panelsRemoved += (int)removed.size();
   RepairRecord rec;
-  rec.step = stats_.steps;
+  rec.step = stats_.steps - 1;  // the step whose fill deadlocked
   rec.where = transform_.apply(c);
   rec.radius = radius * transform_.scale;
   rec.level = level;
@@ -323,7 +320,7 @@ bool Grower::repair(const std::vector<int>& segment) {
     }
   if (observer_) {
     RepairEvent e;
-    e.step = stats_.steps;
+    e.step = rec.step;
     e.repair = stats_.repairs;
     e.where = rec.where;
     e.radius = rec.radius;
@@ -488,22 +485,22 @@ bool Grower::step() {
 
 void Grower::run(const RunLimits& limits) {
   const double t0 = now();
-  stats_.stopReason.clear();
+  stats_.stopReason = StopReason::Running;
   while (true) {
     if ((limits.cancel && limits.cancel->load()) || (observer_ && observer_->cancelRequested())) {
-      stats_.stopReason = "cancelled";
+      stats_.stopReason = StopReason::Cancelled;
       break;
     }
     if (limits.timeLimitSeconds > 0 && now() - t0 >= limits.timeLimitSeconds) {
-      stats_.stopReason = "time limit";
+      stats_.stopReason = StopReason::TimeLimit;
       break;
     }
     if (limits.maxSteps > 0 && stats_.steps >= limits.maxSteps) {
-      stats_.stopReason = "step limit";
+      stats_.stopReason = StopReason::StepLimit;
       break;
     }
     if (!step()) {
-      stats_.stopReason = "done";
+      stats_.stopReason = StopReason::Done;
       break;
     }
   }
@@ -515,7 +512,7 @@ void Grower::run(const RunLimits& limits) {
     e.frontSize = Z_.frontSize();
     e.fixes = stats_.repairs;
     e.elapsed = stats_.seconds;
-    observer_->finished(e, stats_.stopReason);
+    observer_->finished(e, stopReasonName(stats_.stopReason));
   }
 }
 

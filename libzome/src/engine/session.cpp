@@ -516,8 +516,8 @@ void Growth::run(const RunLimits& limits) {
 const RationalizeResult& Growth::finish() {
   Impl& m = *impl_;
   if (m.finished) return m.result;
-  const std::string& why = m.observedFailed ? std::string() : m.observed().stats().stopReason;
-  if (!m.observedFailed && why != "time limit" && why != "cancelled") run(m.options.limits);
+  const StopReason why = m.observedFailed ? StopReason::Running : m.observed().stats().stopReason;
+  if (!m.observedFailed && why != StopReason::TimeLimit && why != StopReason::Cancelled) run(m.options.limits);
   // Wait for the background tries; a cancel (Ctrl-C in the CLI) reaches them too.
   {
     std::unique_lock<std::mutex> lock(m.waitMutex);
@@ -603,7 +603,7 @@ const RationalizeResult& Growth::finish() {
   rep["repairs"] = repairs;
   rep["seconds"] = m.session.prepareSeconds + seconds(m.t0);
   rep["growSeconds"] = result.stats.seconds;
-  rep["stopReason"] = result.stats.stopReason;
+  rep["stopReason"] = stopReasonName(result.stats.stopReason);
   rep["b0World"] = m.session.b0;
   rep["surfaceArea"] = m.session.area;
   rep["remeshed"] = m.session.surface->wasRemeshed();

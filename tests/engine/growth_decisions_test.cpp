@@ -1,0 +1,165 @@
+// The grower's own decisions on real runs: a deadlock and its repair reached through the Grower
+// (events, levels, the size of a repair, give-up), where a failed fill is the model's end, the
+// seed landing the first node, and the same file whatever the number of threads.
+#include <algorithm>
+#include <map>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "analytic_surfaces.hpp"
+#include "model_checks.hpp"
+#include "repairing_growth.hpp"
+#include "zome/check.hpp"
+#include "zome/io/model_json.hpp"
+#include "zome/lattice.hpp"
+#include "zome/mesh_io.hpp"
+#include "zome/rationalize.hpp"
+#include "zome/repair.hpp"
+
+using namespace zome;
+
+namespace {
+
+std::string mesh(const std::string& name) { return std::string(ZOME_MESHES) + "/" + name; }
+
+struct DecisionLog : Observer {
+  std::vector<DeadlockEvent> deadlocks;
+  std::vector<RepairEvent> repairs;
+  std::vector<RepairRefusedEvent> refused;
+  std::vector<FinishedEvent> finished;
+  void deadlock(const DeadlockEvent& e) override { deadlocks.push_back(e); }
+  void repaired(const RepairEvent& e) override { repairs.push_back(e); }
+  void repairRefused(const RepairRefusedEvent& e) override { refused.push_back(e); }
+  void nodeFinished(const FinishedEvent& e) override { finished.push_back(e); }
+};
+
+}  // namespace
+
+TEST(GrowthDecisions, ADeadlockIsRepairedThroughTheGrowerAndEscalatesOnlyWhereItRecurs) {
+  std::unique_ptr<DecisionLog> log;
+  test::RepairingGrowth run;
+  test::growWithRepairs(run, [&]() {
+    log = std::make_unique<DecisionLog>();
+    return log.get();
+  });
+  const Grower& g = *run.grower;
+  ASSERT_GT(g.stats().repairs, 0) << "no setting of the list deadlocks";
+  // Counted honestly: one RepairEvent and one RepairRecord per repair, each after a deadlock of
+  // the same step, removing what the record says.
+  ASSERT_EQ((int)log->repairs.size(), g.stats().repairs);
+  ASSERT_EQ(g.repairs().size(), log->repairs.size());
+  EXPECT_GE(g.stats().deadlocks, g.stats().repairs);
+  int removed = 0;
+  const double longest = Lattice::instance().longestStrut() * g.transform().scale;
+  for (size_t i = 0; i < log->repairs.size(); ++i) {
+    const RepairEvent& e = log->repairs[i];
+    EXPECT_TRUE(std::any_of(log->deadlocks.begin(), log->deadlocks.end(),
+                            [&](const DeadlockEvent& d) { return d.step == e.step; }))
+        << "repair " << i << " without a deadlock at its step";
+    EXPECT_EQ((int)e.removedPanels.size(), g.repairs()[i].panelsRemoved);
+    // A small bite: never more than kRepairPanelsPerLevel panels per level.
+    EXPECT_LE((int)e.removedPanels.size(), kRepairPanelsPerLevel * e.level);
+    EXPECT_GE(e.level, 1);
+    // Radius: level × the longest strut at the segment, never beyond level × the system's longest.
+    EXPECT_LE(e.radius, e.level * longest + 1e-9);
+    // Level L > 1 only where an earlier repair of level L − 1 was (a tagged place).
+    if (e.level > 1) {
+      bool tagged = false;
+      for (size_t j = 0; j < i; ++j)
+        tagged = tagged || (log->repairs[j].level == e.level - 1 && (log->repairs[j].where - e.where).norm() <= 4 * longest);
+      EXPECT_TRUE(tagged) << "repair " << i << " escalated to level " << e.level << " at an untagged place";
+    }
+    removed += (int)e.removedPanels.size();
+  }
+  EXPECT_EQ(removed, g.stats().panelsRemoved);
+  // This run reaches the whole ladder: a place where the problem recurs is widened, and one
+  // where it recurs past maxRepairLevel is given up.
+  int maxLevel = 0;
+  for (const RepairEvent& e : log->repairs) maxLevel = std::max(maxLevel, e.level);
+  EXPECT_GE(maxLevel, 2);
+  EXPECT_FALSE(log->refused.empty());
+  // Give-up: a refused repair finishes the segment's inner nodes as given up (not as rim).
+  for (const RepairRefusedEvent& r : log->refused) {
+    EXPECT_TRUE(r.reason == "level limit" || r.reason == "repair limit" || r.reason == "nothing to remove") << r.reason;
+    for (size_t k = 1; k + 1 < r.segment.size(); ++k) {
+      const int v = r.segment[k];
+      const bool givenUp = std::any_of(log->finished.begin(), log->finished.end(), [&](const FinishedEvent& f) {
+        return f.node == v && !f.boundary;
+      });
+      const bool stillOpen = g.state().onFront(v);
+      EXPECT_TRUE(givenUp || !stillOpen) << "node " << v << " of a refused repair neither given up nor covered";
+    }
+  }
+  // Every given-up node away from the rim is a hole and is counted as one.
+  int holes = 0;
+  for (const FinishedEvent& f : log->finished) holes += f.interior;
+  EXPECT_EQ(holes, g.stats().finishedInterior);
+  EXPECT_TRUE(g.state().isDisk());
+  EXPECT_TRUE(checkModel(g.model()).ok()) << checkModel(g.model()).toJson().dump();
+}
+
+TEST(GrowthDecisions, NoBoundaryFinishAwayFromTheRim) {
+  // With the ordinary boundary rule on a real surface, a fill that fails is finished as the
+  // model's end only within kInteriorRimDistance · b0 of ∂S; the rest are deadlocks.
+  ReadOptions ro;
+  ro.requireDisk = true;
+  const TriMesh input = readSurface(mesh("hemisphere_disk.obj"), ro);
+  RationalizeOptions opt;
+  opt.faces = 150;
+  opt.tries = 1;
+  DecisionLog log;
+  const RationalizeResult r = rationalize(input, opt, &log);
+  ASSERT_GT(r.model.panels.size(), 50u);
+  int boundary = 0;
+  for (const FinishedEvent& f : log.finished)
+    if (f.boundary) {
+      ++boundary;
+      EXPECT_LE(f.rimDistance, kInteriorRimDistance * r.b0World + 1e-9) << "node " << f.node;
+      EXPECT_FALSE(f.interior);
+    }
+  EXPECT_GT(boundary, 0);  // the rim is reached
+  EXPECT_GE(r.metrics.coverage, 0.98);
+}
+
+TEST(GrowthDecisions, TheSeedVertexIsWhereTheFirstNodeLands) {
+  ReadOptions ro;
+  ro.requireDisk = true;
+  const TriMesh input = readSurface(mesh("nefertiti_disk.off"), ro);
+  for (long seed : {10L, (long)input.n_vertices() / 2}) {
+    RationalizeOptions opt;
+    opt.faces = 60;
+    opt.tries = 1;
+    opt.seedVertex = seed;
+    opt.limits.maxSteps = 1;  // the initial panel only
+    const RationalizeResult r = rationalize(input, opt);
+    ASSERT_FALSE(r.model.nodes.empty());
+    const auto p = input.point(TriMesh::VertexHandle((int)seed));
+    const Eigen::Vector3d s(p[0], p[1], p[2]);
+    // The first node (the lattice origin, node 0) is the start, π(seed) on the working surface:
+    // exactly, and within the remeshing's tolerance (its edges are b0/4) of the seed vertex.
+    const auto& st = r.report["start"];
+    const Eigen::Vector3d start(st[0].get<double>(), st[1].get<double>(), st[2].get<double>());
+    EXPECT_TRUE(r.model.nodes[0] == GVec3{});
+    const Eigen::Vector3d first = r.model.transform.apply(r.model.nodes[0]);
+    EXPECT_LT((first - start).norm(), 1e-9 * std::max(1.0, r.b0World)) << "seed " << seed;
+    EXPECT_LT((start - s).norm(), 0.25 * r.b0World) << "seed " << seed;
+    EXPECT_EQ(r.report["parameters"]["seedVertex"].get<long>(), seed);
+  }
+}
+
+TEST(GrowthDecisions, OneTryGivesTheSameFileOnOneAndTwoThreads) {
+  ReadOptions ro;
+  ro.requireDisk = true;
+  const TriMesh input = readSurface(mesh("suzanne_face_disk.obj"), ro);
+  std::string text[2];
+  for (int t = 1; t <= 2; ++t) {
+    RationalizeOptions opt;
+    opt.faces = 120;
+    opt.tries = 1;
+    opt.grow.threads = t;
+    text[t - 1] = io::modelToText(rationalize(input, opt).model);
+  }
+  EXPECT_GT(text[0].size(), 1000u);
+  EXPECT_TRUE(text[0] == text[1]) << "the model depends on the number of threads";
+}
