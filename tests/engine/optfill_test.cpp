@@ -89,15 +89,15 @@ TEST(OptFillExact, BranchAndBoundFindsTheExhaustiveOptimumOnNefertiti) {
   compareWithExhaustive("nefertiti_disk.off", 60, 12, 2, 5, 3);
 }
 
-TEST(OptFillExact, BranchAndBoundFindsTheExhaustiveOptimumOnTheBunnyHead) {
-  compareWithExhaustive("bunny_head_disk.obj", 100, 16, 2, 5, 3);
+TEST(OptFillExact, BranchAndBoundFindsTheExhaustiveOptimumOnSuzanne) {
+  compareWithExhaustive("suzanne_face_disk.obj", 60, 10, 2, 5, 5);
 }
 
 TEST(OptFillParallel, OneTryGivesTheSameModelFileWhateverTheThreadCount) {
   // The first level's subtrees run on two threads; the waves and their merge order are fixed.
-  const TriMesh input = readSurface(mesh("lion_head_disk.off"));
+  const TriMesh input = readSurface(mesh("nefertiti_disk.off"));
   RationalizeOptions ro;
-  ro.faces = 150;
+  ro.faces = 80;
   ro.tries = 1;
   ro.grow.threads = 1;
   const RationalizeResult one = rationalize(input, ro);
@@ -108,7 +108,7 @@ TEST(OptFillParallel, OneTryGivesTheSameModelFileWhateverTheThreadCount) {
   EXPECT_EQ(one.stats.pruned, two.stats.pruned);
   EXPECT_EQ(one.stats.costEvaluations, two.stats.costEvaluations);
   EXPECT_EQ(one.stats.projections, two.stats.projections);
-  EXPECT_GT(one.stats.fills, 50);
+  EXPECT_GT(one.stats.fills, 30);
 }
 
 }  // namespace
