@@ -1,11 +1,13 @@
 // OptFill's own decisions: the branch and bound against the exhaustive search on segments of
 // real surfaces, and the parallel search against the sequential one.
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <set>
 
 #include <gtest/gtest.h>
 
+#include "analytic_surfaces.hpp"
 #include "zome/grower.hpp"
 #include "zome/io/model_json.hpp"
 #include "zome/mesh_io.hpp"
@@ -112,3 +114,137 @@ TEST(OptFillParallel, OneTryGivesTheSameModelFileWhateverTheThreadCount) {
 }
 
 }  // namespace
+
+namespace {
+
+// Every complete fill an exhaustive search reaches, with its raw and penalised cost.
+struct Completions : Observer {
+  bool wantsCandidates() const override { return true; }
+  void fillCompleted(const CompletedFillEvent& e) override { fills.push_back(e); }
+  std::vector<CompletedFillEvent> fills;
+};
+
+// A curved patch (sphere radius 4 b0) grown for `steps` steps.
+struct CapGrowth {
+  zome::test::SphericalCap cap{4.0, 1.2};
+  GrowOptions o = [] {
+    GrowOptions x;
+    x.b0World = 1.0;
+    return x;
+  }();
+  Grower g{cap, o};
+  SurfaceCache cache{cap, g.transform(), o.b0World, [&] {
+                       CostOptions c;
+                       c.alpha = o.alpha;
+                       c.samplesPerEdge = o.costSamples;
+                       return c;
+                     }()};
+  explicit CapGrowth(int steps) {
+    for (int i = 0; i < steps; ++i) EXPECT_TRUE(g.step());
+  }
+};
+
+}  // namespace
+
+TEST(OptFillDecisions, ThePointyPenaltyChangesTheWinnerOnACurvedPatch) {
+  // Paper §3.3.1: Cost(F) ← Cost(F) · f(Amin) · f(Amax). The factor multiplies the summed panel
+  // cost, so on a plane (flat panels cost 0) it never acts; on a curved patch it does: here some
+  // segment's cheapest fill by raw cost has a pointy front (penalty > 1), and the search picks
+  // another, cheaper once penalised.
+  CapGrowth c(8);
+  GrowOptions o = c.o;
+  o.maxDepth = 3;
+  int changed = 0, segments = 0;
+  std::set<std::vector<int>> seen;
+  for (int v : c.g.state().frontLoop()) {
+    const std::vector<int> seg = c.g.segmentFor(v);
+    if (!seen.insert(seg).second) continue;
+    Completions all;
+    const FillResult ex = optFillExhaustive(c.g.state(), seg, c.cache, o, &all);
+    if (!ex.found || ex.budgetExhausted) continue;
+    ++segments;
+    const auto byRaw = std::min_element(all.fills.begin(), all.fills.end(),
+                                        [](const auto& a, const auto& b) { return a.rawCost < b.rawCost; });
+    const auto byCost = std::min_element(all.fills.begin(), all.fills.end(),
+                                         [](const auto& a, const auto& b) { return a.cost < b.cost; });
+    const FillResult bb = optFill(c.g.state(), seg, c.cache, o);
+    ASSERT_TRUE(bb.found);
+    EXPECT_NEAR(bb.cost, byCost->cost, 1e-12 * byCost->cost) << "the winner is the cheapest penalised fill";
+    if (byRaw->rawCost < byCost->rawCost) {  // the penalty decided
+      ++changed;
+      EXPECT_GT(byRaw->penalty, 1.0);
+      EXPECT_GT(byRaw->cost, byCost->cost);
+      EXPECT_GT(bb.rawCost, byRaw->rawCost) << "the winner is not the cheapest by raw cost";
+    }
+  }
+  EXPECT_GT(segments, 3);
+  EXPECT_GT(changed, 0) << "no segment where the pointy penalty changed the winner";
+  std::cout << "[ info ] " << segments << " segments, the penalty changed the winner on " << changed << "\n";
+}
+
+TEST(OptFillDecisions, ThePenaltyNeverActsOnAPlane) {
+  // The same factor on a plane: every flat fill costs 0, so 0 · f = 0 and the winner is the first
+  // zero-cost fill in search order, pointy or not.
+  zome::test::PlaneDisk plane(20.0);
+  GrowOptions o;
+  o.b0World = 1.0;
+  Grower g(plane, o);
+  for (int i = 0; i < 6; ++i) ASSERT_TRUE(g.step());
+  SurfaceCache cache(plane, g.transform(), o.b0World, CostOptions{});
+  int found = 0;
+  for (int v : g.state().frontLoop()) {
+    const FillResult r = optFill(g.state(), g.segmentFor(v), cache, o);
+    if (!r.found) continue;
+    ++found;
+    EXPECT_EQ(r.cost, 0.0);
+    EXPECT_EQ(r.rawCost, 0.0);
+  }
+  EXPECT_GT(found, 3);
+}
+
+TEST(OptFillDecisions, ConcaveMultiNodeSegmentsAndClosuresOnACurvedPatch) {
+  // Grown on the cap, every fill of a concave segment with several inner nodes covers all of
+  // them (committed, each inner node leaves the front and Z stays a disk), and some winners close
+  // two notches with one quad (a closure covering two inner nodes).
+  CapGrowth c(0);
+  GrowOptions o = c.o;
+  int multi = 0, twoNotchQuads = 0, multiClosures = 0;
+  for (int step = 0; step < 120 && c.g.step(); ++step) {
+    for (int v : c.g.state().frontLoop()) {
+      SegmentKind kind;
+      const std::vector<int> seg = c.g.segmentFor(v, &kind);
+      const int inner = (int)seg.size() - 2;
+      if (kind != SegmentKind::Concave || inner < 2) continue;
+      const FillResult r = optFill(c.g.state(), seg, c.cache, o);
+      if (!r.found) continue;
+      ++multi;
+      // Commit to a copy: every inner node leaves the front, the segment ends stay, a disk.
+      FrontMesh Z = c.g.state();
+      for (const PlannedPanel& p : r.panels) Z.addPanel(p.corners, p.panelClass);
+      EXPECT_TRUE(Z.isDisk());
+      for (int i = 1; i <= inner; ++i) EXPECT_FALSE(Z.onFront(seg[i])) << "inner node " << i << " not covered";
+      EXPECT_TRUE(Z.onFront(seg.front()));
+      EXPECT_TRUE(Z.onFront(seg.back()));
+      // A closure over two notches: a panel with the consecutive segment nodes u_j, u_(j+1),
+      // u_(j+2), u_j and u_(j+1) inner. Any corner that is a node of Z is the anchor, corner 1 or
+      // the closure tail (else the topology rule prunes it), so this is a tail of two corners: the
+      // panel covers u_j and u_(j+1) at once, and it is a quad (a triangle's tail has one corner).
+      for (const PlannedPanel& p : r.panels) {
+        auto has = [&](int i) {
+          return std::find(p.corners.begin(), p.corners.end(), c.g.state().position(seg[i])) != p.corners.end();
+        };
+        for (int j = 1; j + 1 <= inner; ++j)
+          if (has(j) && has(j + 1) && has(j + 2)) {
+            ++multiClosures;
+            EXPECT_EQ(p.corners.size(), 4u);
+            if (p.corners.size() == 4) ++twoNotchQuads;
+          }
+      }
+    }
+  }
+  EXPECT_GT(multi, 5);
+  EXPECT_GT(multiClosures, 0);
+  EXPECT_GT(twoNotchQuads, 0);
+  std::cout << "[ info ] " << multi << " multi-node concave fills, " << twoNotchQuads
+            << " quads closing two notches\n";
+}

@@ -137,7 +137,6 @@ void Grower::placeInitialPanel() {
   const PanelTable& T = PanelTable::instance();
   const GVec3 origin{};
   const SurfacePoint& sp0 = cache_->at(origin);
-  const double b0 = options_.b0World;
   // Candidates: every placement of every strut with its start node at the start point. A panel is
   // tried only if it is nearly tangent (the best fit always is), and satisfies the boundary rule.
   for (double tilt : {30.0, options_.maxTiltDeg}) {
@@ -160,7 +159,7 @@ void Grower::placeInitialPanel() {
       bool admissible = true;
       for (int j = 1; j < pl.corners && admissible; ++j) {
         const SurfacePoint& sp = cache_->at(pl.offset[j]);
-        admissible = !sp.onBoundary && sp.distance <= options_.maxNodeDistance * b0;
+        admissible = nodeVerdict(sp, options_, /*rimAllowed=*/false) == PruneReason::None;
       }
       if (admissible) ok.push_back(r);
     }
@@ -168,7 +167,9 @@ void Grower::placeInitialPanel() {
     double best = std::numeric_limits<double>::infinity();
     const SurfaceCache::CostRequest* pick = nullptr;
     for (const auto& r : ok) {
-      const double c = cache_->cost(origin, r.strut, r.placement);
+      const PanelFit f = cache_->fit(origin, r.strut, r.placement);
+      const double c = f.cost;
+      if (!panelAdmissible(f, options_)) continue;  // the boundary rule on the panel's samples
       if (c < best) {  // strict: ties keep the first (strut id, placement index) order
         best = c;
         pick = &r;

@@ -128,7 +128,7 @@ void SymmetricGrowth::placeInitialPanel(Grower& g) {
       bool admissible = true;
       for (int j = 1; j < pl.corners && admissible; ++j) {
         const SurfacePoint& sp = cache.at(pl.offset[j]);
-        admissible = !sp.onBoundary && sp.distance <= o.maxNodeDistance * o.b0World;
+        admissible = nodeVerdict(sp, o, /*rimAllowed=*/false) == PruneReason::None;
       }
       if (admissible) ok.push_back(r);
     }
@@ -136,6 +136,7 @@ void SymmetricGrowth::placeInitialPanel(Grower& g) {
     double best = std::numeric_limits<double>::infinity();
     const SurfaceCache::CostRequest* pick = nullptr;
     for (const auto& r : ok) {
+      if (!panelAdmissible(cache.fit(origin, r.strut, r.placement), o)) continue;  // samples too far from S
       const double c = cache.cost(origin, r.strut, r.placement) +
                        (1.0 - o.alpha) * strutFit(cache, origin, L.strutVector(Strut::fromId(r.strut)));
       if (c < best) {
