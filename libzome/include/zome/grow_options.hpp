@@ -56,9 +56,10 @@ struct GrowOptions {
   double maxNodeDistance = 0.6;
   /// Boundary rule for whole panels: every cost sample of a panel (corners, edge points and the
   /// inner grid, costSamples per edge) must lie within this distance of S (in b0), so panels do
-  /// not bridge concavities or overhang the rim far between admissible nodes. Default 0.7: the
-  /// report measures 4 samples per edge against the original input, which stays below 0.75.
-  double maxPanelDistance = 0.7;
+  /// not bridge concavities or overhang the rim far between admissible nodes. Default 0.6 (as
+  /// for nodes): the report measures 4 samples per edge against the original input, up to
+  /// 0.18 b0 more than the 2 per edge tested here (cow head at 500 faces: 0.88 with 0.7).
+  double maxPanelDistance = 0.6;
   /// Boundary rule: a new node whose projection lies on ∂S (beside or past the rim) is admissible
   /// only if it is within this distance of S (in b0), i.e. the model may overhang the rim by this
   /// much. 0 forbids any node past the rim. Default 0.35.

@@ -688,7 +688,7 @@ public:
       : cx_(cx), Z_(cx.Z), cache_(cx.cache), opt_(cx.opt), obs_(cx.obs), wantCandidates_(cx.wantCandidates),
         step_(cx.step), chain_(cx.chain), fresh_(cx.fresh), fillEdges_(cx.edges) {
     freshOwner_.assign(fresh_.size(), -1);
-    hardLimit_ = 4 * opt_.fillBudget;
+    hardLimit_ = opt_.fillBudget;  // also without any fill found: a safety net, not a search strategy
   }
 
   // The whole search. The first level's valid candidates are searched in waves (waveSize):
