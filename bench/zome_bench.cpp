@@ -24,9 +24,10 @@ namespace fs = std::filesystem;
 namespace {
 
 void usage() {
-  std::cout << "usage: zome_bench --meshes DIR [--faces N,N,...] [--only NAME] [--threads T] [--symmetric] [--out FILE.md]\n"
+  std::cout << "usage: zome_bench --meshes DIR [--faces N,N,...] [--tries K,K,...] [--only NAME] [--threads T] [--symmetric] [--out FILE.md]\n"
                "  Rationalizes every disk surface (*.obj *.off *.ply *.stl whose name contains 'disk') in DIR\n"
-               "  at each face count (default 500,1500) and prints a Markdown table; --out also writes it.\n"
+               "  at each face count (default 500,1500), once per number of tries (default 1,2: one try, and the\n"
+               "  default of `zome rationalize`), and prints one Markdown table per number of tries; --out also writes them.\n"
                "  --symmetric: each run also in symmetry mode (fitted plane, docs/symmetry.md), as a row 'NAME S1'\n"
                "  beside the free row; its 'valid' cell says whether the model is also exactly mirror-symmetric.\n";
 }
@@ -44,6 +45,7 @@ std::vector<double> parseList(const std::string& s) {
 int main(int argc, char** argv) {
   std::string meshes, out, only;
   std::vector<double> faces = {500, 1500};
+  std::vector<double> triesList = {1, 2};
   int threads = 0;
   bool symmetric = false;
   for (int i = 1; i < argc; ++i) {
@@ -59,6 +61,7 @@ int main(int argc, char** argv) {
       if (a == "--meshes") meshes = next();
       else if (a == "--faces") faces = parseList(next());
       else if (a == "--out") out = next();
+      else if (a == "--tries") triesList = parseList(next());
       else if (a == "--only") only = next();
       else if (a == "--threads") threads = std::stoi(next());
       else if (a == "--symmetric") symmetric = true;
@@ -83,76 +86,102 @@ int main(int argc, char** argv) {
   }
   std::sort(files.begin(), files.end());
 
-  std::ostringstream table;
-  table << "| model | target | faces | quad:tri | %r | %b | %y | time (s) | fixes | coverage | sheets | mean dist (b0) | max dist (b0) | valid |\n"
-        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  std::cout << table.str() << std::flush;
-  int failures = 0;
-  // Goals of the engine issue, counted over the rows (generated, so the verdict never goes stale).
+  // Goals of issue 11, counted over the rows of each table (generated, so the verdict never goes stale).
   struct Goal {
     const char* what;
     int met = 0, of = 0;
   };
-  Goal gTime500{"~500 faces in <= 10 s"}, gTime1500{"~1500 faces in <= 30 s"}, gCoverage{"coverage >= 95 %"},
-      gDistance{"mean distance <= 0.1 b0"}, gQuads{"quad:tri >= 1.5"}, gFixes{"no fixes"}, gValid{"valid"};
-  auto count = [](Goal& g, bool ok) {
-    ++g.of;
-    g.met += ok ? 1 : 0;
-  };
-  for (const fs::path& file : files) {
-    for (int run = 0; run < (symmetric ? 2 : 1) * (int)faces.size(); ++run) {
-      const double target = faces[run / (symmetric ? 2 : 1)];
-      const bool sym = symmetric && run % 2 == 1;
-      std::ostringstream row;
-      row << "| " << file.stem().string() << (sym ? " S1" : "") << " | " << target << " | ";
-      try {
-        const auto t0 = std::chrono::steady_clock::now();
-        zome::ReadOptions ro;
-        ro.requireDisk = true;
-        const zome::TriMesh mesh = zome::readSurface(file.string(), ro);
-        zome::RationalizeOptions opt;
-        opt.faces = target;
-        opt.grow.threads = threads;
-        opt.tries = 2;  // as `zome rationalize` (two orientations on the two cores)
-        opt.symmetry.enabled = sym;
-        const zome::RationalizeResult r = zome::rationalize(mesh, opt);
-        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const zome::CheckReport check = zome::checkModel(r.model);
-        const auto& s = check.stats;
-        char buf[512];
-        std::snprintf(buf, sizeof buf, "%zu | %.2f | %.0f | %.0f | %.0f | %.1f | %d | %.1f %% | %.2f | %.3f | %.3f | %s |",
-                      s.faces, s.quadTriRatio, s.percentRed, s.percentBlue, s.percentYellow, secs, r.stats.repairs,
-                      100 * r.metrics.coverage, r.metrics.sheets, r.metrics.meanDistance, r.metrics.maxDistance,
-                      !check.ok() ? "NO" : !sym ? "yes" : zome::nodeSetIsMirrorSymmetric(r.model) ? "yes, symmetric" : "NOT symmetric");
-        row << buf;
-        if (!check.ok() || (sym && !zome::nodeSetIsMirrorSymmetric(r.model))) ++failures;
-        if (target <= 700) count(gTime500, secs <= 10);
-        if (target >= 1200 && target <= 1800) count(gTime1500, secs <= 30);
-        count(gCoverage, r.metrics.coverage >= 0.95);
-        count(gDistance, r.metrics.meanDistance <= 0.1);
-        count(gQuads, s.quadTriRatio >= 1.5);
-        count(gFixes, r.stats.repairs == 0);
-        count(gValid, check.ok());
-      } catch (const std::exception& e) {
-        row << "error: " << e.what() << " | | | | | | | | | | | |";
-        ++failures;
+  int failures = 0;
+  std::ostringstream doc;
+  for (const double triesD : triesList) {
+    const int tries = (int)triesD;
+    std::ostringstream table;
+    table << "\n### " << (tries == 1 ? "One try (`--tries 1`)" : ("`--tries " + std::to_string(tries) + "`" + (tries == 2 ? " (the default)" : "")))
+          << "\n\n| model | target | faces | faces error | quad:tri | %r | %b | %y | time (s) | fixes | panels removed | holes | coverage | sheets | mean dist (b0) | max dist (b0) | budget hits | valid |\n"
+          << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    std::cout << table.str() << std::flush;
+    Goal gHoles{"no holes (no front node finished farther than 2 b0 from the rim)"}, gCoverage{"coverage >= 98 %"},
+        gMax{"max distance <= 0.75 b0"}, gMean{"mean distance <= 0.10 b0"}, gQuads{"quad:tri >= 1.5"},
+        gTime500{"~500 faces in <= 3 s"}, gTime1500{"~1500 faces in <= 10 s"}, gFaces{"faces within +-10 % of --faces"},
+        gValid{"valid"};
+    for (const fs::path& file : files) {
+      for (int run = 0; run < (symmetric ? 2 : 1) * (int)faces.size(); ++run) {
+        const double target = faces[run / (symmetric ? 2 : 1)];
+        const bool sym = symmetric && run % 2 == 1;
+        std::ostringstream row;
+        row << "| " << file.stem().string() << (sym ? " S1" : "") << " | " << target << " | ";
+        try {
+          const auto t0 = std::chrono::steady_clock::now();
+          zome::ReadOptions ro;
+          ro.requireDisk = true;
+          const zome::TriMesh mesh = zome::readSurface(file.string(), ro);
+          zome::RationalizeOptions opt;
+          opt.faces = target;
+          opt.grow.threads = threads;
+          opt.tries = tries;
+          opt.symmetry.enabled = sym;
+          const zome::RationalizeResult r = zome::rationalize(mesh, opt);
+          const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          const zome::CheckReport check = zome::checkModel(r.model);
+          const auto& s = check.stats;
+          const double facesError = 100.0 * ((double)s.faces - target) / target;
+          char buf[640];
+          std::snprintf(buf, sizeof buf,
+                        "%zu | %+.1f %% | %.2f | %.0f | %.0f | %.0f | %.1f | %d | %d | %d | %.1f %% | %.2f | %.3f | %.3f | %ld | %s |",
+                        s.faces, facesError, s.quadTriRatio, s.percentRed, s.percentBlue, s.percentYellow, secs,
+                        r.stats.repairs, r.stats.panelsRemoved, r.stats.finishedInterior, 100 * r.metrics.coverage,
+                        r.metrics.sheets, r.metrics.meanDistance, r.metrics.maxDistance, r.stats.budgetExhausted,
+                        !check.ok() ? "NO" : !sym ? "yes" : zome::nodeSetIsMirrorSymmetric(r.model) ? "yes, symmetric" : "NOT symmetric");
+          row << buf;
+          if (!check.ok() || (sym && !zome::nodeSetIsMirrorSymmetric(r.model))) ++failures;
+          auto count = [](Goal& g, bool ok) {
+            ++g.of;
+            g.met += ok ? 1 : 0;
+          };
+          count(gHoles, r.stats.finishedInterior == 0);
+          count(gCoverage, r.metrics.coverage >= 0.98);
+          count(gMax, r.metrics.maxDistance <= 0.75);
+          count(gMean, r.metrics.meanDistance <= 0.10);
+          count(gQuads, s.quadTriRatio >= 1.5);
+          if (target <= 700) count(gTime500, secs <= 3);
+          if (target >= 1200 && target <= 1800) count(gTime1500, secs <= 10);
+          count(gFaces, std::abs(facesError) <= 10);
+          count(gValid, check.ok());
+        } catch (const std::exception& e) {
+          row << "error: " << e.what() << " | | | | | | | | | | | | | | | |";
+          ++failures;
+        }
+        std::cout << row.str() << "\n" << std::flush;
+        table << row.str() << "\n";
       }
-      std::cout << row.str() << "\n" << std::flush;
-      table << row.str() << "\n";
     }
+    doc << table.str() << "\nGoals of issue 11 met (rows of this table):\n\n";
+    for (const Goal* g : {&gHoles, &gCoverage, &gMax, &gMean, &gQuads, &gTime500, &gTime1500, &gFaces, &gValid})
+      if (g->of > 0) doc << "- " << g->what << ": " << g->met << " of " << g->of << "\n";
   }
   if (!out.empty()) {
-    std::ostringstream doc;
-    doc << "# Benchmark (paper Table 1 on the bundled surfaces)\n\n"
-        << "Reproduce: `cmake --build build/release --target bench` (runs `build/release/bench/zome_bench --meshes "
-           "data --out docs/benchmark.md`).\n"
-        << "Default options of `zome rationalize` (two tries in parallel). Wall-clock seconds of the whole pipeline "
-           "per model on the 2-core development machine; `fixes` = deadlock repairs; coverage = share of the original surface within b0/2 of the model; sheets = panel area projected onto the surface "
-           "/ covered surface area (1 = one sheet; more = the model lies over itself); `valid` = `zome check` verdict.\n\n"
-        << table.str() << "\nGoals of the engine issue met (rows):\n\n";
-    for (const Goal* g : {&gTime500, &gTime1500, &gCoverage, &gDistance, &gQuads, &gFixes, &gValid})
-      if (g->of > 0) doc << "- " << g->what << ": " << g->met << " of " << g->of << "\n";
-    zome::io::writeFileAtomically(out, doc.str());
+    // The sections after the generated tables (e.g. the viewer's frame rate) are kept.
+    std::string kept;
+    {
+      std::ifstream in(out);
+      std::stringstream old;
+      old << in.rdbuf();
+      const std::string text = old.str();
+      const size_t at = text.find("\n## ");
+      if (at != std::string::npos) kept = text.substr(at);
+    }
+    std::ostringstream head;
+    head << "# Benchmark (paper Table 1 on the bundled surfaces)\n\n"
+         << "Reproduce: `cmake --build build/release --target bench` (runs `build/release/bench/zome_bench --meshes "
+            "data --out docs/benchmark.md`).\n"
+         << "Default options of `zome rationalize` but the number of tries, once with one try and once with the "
+            "default. Wall-clock seconds of the whole pipeline per model on the 2-core development machine; `faces "
+            "error` = faces against `--faces`; `fixes` = deadlock repairs (the paper's Table 1), `panels removed` by "
+            "them; `holes` = front nodes finished farther than 2 b0 from the rim (a failed fill that is not where "
+            "the model ends; docs/engine.md); coverage = share of the original surface within b0/2 of the model; "
+            "sheets = panel area projected onto the surface / covered surface area (1 = one sheet); `budget hits` = "
+            "fills whose search reached its safety budget; `valid` = `zome check` verdict.\n";
+    zome::io::writeFileAtomically(out, head.str() + doc.str() + kept);
   }
   return failures == 0 ? 0 : 1;
 }
