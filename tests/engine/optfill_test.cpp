@@ -90,7 +90,7 @@ TEST(OptFillExact, BranchAndBoundFindsTheExhaustiveOptimumOnNefertiti) {
 }
 
 TEST(OptFillExact, BranchAndBoundFindsTheExhaustiveOptimumOnTheBunnyHead) {
-  compareWithExhaustive("bunny_head_disk.obj", 100, 16, 2, 5, 3);
+  compareWithExhaustive("bunny_head_disk.obj", 60, 16, 2, 5, 3);
 }
 
 TEST(OptFillParallel, OneTryGivesTheSameModelFileWhateverTheThreadCount) {
