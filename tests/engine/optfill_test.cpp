@@ -95,6 +95,10 @@ TEST(OptFillExact, BranchAndBoundFindsTheExhaustiveOptimumOnSuzanne) {
   compareWithExhaustive("suzanne_face_disk.obj", 60, 10, 2, 5, 5);
 }
 
+TEST(OptFillExact, BranchAndBoundFindsTheExhaustiveOptimumOnTheBunnyHead) {
+  compareWithExhaustive("bunny_head_disk.obj", 60, 16, 2, 5, 3);
+}
+
 TEST(OptFillParallel, OneTryGivesTheSameModelFileWhateverTheThreadCount) {
   // The first level's subtrees run on two threads; the waves and their merge order are fixed.
   const TriMesh input = readSurface(mesh("nefertiti_disk.off"));
