@@ -18,6 +18,11 @@
 
 namespace zome {
 
+/// Why a run stopped.
+enum class StopReason { Running, Done, TimeLimit, StepLimit, Cancelled };
+/// "" (running), "done", "time limit", "step limit", "cancelled": the report's and observers' words.
+const char* stopReasonName(StopReason r);
+
 struct GrowOptions {
   /// World length of a b0 strut (centre to centre). Required (> 0); no default scale is guessed.
   double b0World = 0.0;
@@ -49,6 +54,12 @@ struct GrowOptions {
   /// Boundary rule: a new node is admissible only if its distance to S is at most this (in b0).
   /// Default 0.6 (0.75 leaves the model rougher, 0.5 and less leave more holes on rough S).
   double maxNodeDistance = 0.6;
+  /// Boundary rule for whole panels: every cost sample of a panel (corners, edge points and the
+  /// inner grid, costSamples per edge) must lie within this distance of S (in b0), so panels do
+  /// not bridge concavities or overhang the rim far between admissible nodes. Default 0.6 (as
+  /// for nodes): the report measures 4 samples per edge against the original input, up to
+  /// 0.18 b0 more than the 2 per edge tested here (cow head at 500 faces: 0.88 with 0.7).
+  double maxPanelDistance = 0.6;
   /// Boundary rule: a new node whose projection lies on ∂S (beside or past the rim) is admissible
   /// only if it is within this distance of S (in b0), i.e. the model may overhang the rim by this
   /// much. 0 forbids any node past the rim. Default 0.35.
@@ -106,7 +117,7 @@ struct GrowStats {
   long costEvaluations = 0;       ///< panel costs computed (cache misses)
   long projections = 0;           ///< node projections computed (cache misses)
   double seconds = 0;             ///< wall clock spent in step()
-  std::string stopReason;         ///< "done", "time limit", "step limit", "cancelled" (empty while running)
+  StopReason stopReason = StopReason::Running;  ///< why run() stopped (Running while it runs or before)
   nlohmann::json toJson() const;
 };
 

@@ -20,9 +20,6 @@
 namespace zome {
 
 namespace {
-// Largest deletion of one repair, per level (docs/engine.md, "Deadlocks and repair").
-constexpr int kRepairPanelsPerLevel = 8;
-
 double now() {
   using namespace std::chrono;
   return duration<double>(steady_clock::now().time_since_epoch()).count();
@@ -141,7 +138,6 @@ void Grower::placeInitialPanel() {
   const PanelTable& T = PanelTable::instance();
   const GVec3 origin{};
   const SurfacePoint& sp0 = cache_->at(origin);
-  const double b0 = options_.b0World;
   // Candidates: every placement of every strut with its start node at the start point. A panel is
   // tried only if it is nearly tangent (the best fit always is), and satisfies the boundary rule.
   for (double tilt : {30.0, options_.maxTiltDeg}) {
@@ -164,7 +160,7 @@ void Grower::placeInitialPanel() {
       bool admissible = true;
       for (int j = 1; j < pl.corners && admissible; ++j) {
         const SurfacePoint& sp = cache_->at(pl.offset[j]);
-        admissible = !sp.onBoundary && sp.distance <= options_.maxNodeDistance * b0;
+        admissible = nodeVerdict(sp, options_, /*rimAllowed=*/false) == PruneReason::None;
       }
       if (admissible) ok.push_back(r);
     }
@@ -172,7 +168,9 @@ void Grower::placeInitialPanel() {
     double best = std::numeric_limits<double>::infinity();
     const SurfaceCache::CostRequest* pick = nullptr;
     for (const auto& r : ok) {
-      const double c = cache_->cost(origin, r.strut, r.placement);
+      const PanelFit f = cache_->fit(origin, r.strut, r.placement);
+      const double c = f.cost;
+      if (!panelAdmissible(f, options_)) continue;  // the boundary rule on the panel's samples
       if (c < best) {  // strict: ties keep the first (strut id, placement index) order
         best = c;
         pick = &r;
@@ -299,7 +297,7 @@ bool Grower::repair(const std::vector<int>& segment) {
   ++stats_.repairs;
   stats_.panelsRemoved += (int)removed.size();
   RepairRecord rec;
-  rec.step = stats_.steps;
+  rec.step = stats_.steps - 1;  // the step whose fill deadlocked
   rec.where = transform_.apply(c);
   rec.radius = radius * transform_.scale;
   rec.level = level;
@@ -324,7 +322,7 @@ bool Grower::repair(const std::vector<int>& segment) {
     }
   if (observer_) {
     RepairEvent e;
-    e.step = stats_.steps;
+    e.step = rec.step;
     e.repair = stats_.repairs;
     e.where = rec.where;
     e.radius = rec.radius;
@@ -566,22 +564,22 @@ void Grower::replay(const std::vector<StepRecord>& steps) {
 
 void Grower::run(const RunLimits& limits) {
   const double t0 = now();
-  stats_.stopReason.clear();
+  stats_.stopReason = StopReason::Running;
   while (true) {
     if ((limits.cancel && limits.cancel->load()) || (observer_ && observer_->cancelRequested())) {
-      stats_.stopReason = "cancelled";
+      stats_.stopReason = StopReason::Cancelled;
       break;
     }
     if (limits.timeLimitSeconds > 0 && now() - t0 >= limits.timeLimitSeconds) {
-      stats_.stopReason = "time limit";
+      stats_.stopReason = StopReason::TimeLimit;
       break;
     }
     if (limits.maxSteps > 0 && stats_.steps >= limits.maxSteps) {
-      stats_.stopReason = "step limit";
+      stats_.stopReason = StopReason::StepLimit;
       break;
     }
     if (!step()) {
-      stats_.stopReason = "done";
+      stats_.stopReason = StopReason::Done;
       break;
     }
   }
@@ -593,7 +591,7 @@ void Grower::run(const RunLimits& limits) {
     e.frontSize = Z_.frontSize();
     e.fixes = stats_.repairs;
     e.elapsed = stats_.seconds;
-    observer_->finished(e, stats_.stopReason);
+    observer_->finished(e, stopReasonName(stats_.stopReason));
   }
 }
 

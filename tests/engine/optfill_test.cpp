@@ -1,0 +1,254 @@
+// OptFill's own decisions: the branch and bound against the exhaustive search on segments of
+// real surfaces, and the parallel search against the sequential one.
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "analytic_surfaces.hpp"
+#include "zome/grower.hpp"
+#include "zome/io/model_json.hpp"
+#include "zome/mesh_io.hpp"
+#include "zome/optfill.hpp"
+#include "zome/rationalize.hpp"
+#include "zome/session.hpp"
+#include "zome/surface.hpp"
+
+using namespace zome;
+
+namespace {
+
+std::string mesh(const std::string& name) { return std::string(ZOME_MESHES) + "/" + name; }
+
+std::set<std::vector<GVec3>> panelSet(const FillResult& r) {
+  std::set<std::vector<GVec3>> s;
+  for (const PlannedPanel& p : r.panels) s.insert(p.corners);
+  return s;
+}
+
+double seconds(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Grows `steps` steps on a real surface at a coarse scale, then compares optFill with the
+// exhaustive enumeration on every front segment of at most `maxInner` inner nodes.
+void compareWithExhaustive(const std::string& name, double faces, int steps, int maxInner, int maxDepth,
+                           int wantCompared) {
+  const TriMesh input = readSurface(mesh(name));
+  RationalizeOptions ro;
+  ro.faces = faces;
+  Session session(input, ro);
+  GrowOptions o;
+  o.b0World = session.b0World();
+  o.start = session.startPoint();
+  o.maxDepth = maxDepth;
+  Grower g(session.surface(), o);
+  for (int i = 0; i < steps; ++i) ASSERT_TRUE(g.step());
+  CostOptions co;
+  co.alpha = o.alpha;
+  co.samplesPerEdge = o.costSamples;
+  SurfaceCache cache(session.surface(), g.transform(), o.b0World, co);
+  int compared = 0, found = 0;
+  long bbCandidates = 0, allCandidates = 0;
+  double bbSeconds = 0, allSeconds = 0;
+  std::set<std::vector<int>> seen;
+  for (int v : g.state().frontLoop()) {
+    const std::vector<int> seg = g.segmentFor(v);
+    if ((int)seg.size() - 2 > maxInner || !seen.insert(seg).second || compared >= wantCompared) continue;
+    auto t0 = std::chrono::steady_clock::now();
+    const FillResult bb = optFill(g.state(), seg, cache, o);
+    bbSeconds += seconds(t0);
+    t0 = std::chrono::steady_clock::now();
+    GrowOptions capped = o;
+    capped.fillBudget = 150000;  // the exhaustive search of a larger segment takes minutes
+    const FillResult all = optFillExhaustive(g.state(), seg, cache, capped);
+    allSeconds += seconds(t0);
+    std::cout << "[ info ] segment at " << v << " (" << seg.size() - 2 << " inner): " << bb.candidates << " vs "
+              << all.candidates << (all.budgetExhausted ? " (capped, skipped)" : "") << "\n";
+    if (all.budgetExhausted) continue;
+    ++compared;
+    bbCandidates += bb.candidates;
+    allCandidates += all.candidates;
+    EXPECT_FALSE(bb.budgetExhausted || bb.branchingCut) << name << " segment at node " << v;
+    ASSERT_EQ(bb.found, all.found) << name << " segment at node " << v;
+    if (!all.found) continue;
+    ++found;
+    // The same panels summed in another order: equal up to rounding.
+    EXPECT_NEAR(bb.cost, all.cost, 1e-12 * all.cost) << name << " segment at node " << v;
+    EXPECT_EQ(panelSet(bb), panelSet(all)) << name << " segment at node " << v << ": another winner";
+    EXPECT_LT(bb.candidates, all.candidates);
+  }
+  EXPECT_GE(compared, wantCompared) << name;
+  EXPECT_GE(found, wantCompared - 1) << name;
+  std::cout << "[ info ] " << name << ", depth " << maxDepth << ": " << compared << " segments (" << found
+            << " fillable); branch and bound " << bbCandidates << " candidates, " << bbSeconds << " s; exhaustive "
+            << allCandidates << " candidates, " << allSeconds << " s\n";
+}
+
+TEST(OptFillExact, BranchAndBoundFindsTheExhaustiveOptimumOnNefertiti) {
+  compareWithExhaustive("nefertiti_disk.off", 60, 12, 2, 5, 3);
+}
+
+TEST(OptFillExact, BranchAndBoundFindsTheExhaustiveOptimumOnSuzanne) {
+  compareWithExhaustive("suzanne_face_disk.obj", 60, 10, 2, 5, 5);
+}
+
+TEST(OptFillExact, BranchAndBoundFindsTheExhaustiveOptimumOnTheBunnyHead) {
+  compareWithExhaustive("bunny_head_disk.obj", 60, 16, 2, 5, 3);
+}
+
+TEST(OptFillParallel, OneTryGivesTheSameModelFileWhateverTheThreadCount) {
+  // The first level's subtrees run on two threads; the waves and their merge order are fixed.
+  const TriMesh input = readSurface(mesh("nefertiti_disk.off"));
+  RationalizeOptions ro;
+  ro.faces = 80;
+  ro.tries = 1;
+  ro.grow.threads = 1;
+  const RationalizeResult one = rationalize(input, ro);
+  ro.grow.threads = 2;
+  const RationalizeResult two = rationalize(input, ro);
+  EXPECT_EQ(io::modelToText(one.model), io::modelToText(two.model));
+  EXPECT_EQ(one.stats.candidates, two.stats.candidates);
+  EXPECT_EQ(one.stats.pruned, two.stats.pruned);
+  EXPECT_EQ(one.stats.costEvaluations, two.stats.costEvaluations);
+  EXPECT_EQ(one.stats.projections, two.stats.projections);
+  EXPECT_GT(one.stats.fills, 30);
+}
+
+}  // namespace
+
+namespace {
+
+// Every complete fill an exhaustive search reaches, with its raw and penalised cost.
+struct Completions : Observer {
+  bool wantsCandidates() const override { return true; }
+  void fillCompleted(const CompletedFillEvent& e) override { fills.push_back(e); }
+  std::vector<CompletedFillEvent> fills;
+};
+
+// A curved patch (sphere radius 4 b0) grown for `steps` steps.
+struct CapGrowth {
+  zome::test::SphericalCap cap{4.0, 1.2};
+  GrowOptions o = [] {
+    GrowOptions x;
+    x.b0World = 1.0;
+    return x;
+  }();
+  Grower g{cap, o};
+  SurfaceCache cache{cap, g.transform(), o.b0World, [&] {
+                       CostOptions c;
+                       c.alpha = o.alpha;
+                       c.samplesPerEdge = o.costSamples;
+                       return c;
+                     }()};
+  explicit CapGrowth(int steps) {
+    for (int i = 0; i < steps; ++i) EXPECT_TRUE(g.step());
+  }
+};
+
+}  // namespace
+
+TEST(OptFillDecisions, ThePointyPenaltyChangesTheWinnerOnACurvedPatch) {
+  // Paper §3.3.1: Cost(F) ← Cost(F) · f(Amin) · f(Amax). The factor multiplies the summed panel
+  // cost, so on a plane (flat panels cost 0) it never acts; on a curved patch it does: here some
+  // segment's cheapest fill by raw cost has a pointy front (penalty > 1), and the search picks
+  // another, cheaper once penalised.
+  CapGrowth c(8);
+  GrowOptions o = c.o;
+  o.maxDepth = 3;
+  int changed = 0, segments = 0;
+  std::set<std::vector<int>> seen;
+  for (int v : c.g.state().frontLoop()) {
+    const std::vector<int> seg = c.g.segmentFor(v);
+    if (!seen.insert(seg).second) continue;
+    Completions all;
+    const FillResult ex = optFillExhaustive(c.g.state(), seg, c.cache, o, &all);
+    if (!ex.found || ex.budgetExhausted) continue;
+    ++segments;
+    const auto byRaw = std::min_element(all.fills.begin(), all.fills.end(),
+                                        [](const auto& a, const auto& b) { return a.rawCost < b.rawCost; });
+    const auto byCost = std::min_element(all.fills.begin(), all.fills.end(),
+                                         [](const auto& a, const auto& b) { return a.cost < b.cost; });
+    const FillResult bb = optFill(c.g.state(), seg, c.cache, o);
+    ASSERT_TRUE(bb.found);
+    EXPECT_NEAR(bb.cost, byCost->cost, 1e-12 * byCost->cost) << "the winner is the cheapest penalised fill";
+    if (byRaw->rawCost < byCost->rawCost) {  // the penalty decided
+      ++changed;
+      EXPECT_GT(byRaw->penalty, 1.0);
+      EXPECT_GT(byRaw->cost, byCost->cost);
+      EXPECT_GT(bb.rawCost, byRaw->rawCost) << "the winner is not the cheapest by raw cost";
+    }
+  }
+  EXPECT_GT(segments, 3);
+  EXPECT_GT(changed, 0) << "no segment where the pointy penalty changed the winner";
+  std::cout << "[ info ] " << segments << " segments, the penalty changed the winner on " << changed << "\n";
+}
+
+TEST(OptFillDecisions, ThePenaltyNeverActsOnAPlane) {
+  // The same factor on a plane: every flat fill costs 0, so 0 · f = 0 and the winner is the first
+  // zero-cost fill in search order, pointy or not.
+  zome::test::PlaneDisk plane(20.0);
+  GrowOptions o;
+  o.b0World = 1.0;
+  Grower g(plane, o);
+  for (int i = 0; i < 6; ++i) ASSERT_TRUE(g.step());
+  SurfaceCache cache(plane, g.transform(), o.b0World, CostOptions{});
+  int found = 0;
+  for (int v : g.state().frontLoop()) {
+    const FillResult r = optFill(g.state(), g.segmentFor(v), cache, o);
+    if (!r.found) continue;
+    ++found;
+    EXPECT_EQ(r.cost, 0.0);
+    EXPECT_EQ(r.rawCost, 0.0);
+  }
+  EXPECT_GT(found, 3);
+}
+
+TEST(OptFillDecisions, ConcaveMultiNodeSegmentsAndClosuresOnACurvedPatch) {
+  // Grown on the cap, every fill of a concave segment with several inner nodes covers all of
+  // them (committed, each inner node leaves the front and Z stays a disk), and some winners close
+  // two notches with one quad (a closure covering two inner nodes).
+  CapGrowth c(0);
+  GrowOptions o = c.o;
+  int multi = 0, twoNotchQuads = 0, multiClosures = 0;
+  for (int step = 0; step < 120 && c.g.step(); ++step) {
+    for (int v : c.g.state().frontLoop()) {
+      SegmentKind kind;
+      const std::vector<int> seg = c.g.segmentFor(v, &kind);
+      const int inner = (int)seg.size() - 2;
+      if (kind != SegmentKind::Concave || inner < 2) continue;
+      const FillResult r = optFill(c.g.state(), seg, c.cache, o);
+      if (!r.found) continue;
+      ++multi;
+      // Commit to a copy: every inner node leaves the front, the segment ends stay, a disk.
+      FrontMesh Z = c.g.state();
+      for (const PlannedPanel& p : r.panels) Z.addPanel(p.corners, p.panelClass);
+      EXPECT_TRUE(Z.isDisk());
+      for (int i = 1; i <= inner; ++i) EXPECT_FALSE(Z.onFront(seg[i])) << "inner node " << i << " not covered";
+      EXPECT_TRUE(Z.onFront(seg.front()));
+      EXPECT_TRUE(Z.onFront(seg.back()));
+      // A closure over two notches: a panel with the consecutive segment nodes u_j, u_(j+1),
+      // u_(j+2), u_j and u_(j+1) inner. Any corner that is a node of Z is the anchor, corner 1 or
+      // the closure tail (else the topology rule prunes it), so this is a tail of two corners: the
+      // panel covers u_j and u_(j+1) at once, and it is a quad (a triangle's tail has one corner).
+      for (const PlannedPanel& p : r.panels) {
+        auto has = [&](int i) {
+          return std::find(p.corners.begin(), p.corners.end(), c.g.state().position(seg[i])) != p.corners.end();
+        };
+        for (int j = 1; j + 1 <= inner; ++j)
+          if (has(j) && has(j + 1) && has(j + 2)) {
+            ++multiClosures;
+            EXPECT_EQ(p.corners.size(), 4u);
+            if (p.corners.size() == 4) ++twoNotchQuads;
+          }
+      }
+    }
+  }
+  EXPECT_GT(multi, 5);
+  EXPECT_GT(multiClosures, 0);
+  EXPECT_GT(twoNotchQuads, 0);
+  std::cout << "[ info ] " << multi << " multi-node concave fills, " << twoNotchQuads
+            << " quads closing two notches\n";
+}
