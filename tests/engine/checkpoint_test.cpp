@@ -26,7 +26,7 @@ std::string modelText(const Grower& g) {
 }  // namespace
 
 TEST(Checkpoint, ReplayedGrowerEqualsTheOriginalAtTheStopAndAtTheEnd) {
-  // The first setting of repairing_growth.hpp's list: repairs at steps 47, 65, 66 and 69 (and later).
+  // The first setting of repairing_growth.hpp's list: a narrow search that deadlocks and repairs.
   test::PlaneDisk disk{4.0};
   GrowOptions o;
   o.b0World = 1.0;
@@ -35,7 +35,16 @@ TEST(Checkpoint, ReplayedGrowerEqualsTheOriginalAtTheStopAndAtTheEnd) {
   o.maxNodeDistance = 100;
   o.rimOverhang = 100;
   o.maxRepairs = 12;
-  const long stop = 56, end = 70;
+  // Stop between the first and the last repair of an uninterrupted reference growth.
+  const long end = 300;
+  Grower ref(disk, o);
+  RunLimits all;
+  all.maxSteps = end;
+  ref.run(all);
+  ASSERT_GE(ref.repairs().size(), 2u) << "this setting no longer repairs twice: choose another";
+  const long firstRepair = ref.repairs().front().step, lastRepair = ref.repairs().back().step;
+  ASSERT_LT(firstRepair + 1, lastRepair);
+  const long stop = (firstRepair + lastRepair) / 2;
 
   StepLog log;
   Grower first(disk, o);
@@ -43,7 +52,7 @@ TEST(Checkpoint, ReplayedGrowerEqualsTheOriginalAtTheStopAndAtTheEnd) {
   RunLimits limits;
   limits.maxSteps = stop;
   first.run(limits);
-  EXPECT_EQ(first.stats().stopReason, "step limit");
+  EXPECT_EQ(first.stats().stopReason, StopReason::StepLimit);
   ASSERT_GE(first.stats().repairs, 1) << "the replayed part should hold a repair";
 
   // Through the file format, then replayed.
@@ -74,7 +83,8 @@ TEST(Checkpoint, ReplayedGrowerEqualsTheOriginalAtTheStopAndAtTheEnd) {
   ASSERT_GE(replayedRepairs, 1);  // the replay repaired (through Grower::repair, not from the log)
   EXPECT_GT(resumed.stats().repairs, replayedRepairs);  // more repairs after the stop
   EXPECT_EQ(modelText(resumed), modelText(first));
-  EXPECT_EQ(resumed.stats().stopReason, "step limit");
+  EXPECT_EQ(modelText(resumed), modelText(ref));
+  EXPECT_EQ(resumed.stats().stopReason, ref.stats().stopReason);
 }
 
 TEST(Checkpoint, ALogOfAnotherRunIsRefused) {
