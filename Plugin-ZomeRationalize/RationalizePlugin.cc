@@ -715,7 +715,7 @@ void RationalizePlugin::showResult(int modelId) {
           .arg(res.metrics.meanDistance, 0, 'f', 3)
           .arg(res.metrics.sheets, 0, 'f', 2)
           .arg(rep["fixes"].get<int>())
-          .arg(QString::fromStdString(res.stats.stopReason))
+          .arg(QString(zome::stopReasonName(res.stats.stopReason)))
           .arg(res.chosenTry)
           .arg(r->growth->tries());
   if (toolbox_) {
