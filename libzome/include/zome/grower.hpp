@@ -32,6 +32,8 @@ struct RepairRecord {
   double radius = 0;                               ///< world radius
   int level = 1;                                   ///< multiplier of the longest strut
   int panelsRemoved = 0;
+  /// {"step", "where", "radius", "level", "panelsRemoved"}: the model's and the report's record.
+  nlohmann::json toJson() const;
 };
 
 class Grower {

@@ -92,7 +92,4 @@ Eigen::Matrix3d tryRotation(int k);
 /// How a try is ranked: coverage − 0.25 · mean distance (in b0).
 double tryScore(const ErrorMetrics& metrics);
 
-/// Sum of triangle areas of a mesh (world units²).
-double meshArea(const TriMesh& mesh);
-
 }  // namespace zome

@@ -14,4 +14,7 @@ struct TriMeshTraits : public OpenMesh::DefaultTraitsDouble {
 };
 using TriMesh = OpenMesh::TriMesh_ArrayKernelT<TriMeshTraits>;
 
+/// Sum of triangle areas of a mesh (world units²); the one copy (src/mesh/surface.cpp).
+double meshArea(const TriMesh& mesh);
+
 }  // namespace zome

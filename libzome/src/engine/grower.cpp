@@ -9,6 +9,7 @@
 #include <omp.h>
 #endif
 
+#include "zome/angles.hpp"
 #include "zome/error.hpp"
 #include "zome/optfill.hpp"
 #include "zome/panels.hpp"
@@ -141,7 +142,7 @@ void Grower::placeInitialPanel() {
   // Candidates: every placement of every strut with its start node at the start point. A panel is
   // tried only if it is nearly tangent (the best fit always is), and satisfies the boundary rule.
   for (double tilt : {30.0, options_.maxTiltDeg}) {
-    const double cosTilt = std::cos(tilt * M_PI / 180.0);
+    const double cosTilt = std::cos(tilt * kDegToRad);
     std::vector<SurfaceCache::CostRequest> req;
     std::vector<GVec3> pts;
     for (int s = 0; s < kNumStruts; ++s) {
@@ -516,6 +517,14 @@ void Grower::run(const RunLimits& limits) {
   }
 }
 
+nlohmann::json RepairRecord::toJson() const {
+  return {{"step", step},
+          {"where", {where.x(), where.y(), where.z()}},
+          {"radius", radius},
+          {"level", level},
+          {"panelsRemoved", panelsRemoved}};
+}
+
 ZomeModel Grower::model() const {
   ZomeModel m;
   m.transform = transform_;
@@ -535,12 +544,7 @@ ZomeModel Grower::model() const {
     classes.push_back(f.panelClass);
   }
   nlohmann::json reps = nlohmann::json::array();
-  for (const RepairRecord& r : repairs_)
-    reps.push_back({{"step", r.step},
-                    {"where", {r.where.x(), r.where.y(), r.where.z()}},
-                    {"radius", r.radius},
-                    {"level", r.level},
-                    {"panelsRemoved", r.panelsRemoved}});
+  for (const RepairRecord& r : repairs_) reps.push_back(r.toJson());
   // No timings in the model: same input and options give a byte-identical file.
   nlohmann::json stats = stats_.toJson();
   stats.erase("seconds");

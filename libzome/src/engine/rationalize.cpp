@@ -40,18 +40,6 @@ nlohmann::json RationalizeOptions::toJson() const {
   return j;
 }
 
-double meshArea(const TriMesh& mesh) {
-  double a = 0;
-  for (auto f : mesh.faces()) {
-    auto h = mesh.halfedge_handle(f);
-    const auto p0 = mesh.point(mesh.from_vertex_handle(h));
-    const auto p1 = mesh.point(mesh.to_vertex_handle(h));
-    const auto p2 = mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)));
-    a += 0.5 * ((p1 - p0) % (p2 - p0)).norm();
-  }
-  return a;
-}
-
 Eigen::Matrix3d tryRotation(int k) {
   // Try 0 keeps the given orientation; the others turn the lattice about a fixed axis that is no
   // symmetry axis of the node, by multiples of 0.7 rad (never a multiple of 2π), so no try is a

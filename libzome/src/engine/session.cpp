@@ -583,12 +583,7 @@ const RationalizeResult& Growth::finish() {
   const Eigen::Matrix3d& R = best.options.rotation;
   for (int r = 0; r < 3; ++r) params["rotation"].push_back({R(r, 0), R(r, 1), R(r, 2)});
   nlohmann::json repairs = nlohmann::json::array();
-  for (const RepairRecord& r : best.repairs)
-    repairs.push_back({{"step", r.step},
-                       {"where", {r.where.x(), r.where.y(), r.where.z()}},
-                       {"radius", r.radius},
-                       {"level", r.level},
-                       {"panelsRemoved", r.panelsRemoved}});
+  for (const RepairRecord& r : best.repairs) repairs.push_back(r.toJson());
   nlohmann::json& rep = result.report;
   rep["faces"] = st.faces;
   rep["triangles"] = st.triangles;

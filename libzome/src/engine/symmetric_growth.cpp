@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "zome/angles.hpp"
 #include "zome/error.hpp"
 #include "zome/geometry.hpp"
 #include "zome/optfill.hpp"
@@ -106,7 +107,7 @@ void SymmetricGrowth::placeInitialPanel(Grower& g) {
   // x > 0 side: the panel cost plus the strut's fit to S ∩ Σ, the smallest wins (ties: strut id,
   // placement index).
   for (double tilt : {30.0, o.maxTiltDeg}) {
-    const double cosTilt = std::cos(tilt * M_PI / 180.0);
+    const double cosTilt = std::cos(tilt * kDegToRad);
     std::vector<SurfaceCache::CostRequest> req;
     std::vector<GVec3> pts;
     for (int s : inPlaneStruts()) {

@@ -1,5 +1,6 @@
 // Symmetry mode, the exact side: which Zome planes are lattice mirrors, the aligned orientation,
 // and the merge of a half model with its mirror image (docs/symmetry.md).
+#include "zome/angles.hpp"
 #include "zome/symmetry.hpp"
 
 #include <algorithm>
@@ -252,7 +253,7 @@ nlohmann::json SymmetrySetup::report(const ZomeModel& model, double b0World) con
           {"residual", residual},
           {"residualUnit", "RMS distance of the mirrored surface to the surface / bounding-box diagonal"},
           {"sectionLength", section.length()},
-          {"inPlaneAngleDeg", angle * 180.0 / M_PI},
+          {"inPlaneAngleDeg", angle * kRadToDeg},
           {"chainNodes", chain},
           {"chainDistanceMean", chain > 0 ? sum / chain : 0.0},
           {"chainDistanceMax", worst},

@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "projection_cache.hpp"
+#include "zome/angles.hpp"
 #include "zome/cost.hpp"
 #include "zome/error.hpp"
 
@@ -40,7 +41,6 @@ nlohmann::json ErrorMetrics::toJson() const {
 
 namespace {
 
-constexpr double kRadToDeg = 57.295779513082320876798;
 
 Eigen::Vector3d pos(const TriMesh& m, TriMesh::VertexHandle v) {
   const auto& p = m.point(v);

@@ -8,6 +8,7 @@
 #include "projection_cache.hpp"
 #include "remesh.hpp"
 #include "simplify.hpp"
+#include "zome/angles.hpp"
 #include "zome/error.hpp"
 #include "zome/field.hpp"
 
@@ -24,6 +25,18 @@ void SurfaceOptions::validate() const {
   if (remeshIterations < 1 || remeshIterations > 100)
     fail("remeshIterations", std::to_string(remeshIterations), "1..100");
   if (maxWorkingFaces < 100) fail("maxWorkingFaces", std::to_string(maxWorkingFaces), ">= 100");
+}
+
+double meshArea(const TriMesh& mesh) {
+  double a = 0;
+  for (auto f : mesh.faces()) {
+    auto h = mesh.halfedge_handle(f);
+    const auto p0 = mesh.point(mesh.from_vertex_handle(h));
+    const auto p1 = mesh.point(mesh.to_vertex_handle(h));
+    const auto p2 = mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)));
+    a += 0.5 * ((p1 - p0) % (p2 - p0)).norm();
+  }
+  return a;
 }
 
 namespace {
@@ -88,7 +101,6 @@ Quality measure(const TriMesh& mesh, double longEdge, double sliverDeg) {
     ++nEdges;
     if (longEdge > 0 && len > longEdge) ++nLong;
   }
-  constexpr double kRadToDeg = 57.295779513082320876798;
   for (auto f : mesh.faces()) {
     Eigen::Vector3d p[3];
     int k = 0;
@@ -106,17 +118,6 @@ Quality measure(const TriMesh& mesh, double longEdge, double sliverDeg) {
   if (nEdges) q.meanEdge /= nEdges, q.longShare = double(nLong) / nEdges;
   if (nFaces) q.sliverShare = double(nSliver) / nFaces;
   return q;
-}
-
-double meshArea(const TriMesh& mesh) {
-  double a = 0;
-  for (auto f : mesh.faces()) {
-    Eigen::Vector3d p[3];
-    int k = 0;
-    for (auto v : mesh.fv_range(f)) p[k++] = pos(mesh, v);
-    a += 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();
-  }
-  return a;
 }
 
 bool isDisk(const TriMesh& mesh) {
