@@ -24,3 +24,14 @@ if(TARGET studio_viewer)
   add_executable(zome_studio_fps zome_studio_fps.cpp)
   target_link_libraries(zome_studio_fps PRIVATE studio_viewer libzome)
 endif()
+
+# Studio vs CLI growth time (docs/studio.md, "Measured"), on demand; needs xvfb-run:
+#   cmake --build build/release --target bench-studio   (or: bench/studio_vs_cli.sh build/release 3)
+if(TARGET zome-studio AND TARGET Plugin-ZomeRationalize)
+  add_custom_target(bench-studio
+    COMMAND "${PROJECT_SOURCE_DIR}/bench/studio_vs_cli.sh" "${PROJECT_BINARY_DIR}" 3
+    DEPENDS zome zome-studio Plugin-ZomeRationalize Plugin-ZomeExport
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+    USES_TERMINAL
+    COMMENT "Growing nefertiti and the hemisphere at ~500 and ~1500 faces by the CLI and in the studio window")
+endif()
