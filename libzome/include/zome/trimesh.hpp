@@ -14,6 +14,8 @@ struct TriMeshTraits : public OpenMesh::DefaultTraitsDouble {
 };
 using TriMesh = OpenMesh::TriMesh_ArrayKernelT<TriMeshTraits>;
 
+/// Area of one triangle of a mesh (world units²).
+double faceArea(const TriMesh& mesh, TriMesh::FaceHandle f);
 /// Sum of triangle areas of a mesh (world units²); the one copy (src/mesh/surface.cpp).
 double meshArea(const TriMesh& mesh);
 

@@ -14,14 +14,6 @@ namespace zome::detail {
 
 namespace {
 
-double faceArea(const TriMesh& mesh, TriMesh::FaceHandle f) {
-  auto h = mesh.halfedge_handle(f);
-  const auto p0 = mesh.point(mesh.from_vertex_handle(h));
-  const auto p1 = mesh.point(mesh.to_vertex_handle(h));
-  const auto p2 = mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)));
-  return 0.5 * ((p1 - p0) % (p2 - p0)).norm();
-}
-
 // Deletes the marked faces (and the vertices they leave isolated), then garbage-collects.
 void deleteFaces(TriMesh& mesh, const std::vector<char>& remove) {
   for (auto f : mesh.faces())
@@ -31,12 +23,6 @@ void deleteFaces(TriMesh& mesh, const std::vector<char>& remove) {
 }
 
 }  // namespace
-
-double areaOf(const TriMesh& mesh) {
-  double a = 0;
-  for (auto f : mesh.faces()) a += faceArea(mesh, f);
-  return a;
-}
 
 double cutAtLevel(TriMesh& mesh, std::vector<double> level, double eps) {
   for (double& s : level)

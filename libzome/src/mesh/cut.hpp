@@ -9,9 +9,6 @@
 
 namespace zome::detail {
 
-/// Sum of the triangle areas.
-double areaOf(const TriMesh& mesh);
-
 /// Splits every edge along which `level` (one value per vertex) changes sign at the linearly
 /// interpolated zero, then deletes the faces with a vertex where level < 0 (and the faces lying
 /// on the zero set), and garbage-collects. Values within `eps` of 0 count as 0, so no edge is

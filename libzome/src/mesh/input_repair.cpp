@@ -245,7 +245,7 @@ PolygonSoup repairSoup(const PolygonSoup& in, const PrepareOptions& opt, Prepare
 // at 5 %, 10 %, 15 %, 20 %, 30 % of the extent, whose largest remaining component is a disk with
 // at least half of the area.
 bool autoCut(TriMesh& mesh, double eps, std::string& how) {
-  const double total = detail::areaOf(mesh);
+  const double total = meshArea(mesh);
   Eigen::AlignedBox3d box;
   for (auto v : mesh.vertices()) box.extend(Eigen::Vector3d(mesh.point(v)[0], mesh.point(v)[1], mesh.point(v)[2]));
   const struct {
@@ -265,7 +265,7 @@ bool autoCut(TriMesh& mesh, double eps, std::string& how) {
       detail::cutAtLevel(trial, level, eps);
       if (trial.n_faces() == 0) continue;
       detail::keepLargestComponent(trial);
-      if (detail::areaOf(trial) < 0.5 * total || !detail::diskProblemOf(trial).empty()) continue;
+      if (meshArea(trial) < 0.5 * total || !detail::diskProblemOf(trial).empty()) continue;
       const char axis = "XYZ"[side.axis];
       how = "cut off the " + std::string(side.name) + " " + fmt(100 * t) + "% of the extent (plane " + axis + " = " +
             fmt(at) + ", --cut auto)";
@@ -277,7 +277,7 @@ bool autoCut(TriMesh& mesh, double eps, std::string& how) {
 }
 
 void cutSurface(TriMesh& mesh, const std::string& file, const CutOptions& cut, long cutVertex, PreparedSurface& out) {
-  const double before = detail::areaOf(mesh);
+  const double before = meshArea(mesh);
   Eigen::AlignedBox3d box;
   for (auto v : mesh.vertices()) box.extend(Eigen::Vector3d(mesh.point(v)[0], mesh.point(v)[1], mesh.point(v)[2]));
   const double eps = 1e-9 * box.diagonal().norm();
@@ -328,8 +328,8 @@ void cutSurface(TriMesh& mesh, const std::string& file, const CutOptions& cut, l
   double dropped = 0;
   const int pieces = detail::keepLargestComponent(mesh, &dropped);
   if (pieces > 1) how += "; kept the largest of " + std::to_string(pieces) + " pieces";
-  out.removedArea += before - detail::areaOf(mesh);
-  out.steps.push_back(how + " (" + fmt(100 * (before - detail::areaOf(mesh)) / before) + "% of the area removed)");
+  out.removedArea += before - meshArea(mesh);
+  out.steps.push_back(how + " (" + fmt(100 * (before - meshArea(mesh)) / before) + "% of the area removed)");
 }
 
 }  // namespace

@@ -7,14 +7,6 @@ namespace zome {
 
 namespace {
 
-double faceArea(const TriMesh& m, TriMesh::FaceHandle f) {
-  auto h = m.halfedge_handle(f);
-  const auto p0 = m.point(m.from_vertex_handle(h));
-  const auto p1 = m.point(m.to_vertex_handle(h));
-  const auto p2 = m.point(m.to_vertex_handle(m.next_halfedge_handle(h)));
-  return 0.5 * ((p1 - p0) % (p2 - p0)).norm();
-}
-
 // `m` without the panels marked in `drop`, and without the nodes only they used (the others keep
 // their order); extra.panel_classes follows the panels.
 ZomeModel without(const ZomeModel& m, const std::vector<char>& drop) {
