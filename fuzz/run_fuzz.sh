@@ -21,7 +21,12 @@ if command -v ccache >/dev/null; then
 fi
 [ -f "$dir/CMakeCache.txt" ] || cmake -S "$src" -B "$dir" "${flags[@]}" >/dev/null
 targets=(fuzz_mesh_readers fuzz_model_json fuzz_vzome_roundtrip fuzz_input_repair)
-cmake --build "$dir" --target "${targets[@]}" >/dev/null
+# A build failure must say so: the build's own messages are kept in a log and its tail printed.
+if ! cmake --build "$dir" --target "${targets[@]}" >"$dir/build.log" 2>&1; then
+  echo "run_fuzz: building the fuzz targets failed (log: $dir/build.log)"
+  grep -E "error|undefined reference" "$dir/build.log" | head -20
+  exit 1
+fi
 status=0
 for t in "${targets[@]}"; do
   corpus="$dir/corpus/$t"

@@ -16,7 +16,7 @@ using TriMesh = OpenMesh::TriMesh_ArrayKernelT<TriMeshTraits>;
 
 /// Area of one triangle of a mesh (world units²).
 double faceArea(const TriMesh& mesh, TriMesh::FaceHandle f);
-/// Sum of triangle areas of a mesh (world units²); the one copy (src/mesh/surface.cpp).
+/// Sum of triangle areas of a mesh (world units²); the one copy (src/mesh/trimesh.cpp).
 double meshArea(const TriMesh& mesh);
 
 }  // namespace zome

@@ -27,20 +27,6 @@ void SurfaceOptions::validate() const {
   if (maxWorkingFaces < 100) fail("maxWorkingFaces", std::to_string(maxWorkingFaces), ">= 100");
 }
 
-double faceArea(const TriMesh& mesh, TriMesh::FaceHandle f) {
-  auto h = mesh.halfedge_handle(f);
-  const auto p0 = mesh.point(mesh.from_vertex_handle(h));
-  const auto p1 = mesh.point(mesh.to_vertex_handle(h));
-  const auto p2 = mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)));
-  return 0.5 * ((p1 - p0) % (p2 - p0)).norm();
-}
-
-double meshArea(const TriMesh& mesh) {
-  double a = 0;
-  for (auto f : mesh.faces()) a += faceArea(mesh, f);
-  return a;
-}
-
 namespace {
 
 Eigen::Vector3d pos(const TriMesh& m, TriMesh::VertexHandle v) {
