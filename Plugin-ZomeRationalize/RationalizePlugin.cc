@@ -20,6 +20,7 @@
 #include "studio/common/Job.hh"
 #include "studio/common/ObjectTypes.hh"
 #include "studio/common/PluginFunctions.hh"
+#include "studio/common/ViewerProxy.hh"
 #include "zome/check.hpp"
 #include "zome/error.hpp"
 #include "zome/io/model_json.hpp"
@@ -113,7 +114,7 @@ bool worldPoint(const nlohmann::json& p, Eigen::Vector3d* out) {
 
 RationalizePlugin::RationalizePlugin() {
   options_.tries = (int)zome::parameter("tries").defaultValue();
-  refresh_.setInterval(50);  // 20 Hz: the live view refreshes at least 10 times a second
+  refresh_.setInterval(50);  // the live view refreshes at 15-20 Hz: see refreshLive
   connect(&refresh_, &QTimer::timeout, this, &RationalizePlugin::refreshLive);
 }
 
@@ -257,7 +258,7 @@ void RationalizePlugin::pluginsInitialized() {
            {"k"}, {"fill (grow step) index"});
   describe("inspectorCount(QString)", "Rows of an Inspector group of the debugged model", {"group"},
            {"repairs, refused or holes"});
-  describe("inspectRepair(int)", "Select repair k in the Inspector (ghosts its removed panels); returns its trace record",
+  describe("inspectRepair(int)", "Select repair k in the Inspector (ghosts its removed panels, highlights the refilled ones); returns its trace record",
            {"k"}, {"row of the repairs group"});
   describe("saveTabImage(QString,QString,int,int)", "Save a picture of a Rationalize tab (Grow, Debugger, Inspector) as PNG",
            {"tab", "path", "width", "height"}, {"tab name", "output .png", "pixels", "pixels"});
@@ -656,6 +657,12 @@ void RationalizePlugin::canceledJob(QString jobId) {
 void RationalizePlugin::refreshLive() {
   Run* r = run(liveModel_);
   if (!r || !live_) return;
+  // As often as the viewer draws cheaply: on software GL a refresh (the frame and the window's
+  // recomposition) costs tens of ms of CPU that the growth would otherwise have.
+  if (studio::ViewerProxy* v = PluginFunctions::viewer()) {
+    const int interval = v->liveRefreshIntervalMs();
+    if (interval != refresh_.interval()) refresh_.setInterval(interval);
+  }
   showSnapshot(*r);
   feedDebugger(liveModel_);
 }
@@ -920,9 +927,12 @@ void RationalizePlugin::showInspected(const QString& entryJson) {
   studio::Overlay o;
   try {
     const nlohmann::json e = nlohmann::json::parse(entryJson.toStdString());
-    // A repair: the panels it removed, ghosted in red; every entry: its location, a magenta mark.
+    // A repair: the region before (the panels it removed, ghosted in red) and after (the panels
+    // that refilled its gap, green); every entry: its location, a magenta mark.
     for (const nlohmann::json& panel : e.value("removed", nlohmann::json::array()))
       addLatticeShape(o, panel, object->model.transform, {1.0f, 0.2f, 0.2f, 0.4f}, {1.0f, 0.2f, 0.2f, 1.0f});
+    for (const nlohmann::json& panel : e.value("refilledPanels", nlohmann::json::array()))
+      addLatticeShape(o, panel, object->model.transform, {0.2f, 1.0f, 0.3f, 0.5f}, {0.1f, 0.8f, 0.2f, 1.0f});
     Eigen::Vector3d where;
     if (worldPoint(e.value("where", nlohmann::json()), &where)) o.points.push_back({where, 14, {1.0f, 0.0f, 1.0f, 1.0f}});
   } catch (const std::exception& ex) {

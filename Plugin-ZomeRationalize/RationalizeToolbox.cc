@@ -128,6 +128,10 @@ RationalizeToolbox::RationalizeToolbox(QWidget* parent) : QWidget(parent) {
   layout->addWidget(growBox);
 
   status_ = new QLabel("idle", this);
+  // Its text changes at every live refresh: a size that does not follow the text keeps each
+  // change from relaying out (and repainting) the whole toolbox area.
+  status_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  status_->setMinimumWidth(0);
   figures_ = new QLabel(this);
   figures_->setWordWrap(true);
   figures_->setTextInteractionFlags(Qt::TextSelectableByMouse);

@@ -16,7 +16,7 @@ cd "$(dirname "$0")/.."
 # One virtual display for every run (so the studio's wall time has no X server start-up in it).
 if [ -z "${DISPLAY:-}" ]; then
   command -v xvfb-run >/dev/null || { echo "studio_vs_cli: xvfb-run is needed" >&2; exit 2; }
-  exec xvfb-run -a -s "-screen 0 1600x1200x24" "$0" "$@"
+  exec xvfb-run -a -s "-screen 0 ${ZOME_BENCH_SCREEN:-1600x1200}x24" "$0" "$@"
 fi
 build="${1:-build/release}"
 runs="${2:-3}"

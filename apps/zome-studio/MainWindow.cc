@@ -252,6 +252,10 @@ void MainWindow::jobStarted(QString jobId, QString description, int min, int max
     statusBar()->addPermanentWidget(job.box);
   }
   job.bar->setRange(min, max);
+  // A job of unknown length shows no bar: a busy bar animates, and with an OpenGL viewer in the
+  // window every animation frame recomposes the whole window (tens of ms each on software GL,
+  // taken from the job itself).
+  job.bar->setVisible(min != max);
 }
 
 void MainWindow::jobState(QString jobId, int value) {

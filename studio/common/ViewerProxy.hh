@@ -29,6 +29,9 @@ public:
   virtual PickResult pick(const QPoint& point) = 0;
   /// Renders offscreen at w × h (0 = the widget's size); works while the widget is hidden.
   virtual QImage snapshot(int width, int height) = 0;
+  /// How often a live animation (a growth being drawn) should refresh, in ms: as often as the
+  /// drawing stays cheap, but at least 10 times a second. 50 unless the viewer knows better.
+  virtual int liveRefreshIntervalMs() const { return 50; }
 };
 
 }  // namespace studio

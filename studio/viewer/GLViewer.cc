@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLFramebufferObject>
+#include <QOpenGLExtraFunctions>
 #include <QOpenGLFunctions>
 #include <QWheelEvent>
 
@@ -32,9 +34,20 @@ GLViewer::GLViewer(QWidget* parent) : QOpenGLWidget(parent) {
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(64, 48);
   camera_.setViewingDirection(QVector3D(0, 0, -1), QVector3D(0, 1, 0));
+  frameTimer_.setSingleShot(true);
+  connect(&frameTimer_, &QTimer::timeout, this, [this] { update(); });
+  settleTimer_.setSingleShot(true);
+  connect(&settleTimer_, &QTimer::timeout, this, [this] {
+    streaming_ = false;
+    streamRequests_ = 0;
+    if (renderScale_ < 1) update();  // the stream of frames has stopped: one at full resolution
+  });
 }
 
 GLViewer::~GLViewer() {
+  if (qEnvironmentVariableIsSet("ZOME_STUDIO_FRAME_STATS"))
+    std::fprintf(stderr, "viewer: %ld frames (%ld at reduced resolution), %.0f ms drawing; window: %ld repaints\n",
+                 frames_, lowFrames_, frameMsTotal_, windowRepaints_);
   destroyWidgetRenderer();
   if (offscreenContext_) {
     offscreenContext_->makeCurrent(offscreenSurface_.get());
@@ -47,6 +60,7 @@ void GLViewer::destroyWidgetRenderer() {
   if (!widgetRenderer_) return;
   makeCurrent();
   widgetRenderer_.reset();
+  lowFbo_.reset();
   doneCurrent();
 }
 
@@ -64,24 +78,24 @@ void GLViewer::setObjectStore(ObjectStore* store) {
     connect(store_, &ObjectStore::objectRemoved, this, [this](int id) {
       data_.erase(id);
       dirty_.erase(id);
-      update();
+      scheduleFrame();
     });
     connect(store_, &ObjectStore::allCleared, this, [this] {
       data_.clear();
       dirty_.clear();
-      update();
+      scheduleFrame();
     });
     connect(store_, &QObject::destroyed, this, [this] {
       store_ = nullptr;
       data_.clear();
     });
   }
-  update();
+  scheduleFrame();
 }
 
 void GLViewer::markDirty(int id) {
   dirty_.insert(id);
-  update();
+  scheduleFrame();
 }
 
 std::vector<const draw::ObjectData*> GLViewer::visibleObjects() {
@@ -137,18 +151,68 @@ void GLViewer::initializeGL() {
   connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] { destroyWidgetRenderer(); });
 }
 
+bool GLViewer::eventFilter(QObject* watched, QEvent* event) {
+  if (event->type() == QEvent::UpdateRequest) ++windowRepaints_;  // one recomposition of the window
+  return QOpenGLWidget::eventFilter(watched, event);
+}
+
+void GLViewer::scheduleFrame() {
+  // Frames asked for in quick succession (live growth, a drag) form a stream: they may be drawn
+  // at reduced resolution, and a full-resolution frame follows once the stream stops.
+  const qint64 since = lastFrame_.isValid() ? lastFrame_.elapsed() : kMaxFrameGapMs;
+  // (A few quick updates, e.g. two clicks, are not a stream yet.)
+  streamRequests_ = since < kStreamGapMs ? streamRequests_ + 1 : 0;
+  if (streamRequests_ >= kStreamMinRequests) streaming_ = true;
+  settleTimer_.start(kSettleMs);
+  const int gap = frameGapMs();
+  if (since >= gap) update();
+  else if (!frameTimer_.isActive()) frameTimer_.start(int(gap - since));
+}
+
+int GLViewer::frameGapMs() const {
+  // Drawing may take about a quarter of the time between frames (it shares the cores with the
+  // growth), but frames never come less often than every kMaxFrameGapMs (the live view refreshes
+  // at least 12 times a second). A fast GPU (a few ms per frame) is not throttled at all.
+  return std::min(kMaxFrameGapMs, int(std::ceil(4.0 * lastFrameMs_)));
+}
+
 void GLViewer::paintGL() {
   if (!widgetRenderer_) return;
   QElapsedTimer timer;
   timer.start();
   const auto objects = visibleObjects();
   const qreal dpr = devicePixelRatioF();
-  widgetRenderer_->render(objects, camera_, int(width() * dpr), int(height() * dpr), defaultFramebufferObject(),
-                          style_);
+  const int w = int(width() * dpr), h = int(height() * dpr);
+  // A stream of frames that are slow at full resolution (software GL: the cost is per pixel) is
+  // drawn at half resolution and scaled up; a still image is always full resolution.
+  renderScale_ = streaming_ && fullFrameMs_ > kSlowFrameMs && w >= 64 && h >= 64 ? 0.5f : 1.0f;
+  if (renderScale_ < 1) {
+    const QSize low(std::max(1, int(w * renderScale_)), std::max(1, int(h * renderScale_)));
+    if (!lowFbo_ || lowFbo_->size() != low)
+      lowFbo_ = std::make_unique<QOpenGLFramebufferObject>(low, QOpenGLFramebufferObject::Depth);
+    widgetRenderer_->render(objects, camera_, low.width(), low.height(), lowFbo_->handle(), style_);
+    auto* gl = context()->extraFunctions();
+    gl->glBindFramebuffer(GL_READ_FRAMEBUFFER, lowFbo_->handle());
+    gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
+    gl->glBlitFramebuffer(0, 0, low.width(), low.height(), 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+    gl->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
+  } else {
+    widgetRenderer_->render(objects, camera_, w, h, defaultFramebufferObject(), style_);
+  }
   widgetRenderer_->forgetOthers(objects);
   context()->functions()->glFinish();  // the frame time covers the GL work, not just its submission
   lastGlErrors_ = widgetRenderer_->takeGlErrors();
-  emit frameRendered(timer.nsecsElapsed() / 1e6);
+  lastFrameMs_ = timer.nsecsElapsed() / 1e6;
+  if (renderScale_ == 1) fullFrameMs_ = lastFrameMs_;
+  lastFrame_.start();
+  ++frames_;
+  if (renderScale_ < 1) ++lowFrames_;
+  frameMsTotal_ += lastFrameMs_;
+  if (!watchedWindow_ && window() != this) {
+    watchedWindow_ = true;
+    window()->installEventFilter(this);
+  }
+  emit frameRendered(lastFrameMs_);
 }
 
 Renderer* GLViewer::makeAnyContextCurrent(bool* widgetContext) {
@@ -279,13 +343,13 @@ PickResult GLViewer::pick(const QPoint& point, PickKind surfaceKind, DataType ty
   return result;
 }
 
-void GLViewer::updateView() { update(); }
+void GLViewer::updateView() { scheduleFrame(); }
 
 void GLViewer::viewAll() {
   visibleObjects();
   camera_.viewAll(float(width()) / std::max(height(), 1));
   viewAllPending_ = false;
-  update();
+  scheduleFrame();
 }
 
 void GLViewer::viewHome() {
@@ -296,7 +360,7 @@ void GLViewer::viewHome() {
     visibleObjects();
     camera_.viewAll(float(width()) / std::max(height(), 1));
   }
-  update();
+  scheduleFrame();
 }
 
 void GLViewer::setHome() {
@@ -306,7 +370,7 @@ void GLViewer::setHome() {
 
 void GLViewer::setViewingDirection(const QVector3D& direction, const QVector3D& up) {
   camera_.setViewingDirection(direction, up);
-  update();
+  scheduleFrame();
 }
 
 void GLViewer::setViewingDirection(const Eigen::Vector3d& direction, const Eigen::Vector3d& up) {
@@ -365,7 +429,7 @@ void GLViewer::mouseMoveEvent(QMouseEvent* event) {
     case Drag::Zoom: camera_.zoom(-d.y() / 20.f); break;
     case Drag::None: return;
   }
-  update();
+  scheduleFrame();
 }
 
 void GLViewer::mouseReleaseEvent(QMouseEvent* event) {
@@ -380,7 +444,7 @@ void GLViewer::mouseDoubleClickEvent(QMouseEvent* event) {
 void GLViewer::wheelEvent(QWheelEvent* event) {
   emit mouseWheelEvent(event);
   camera_.zoom(event->angleDelta().y() / 120.f);
-  update();
+  scheduleFrame();
   event->accept();
 }
 

@@ -13,10 +13,12 @@
 #include <set>
 #include <string>
 
+#include <QElapsedTimer>
 #include <QImage>
 #include <QOpenGLWidget>
 #include <QPoint>
 #include <QSurfaceFormat>
+#include <QTimer>
 #include <QVector3D>
 
 #include "Camera.hh"
@@ -27,6 +29,7 @@
 #include "studio/common/ViewerProxy.hh"
 
 class QOffscreenSurface;
+class QOpenGLFramebufferObject;
 class QOpenGLContext;
 
 namespace studio {
@@ -60,6 +63,9 @@ public:
   PickResult pick(const QPoint& point, PickKind surfaceKind, DataType types = DATA_ALL);
   /// The scene rendered offscreen at width × height pixels (0 = the widget's size), 4× multisampled.
   QImage snapshot(int width = 0, int height = 0) override;
+  /// 50 ms (20 Hz) while a full frame is cheap; 66 ms (15 Hz: 10 Hz held with a margin under load)
+  /// when it is slow (software GL), since every refresh also recomposes the whole window.
+  int liveRefreshIntervalMs() const override { return fullFrameMs_ > kSlowFrameMs ? 66 : 50; }
 
   Camera& camera() { return camera_; }
   const Camera& camera() const { return camera_; }
@@ -70,6 +76,9 @@ public:
   QString lastError() const { return lastError_; }
   /// GL errors (glGetError) of the last frame, snapshot or pick; 0 = none.
   unsigned lastGlErrors() const { return lastGlErrors_; }
+  /// The resolution factor of the last frame drawn in the widget: 1, or 0.5 within a stream of
+  /// frames (live growth, a drag) that are slow at full resolution.
+  float renderScale() const { return renderScale_; }
   /// Bounds of every visible object (what viewAll frames).
   Bounds sceneBounds();
 
@@ -103,6 +112,7 @@ protected:
   void mouseReleaseEvent(QMouseEvent* event) override;
   void mouseDoubleClickEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
   /// Makes a context current (the widget's when it exists, else a private offscreen one) and
@@ -113,6 +123,9 @@ private:
   std::vector<const draw::ObjectData*> visibleObjects();
   void markDirty(int id);
   void destroyWidgetRenderer();
+  /// Asks for a frame, paced by the cost of the last one (see frameGapMs).
+  void scheduleFrame();
+  int frameGapMs() const;
 
   ObjectStore* store_ = nullptr;
   std::map<int, std::unique_ptr<draw::ObjectData>> data_;
@@ -132,6 +145,24 @@ private:
   std::unique_ptr<QOpenGLContext> offscreenContext_;
   std::unique_ptr<QOffscreenSurface> offscreenSurface_;
   std::unique_ptr<Renderer> offscreenRenderer_;
+
+  // Frame pacing: a frame at most every frameGapMs(); kStreamMinRequests requests in a row, each
+  // closer than kStreamGapMs to the last frame, form a stream
+  // drawn at renderScale_ when a full frame takes over kSlowFrameMs; kSettleMs after the last
+  // request a full-resolution frame follows.
+  static constexpr int kMaxFrameGapMs = 80, kStreamGapMs = 150, kSettleMs = 250, kStreamMinRequests = 8;
+  static constexpr double kSlowFrameMs = 10;
+  QTimer frameTimer_, settleTimer_;
+  QElapsedTimer lastFrame_;
+  double lastFrameMs_ = 0, fullFrameMs_ = 0;
+  bool streaming_ = false;
+  int streamRequests_ = 0;  // requests in a row, each within kStreamGapMs of the last frame
+  float renderScale_ = 1;
+  std::unique_ptr<QOpenGLFramebufferObject> lowFbo_;
+  // Frame statistics (printed at exit when ZOME_STUDIO_FRAME_STATS is set; bench/studio_vs_cli.sh).
+  long frames_ = 0, lowFrames_ = 0, windowRepaints_ = 0;
+  double frameMsTotal_ = 0;
+  bool watchedWindow_ = false;
 
   QPoint lastMouse_;
   enum class Drag { None, Orbit, Pan, Zoom } drag_ = Drag::None;

@@ -234,17 +234,27 @@ TEST(Trace, RepairsAreSubtractedOnAnAnalyticSurface) {
   const Grower& g = *growth.grower;
   const std::vector<json> records = trace->records();
   checkTrace(records, g.model(), g.stats());
-  int repairs = 0, refused = 0;
-  for (const json& r : records) {
+  int repairs = 0, refused = 0, withRefill = 0;
+  for (size_t i = 0; i < records.size(); ++i) {
+    const json& r = records[i];
     if (r["type"] == "repair") {
       ++repairs;
       EXPECT_FALSE(r["removed"].empty());
       EXPECT_FALSE(r["reopened"].empty());
       EXPECT_TRUE(r["refilled"].is_boolean()) << "known once the run has finished";
+      // Its refill: panels that later fills placed (the Inspector's "after" picture).
+      std::set<std::string> later;
+      for (size_t j = i + 1; j < records.size(); ++j)
+        if (records[j]["type"] == "fill" && records[j].contains("winner"))
+          for (const json& p : records[j]["winner"]["panels"]) later.insert(p.dump());
+      ASSERT_TRUE(r["refilledPanels"].is_array());
+      for (const json& p : r["refilledPanels"]) EXPECT_TRUE(later.count(p.dump())) << "a refill panel placed after the repair";
+      if (!r["refilledPanels"].empty()) ++withRefill;
     }
     if (r["type"] == "fill" && r.contains("refused")) ++refused;
   }
   EXPECT_GT(repairs, 0);
+  EXPECT_GT(withRefill, 0) << "some repair's gap was grown again";
   EXPECT_EQ(repairs, g.stats().repairs);
   std::cout << "[ info ] disk: depth " << g.options().maxDepth << ", branching " << g.options().maxBranching << ": "
             << g.stats().steps << " steps, " << g.stats().deadlocks << " deadlocks, " << repairs << " repairs, "

@@ -62,7 +62,8 @@ public:
   nlohmann::json record(long k) const;
   /// The "initial" record (null before the initial panel).
   nlohmann::json initial() const;
-  /// Every "repair" record so far, in order; "refilled" is known once the run has finished.
+  /// Every "repair" record so far, in order; "refilled" and "refilledPanels" (the later panels
+  /// centred in the gap it opened) are known once the run has finished.
   std::vector<nlohmann::json> repairs() const;
   /// Every record in file order (the open one last).
   std::vector<nlohmann::json> records() const;
@@ -90,6 +91,9 @@ private:
     Eigen::Vector3d where;
     double reach = 0;  // a later deadlock this close means the refill failed
     bool failed = false;
+    Eigen::Vector3d gapCentre = Eigen::Vector3d::Zero();  // lattice units
+    double gapRadius = 0;
+    nlohmann::json refilledPanels = nlohmann::json::array();  // later panels centred in the gap
   };
   std::vector<Repair> repairs_;
   nlohmann::json open_;                  // the current step's fill record (null when closed)

@@ -81,6 +81,12 @@ json panels(const std::vector<std::vector<GVec3>>& list) {
   for (const auto& p : list) a.push_back(panelJson(p));
   return a;
 }
+
+Eigen::Vector3d latticeCentroid(const std::vector<GVec3>& corners) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const GVec3& v : corners) c += v.toDouble();
+  return corners.empty() ? c : Eigen::Vector3d(c / double(corners.size()));
+}
 }  // namespace
 
 TraceRecorder::TraceRecorder(std::ostream* out, bool keepInMemory, bool groupFiltered)
@@ -285,6 +291,10 @@ void TraceRecorder::fillCommitted(const FillEvent& e) {
     return;
   }
   ensureOpen(e.step);
+  // A panel whose centre lies in the gap an earlier repair opened is part of that repair's refill.
+  for (Repair& r : repairs_)
+    for (const auto& corners : e.corners)
+      if ((latticeCentroid(corners) - r.gapCentre).norm() <= r.gapRadius) r.refilledPanels.push_back(panelJson(corners));
   open_["found"] = true;
   open_["winner"]["panels"] = panels(e.corners);
   open_["winner"]["panelIds"] = e.panels;
@@ -313,7 +323,13 @@ void TraceRecorder::repaired(const RepairEvent& e) {
   std::lock_guard<std::mutex> lock(mutex_);
   // The grower escalates a repair within two longest struts of an earlier one (level·longest =
   // radius), so a later deadlock that near, or inside the radius, means this refill failed.
-  repairs_.push_back({-1, e.where, std::max(e.radius, 2.0 * e.radius / std::max(1, e.level)), false});
+  Repair repair{-1, e.where, std::max(e.radius, 2.0 * e.radius / std::max(1, e.level)), false};
+  // The gap, in lattice units: the removed panels' corners, their centre and farthest corner.
+  std::vector<GVec3> removedCorners;
+  for (const auto& panel : e.removedCorners) removedCorners.insert(removedCorners.end(), panel.begin(), panel.end());
+  repair.gapCentre = latticeCentroid(removedCorners);
+  for (const GVec3& v : removedCorners) repair.gapRadius = std::max(repair.gapRadius, (v.toDouble() - repair.gapCentre).norm());
+  repairs_.push_back(std::move(repair));
   openRepairs_.push_back({{"type", "repair"},
                           {"index", e.step},
                           {"repair", e.repair},
@@ -353,6 +369,7 @@ void TraceRecorder::finished(const ProgressEvent&, const std::string&) {
     if (r.line < 0) continue;
     json j = json::parse(lines_[r.line]);
     j["refilled"] = !r.failed;
+    j["refilledPanels"] = r.refilledPanels;
     lines_[r.line] = j.dump();
   }
   if (out_) out_->flush();
