@@ -14,13 +14,17 @@
 namespace zome {
 
 struct CostOptions {
-  /// Weight of orientation vs closeness, in [0, 1]. Default 0.5: the engine's default (GrowOptions::alpha
+  /// Weight of orientation vs closeness (range: parameter `alpha`). Default 0.5: the engine's default (GrowOptions::alpha
   /// reads it, so there is one); the paper's 2/3 was measured farther from S (docs/engine.md).
   double alpha = 0.5;
-  /// Sample density: samples on a regular grid with this many steps per edge (>= 1). Default 2, the
+  /// Sample density: samples on a regular grid with this many steps per edge (range: parameter
+  /// `costSamples`). Default 2, the
   /// engine's (GrowOptions::costSamples reads it).
   int samplesPerEdge = 2;
-  void validate() const;     ///< throws OptionsError naming the field
+  /// Throws OptionsError naming the field; the ranges are those of the engine parameters `alpha` and
+  /// `costSamples` (zome/parameters.hpp). validate() and panelCost() are compiled in zome_engine
+  /// (src/engine/cost.cpp) for that reason; the rest of this header is zome_mesh's.
+  void validate() const;
 };
 
 /// The §3.3 energy of one panel, accumulated sample by sample: the one definition that
@@ -60,6 +64,10 @@ private:
 ///         OptionsError for b0World <= 0 or invalid options.
 double panelCost(const SurfaceQuery& surface, const std::vector<Eigen::Vector3d>& corners, double b0World,
                  const CostOptions& options = {});
+
+/// Unit normal of the CCW corner loop (Newell's method: exact for planar polygons, symmetric in the
+/// corners). @throws InputError for a degenerate loop (zero area or non-finite corners).
+Eigen::Vector3d panelNormal(const std::vector<Eigen::Vector3d>& corners);
 
 /// The regular sample points of a panel (the same ones panelCost uses), k = samplesPerEdge:
 /// a triangle gives the barycentric grid (i/k, j/k, 1 − i/k − j/k), i + j <= k, i.e. (k+1)(k+2)/2

@@ -10,14 +10,6 @@
 
 namespace zome {
 
-void CostOptions::validate() const {
-  if (!(alpha >= 0.0 && alpha <= 1.0))
-    throw OptionsError("cost option alpha = " + std::to_string(alpha) + " is invalid (in [0, 1])");
-  if (samplesPerEdge < 1 || samplesPerEdge > 64)
-    throw OptionsError("cost option samplesPerEdge = " + std::to_string(samplesPerEdge) +
-                       " is invalid (1..64)");
-}
-
 namespace {
 
 // Calls f(x) for every regular sample of the panel, without allocating:
@@ -46,8 +38,8 @@ void forEachSample(const std::vector<Eigen::Vector3d>& c, int k, F&& f) {
   }
 }
 
-// Unit normal of the CCW corner loop (Newell's method: exact for planar polygons, symmetric in
-// the corners).
+}  // namespace
+
 Eigen::Vector3d panelNormal(const std::vector<Eigen::Vector3d>& c) {
   Eigen::Vector3d n = Eigen::Vector3d::Zero();
   for (size_t i = 0; i < c.size(); ++i) n += c[i].cross(c[(i + 1) % c.size()]);
@@ -55,8 +47,6 @@ Eigen::Vector3d panelNormal(const std::vector<Eigen::Vector3d>& c) {
   if (!(len > 0) || !std::isfinite(len)) throw InputError("panel is degenerate (zero area or non-finite corners)");
   return n / len;
 }
-
-}  // namespace
 
 std::vector<Eigen::Vector3d> panelSamples(const std::vector<Eigen::Vector3d>& corners, int samplesPerEdge) {
   if (samplesPerEdge < 1)
@@ -66,19 +56,6 @@ std::vector<Eigen::Vector3d> panelSamples(const std::vector<Eigen::Vector3d>& co
                                   : size_t(samplesPerEdge + 1) * (samplesPerEdge + 1));
   forEachSample(corners, samplesPerEdge, [&](const Eigen::Vector3d& x) { out.push_back(x); });
   return out;
-}
-
-double panelCost(const SurfaceQuery& surface, const std::vector<Eigen::Vector3d>& corners, double b0World,
-                 const CostOptions& options) {
-  if (!(b0World > 0) || !std::isfinite(b0World))
-    throw OptionsError("panel cost: b0World = " + std::to_string(b0World) + " is invalid (a positive length)");
-  options.validate();
-  PanelEnergy energy(panelNormal(corners), b0World, options.alpha);
-  forEachSample(corners, options.samplesPerEdge, [&](const Eigen::Vector3d& x) {
-    const SurfacePoint p = surface.project(x);
-    energy.add(x, p.point, p.normal);
-  });
-  return energy.value();
 }
 
 double PanelEnergy::maxDistance() const { return std::sqrt(max2_); }

@@ -7,6 +7,7 @@
 
 #include "mesh/surface_fixtures.hpp"
 #include "zome/error.hpp"
+#include "zome/parameters.hpp"
 #include "zome/surface.hpp"
 
 namespace zome {
@@ -152,6 +153,32 @@ TEST(PanelCost, RejectsBadArguments) {
   EXPECT_THROW(bad.validate(), OptionsError);
   EXPECT_THROW(panelCost(plane, {V(0, 0, 0), V(1, 0, 0), V(2, 0, 0)}, 1.0), InputError);  // degenerate
   EXPECT_THROW(panelCost(plane, {V(0, 0, 0), V(1, 0, 0)}, 1.0), InputError);
+}
+
+// The cost options' ranges are the parameter table's (one range per parameter, stated once).
+TEST(PanelCost, OptionRangesAreTheParameterTables) {
+  const Parameter& alpha = parameter("alpha");
+  for (double a : {-0.5, -1e-9, 0.0, 0.25, 0.5, 1.0, 1.0 + 1e-9, 2.0}) {
+    CostOptions o;
+    o.alpha = a;
+    if (alpha.accepts(a, false)) EXPECT_NO_THROW(o.validate()) << a;
+    else EXPECT_THROW(o.validate(), OptionsError) << a;
+  }
+  const Parameter& samples = parameter("costSamples");
+  for (int k : {-1, 0, 1, 2, 16, 17, 64}) {
+    CostOptions o;
+    o.samplesPerEdge = k;
+    if (samples.accepts(k, false)) EXPECT_NO_THROW(o.validate()) << k;
+    else EXPECT_THROW(o.validate(), OptionsError) << k;
+  }
+  CostOptions o;
+  o.alpha = 1.5;
+  try {
+    o.validate();
+    FAIL() << "alpha 1.5 accepted";
+  } catch (const OptionsError& e) {
+    EXPECT_EQ(std::string(e.what()), "cost option alpha = 1.5 is out of range (" + alpha.rangeText() + ")");
+  }
 }
 
 TEST(AnglePenalty, ShapeOfThePenalty) {
