@@ -24,6 +24,7 @@
 #include "Core.hh"
 #include "Logger.hh"
 #include "PluginManager.hh"
+#include "ViewControl.hh"
 #include "studio/common/ObjectStore.hh"
 #include "studio/common/PluginFunctions.hh"
 #include "studio/common/ViewerProxy.hh"
@@ -107,6 +108,16 @@ void MainWindow::buildMenus() {
   view->addAction(QStringLiteral("View home"), this, [] {
     if (ViewerProxy* v = PluginFunctions::viewer()) v->viewHome();
   });
+  // The standard views (viewcontrol.setViewPreset), Ctrl+1 .. Ctrl+6 in menu order.
+  QMenu* presets = view->addMenu(QStringLiteral("Standard views"));
+  const QStringList& names = ViewControl::viewPresetNames();
+  for (int i = 0; i < names.size(); ++i) {
+    const QString name = names[i];
+    QAction* a = presets->addAction(name.left(1).toUpper() + name.mid(1), this,
+                                    [name] { ViewControl::showViewPreset(PluginFunctions::viewer(), name); },
+                                    QKeySequence(Qt::CTRL | (Qt::Key_1 + i)));
+    a->setObjectName(QStringLiteral("view:") + name);
+  }
   view->addSeparator();
   QAction* toolbox = toolboxDock_->toggleViewAction();
   toolbox->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));

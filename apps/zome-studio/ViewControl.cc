@@ -6,6 +6,9 @@
 
 #include "Logger.hh"
 #include "studio/common/ViewerProxy.hh"
+#ifdef ZOME_STUDIO_HAVE_VIEWER
+#include "studio/viewer/GLViewer.hh"
+#endif
 
 namespace studio {
 
@@ -28,7 +31,32 @@ bool toVector(const QJSValue& v, Eigen::Vector3d& out) {
   return std::isfinite(out.x()) && std::isfinite(out.y()) && std::isfinite(out.z());
 }
 
+QVariantList toList(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
 }  // namespace
+
+const QStringList& ViewControl::viewPresetNames() {
+  static const QStringList names{"front", "back", "left", "right", "top", "bottom"};
+  return names;
+}
+
+bool ViewControl::showViewPreset(ViewerProxy* viewer, const QString& name) {
+  const int i = viewPresetNames().indexOf(name.toLower());
+  if (i < 0) {
+    hostLog(LOGERR, "viewcontrol.setViewPreset: unknown view '" + name + "' (known: " + viewPresetNames().join(", ") + ")");
+    return false;
+  }
+#ifdef ZOME_STUDIO_HAVE_VIEWER
+  // The order of viewPresetNames() is GLViewer::ViewPreset's.
+  if (auto* glViewer = dynamic_cast<GLViewer*>(viewer)) {
+    glViewer->setView(static_cast<GLViewer::ViewPreset>(i));
+    return true;
+  }
+#else
+  (void)viewer;
+#endif
+  return false;
+}
 
 ViewerProxy* ViewControl::viewer() {
   ViewerProxy* v = viewer_ ? viewer_() : nullptr;
@@ -55,6 +83,31 @@ void ViewControl::setViewingDirection(QJSValue direction, QJSValue up) {
     return;
   }
   if (ViewerProxy* v = viewer()) v->setViewingDirection(d, u);
+}
+
+bool ViewControl::setViewPreset(QString name) {
+  ViewerProxy* v = viewPresetNames().contains(name.toLower()) ? viewer() : nullptr;
+  return showViewPreset(v, name);
+}
+
+QVariantList ViewControl::viewingDirection() {
+#ifdef ZOME_STUDIO_HAVE_VIEWER
+  if (auto* v = dynamic_cast<GLViewer*>(viewer())) {
+    const QVector3D d = v->camera().viewDirection();
+    return toList({d.x(), d.y(), d.z()});
+  }
+#endif
+  return {};
+}
+
+QVariantList ViewControl::upVector() {
+#ifdef ZOME_STUDIO_HAVE_VIEWER
+  if (auto* v = dynamic_cast<GLViewer*>(viewer())) {
+    const QVector3D u = v->camera().up();
+    return toList({u.x(), u.y(), u.z()});
+  }
+#endif
+  return {};
 }
 
 }  // namespace studio

@@ -350,3 +350,38 @@ TEST(StudioWindow, ClickPicksTheVertexUnderThePixelThenShortcutsGrowPauseStepRes
   const QString report = call<QString>("zomerationalize", "report", Q_ARG(int, model));
   EXPECT_TRUE(report.contains(QString("\"seedVertex\": %1").arg(seed))) << "grown from the clicked seed";
 }
+
+// The View menu reaches the viewer: the standard views (View > Standard views, Ctrl+1 .. Ctrl+6)
+// turn the camera.
+TEST(StudioWindow, ViewMenuTurnsTheCamera) {
+  REQUIRE_DISPLAY();
+  studio::MainWindow& window = *host().window();
+  studio::ObjectStore& store = host().store();
+  std::vector<int> hidden;  // what earlier tests left, out of the frame
+  for (int id : store.ids())
+    if (store.get(id)->visible) {
+      store.get(id)->visible = false;
+      store.notifyChanged(id);
+      hidden.push_back(id);
+    }
+  const int s = window.openFile(ZOME_MESHES "/hemisphere_disk.obj");
+  ASSERT_GT(s, 0);
+
+  QAction* top = window.findChild<QAction*>("view:top");
+  ASSERT_NE(top, nullptr);
+  top->trigger();
+  EXPECT_LT((viewer()->camera().viewDirection() - QVector3D(0, -1, 0)).length(), 1e-5f) << "top looks down";
+  QTest::keyClick(&window, Qt::Key_6, Qt::ControlModifier);  // bottom
+  EXPECT_LT((viewer()->camera().viewDirection() - QVector3D(0, 1, 0)).length(), 1e-5f) << "Ctrl+6: bottom";
+  QTest::keyClick(&window, Qt::Key_3, Qt::ControlModifier);  // left
+  EXPECT_LT((viewer()->camera().viewDirection() - QVector3D(1, 0, 0)).length(), 1e-5f) << "Ctrl+3: left";
+  QTest::keyClick(&window, Qt::Key_1, Qt::ControlModifier);  // front: along -z onto the pole
+  EXPECT_LT((viewer()->camera().viewDirection() - QVector3D(0, 0, -1)).length(), 1e-5f) << "Ctrl+1: front";
+
+
+  store.remove(s);
+  for (int id : hidden) {
+    store.get(id)->visible = true;
+    store.notifyChanged(id);
+  }
+}
