@@ -43,7 +43,7 @@ Host::Host(bool batch) : batch_(batch) {
     return viewer_;
   });
   PluginFunctions::setViewerProxy(viewer_);
-  viewControl_ = std::make_unique<ViewControl>([this] { return core_->viewer(); });
+  viewControl_ = std::make_unique<ViewControl>([this] { return core_->viewer(); }, store_.get());
 
   plugins_->loadAll();
   scripts_ = std::make_unique<ScriptRunner>(*core_, *viewControl_, *plugins_);

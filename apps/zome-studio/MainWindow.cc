@@ -27,6 +27,7 @@
 #include "ViewControl.hh"
 #include "studio/common/ObjectStore.hh"
 #include "studio/common/PluginFunctions.hh"
+#include "studio/common/SurfaceObject.hh"
 #include "studio/common/ViewerProxy.hh"
 
 namespace studio {
@@ -118,6 +119,21 @@ void MainWindow::buildMenus() {
                                     QKeySequence(Qt::CTRL | (Qt::Key_1 + i)));
     a->setObjectName(QStringLiteral("view:") + name);
   }
+  // Wireframe of every surface (viewcontrol.setDrawMode): the check mark shows whether all have it.
+  QAction* wireframe = view->addAction(QStringLiteral("Wireframe"));
+  wireframe->setObjectName(QStringLiteral("view:wireframe"));
+  wireframe->setCheckable(true);
+  wireframe->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_W));
+  connect(wireframe, &QAction::triggered, this, [this](bool on) { ViewControl::setWireframe(store_, -1, on); });
+  connect(view, &QMenu::aboutToShow, this, [this, wireframe] {
+    bool all = false;
+    for (int id : store_.ids())
+      if (auto* s = store_.get<SurfaceObject>(id)) {
+        all = s->wireframe;
+        if (!all) break;
+      }
+    wireframe->setChecked(all);
+  });
   view->addSeparator();
   QAction* toolbox = toolboxDock_->toggleViewAction();
   toolbox->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));

@@ -1,10 +1,13 @@
 #include "ViewControl.hh"
 
 #include <cmath>
+#include <vector>
 
 #include <Eigen/Geometry>
 
 #include "Logger.hh"
+#include "studio/common/ObjectStore.hh"
+#include "studio/common/SurfaceObject.hh"
 #include "studio/common/ViewerProxy.hh"
 #ifdef ZOME_STUDIO_HAVE_VIEWER
 #include "studio/viewer/GLViewer.hh"
@@ -33,6 +36,9 @@ bool toVector(const QJSValue& v, Eigen::Vector3d& out) {
 
 QVariantList toList(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
+const char* const kWireframe = "Wireframe";
+const char* const kShaded = "Solid Smooth Shaded";
+
 }  // namespace
 
 const QStringList& ViewControl::viewPresetNames() {
@@ -56,6 +62,37 @@ bool ViewControl::showViewPreset(ViewerProxy* viewer, const QString& name) {
   (void)viewer;
 #endif
   return false;
+}
+
+int ViewControl::setWireframe(ObjectStore& store, int id, bool on) {
+  if (id != -1 && !store.get<SurfaceObject>(id)) return -1;
+  int changed = 0;
+  for (int i : id == -1 ? store.ids() : std::vector<int>{id}) {
+    auto* s = store.get<SurfaceObject>(i);
+    if (!s || s->wireframe == on) continue;
+    s->wireframe = on;
+    store.notifyChanged(i);
+    ++changed;
+  }
+  return changed;
+}
+
+bool ViewControl::parseDrawMode(const QString& mode, const char* slot, bool& wireframe) {
+  wireframe = false;
+  const QStringList names = mode.split(QLatin1Char(';'), Qt::SkipEmptyParts);
+  for (const QString& raw : names) {
+    const QString n = raw.trimmed();
+    if (n == kWireframe) wireframe = true;
+    else if (n != kShaded) {
+      hostLog(LOGERR, QString("viewcontrol.%1: draw mode '%2' is not drawn here (known: %3, %4)").arg(slot, n, kWireframe, kShaded));
+      return false;
+    }
+  }
+  if (names.isEmpty()) {
+    hostLog(LOGERR, QString("viewcontrol.%1: no draw mode given (known: %2, %3)").arg(slot, kWireframe, kShaded));
+    return false;
+  }
+  return true;
 }
 
 ViewerProxy* ViewControl::viewer() {
@@ -108,6 +145,29 @@ QVariantList ViewControl::upVector() {
   }
 #endif
   return {};
+}
+
+bool ViewControl::setDrawMode(QString mode) {
+  bool wireframe = false;
+  if (!store_ || !parseDrawMode(mode, "setDrawMode", wireframe)) return false;
+  setWireframe(*store_, -1, wireframe);
+  return true;
+}
+
+bool ViewControl::setObjectDrawMode(QString mode, int objectId) {
+  bool wireframe = false;
+  if (!store_ || !parseDrawMode(mode, "setObjectDrawMode", wireframe)) return false;
+  if (setWireframe(*store_, objectId, wireframe) < 0) {
+    hostLog(LOGERR, QString("viewcontrol.setObjectDrawMode: object %1 is not a surface").arg(objectId));
+    return false;
+  }
+  return true;
+}
+
+QString ViewControl::objectDrawMode(int objectId) {
+  const auto* s = store_ ? store_->get<SurfaceObject>(objectId) : nullptr;
+  if (!s) return {};
+  return s->wireframe ? QString("%1;%2").arg(kWireframe, kShaded) : QString(kShaded);
 }
 
 }  // namespace studio

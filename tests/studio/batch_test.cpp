@@ -80,7 +80,9 @@ TEST(Batch, BadFilesAreErrorLinesNotCrashes) {
   EXPECT_TRUE(r.err.contains("zomeexport.saveVZome: ")) << str(r.err);  // the invalid model is refused
   EXPECT_FALSE(QFile::exists(scratch.path("bad.vZome")));
   EXPECT_TRUE(r.err.contains("viewcontrol.setViewPreset: unknown view 'sideways'")) << str(r.err);
-  EXPECT_EQ(r.out.count(QStringLiteral("false\n")), 2 + 1) << str(r.out);  // two saveVZome, one view refusal
+  EXPECT_TRUE(r.err.contains("viewcontrol.setObjectDrawMode: draw mode 'Points'")) << str(r.err);
+  EXPECT_TRUE(r.err.contains("is not a surface")) << str(r.err);
+  EXPECT_EQ(r.out.count(QStringLiteral("false\n")), 2 + 3) << str(r.out);  // two saveVZome, three view refusals
   // Each problem is one line.
   for (const QString& line : r.err.split('\n', Qt::SkipEmptyParts))
     EXPECT_TRUE(line.startsWith("error: ") || line.startsWith("QStandardPaths")) << str(line);

@@ -352,8 +352,8 @@ TEST(StudioWindow, ClickPicksTheVertexUnderThePixelThenShortcutsGrowPauseStepRes
 }
 
 // The View menu reaches the viewer: the standard views (View > Standard views, Ctrl+1 .. Ctrl+6)
-// turn the camera.
-TEST(StudioWindow, ViewMenuTurnsTheCamera) {
+// turn the camera, and View > Wireframe (Ctrl+Shift+W) draws the surfaces' edges into the frame.
+TEST(StudioWindow, ViewMenuTurnsTheCameraAndTogglesTheWireframe) {
   REQUIRE_DISPLAY();
   studio::MainWindow& window = *host().window();
   studio::ObjectStore& store = host().store();
@@ -378,6 +378,24 @@ TEST(StudioWindow, ViewMenuTurnsTheCamera) {
   QTest::keyClick(&window, Qt::Key_1, Qt::ControlModifier);  // front: along -z onto the pole
   EXPECT_LT((viewer()->camera().viewDirection() - QVector3D(0, 0, -1)).length(), 1e-5f) << "Ctrl+1: front";
 
+  const QImage shaded = frame();
+  ASSERT_NE(window.findChild<QAction*>("view:wireframe"), nullptr);
+  QTest::keyClick(&window, Qt::Key_W, Qt::ControlModifier | Qt::ShiftModifier);
+  EXPECT_TRUE(PluginFunctions::surface(s)->wireframe);
+  const QImage wired = frame();
+  QTest::keyClick(&window, Qt::Key_W, Qt::ControlModifier | Qt::ShiftModifier);
+  EXPECT_FALSE(PluginFunctions::surface(s)->wireframe);
+  const QImage back = frame();
+  // The dark edges over the lit surface: many pixels darker with the wireframe, none without.
+  int darkened = 0, darkenedBack = 0;
+  for (int y = 0; y < shaded.height(); ++y)
+    for (int x = 0; x < shaded.width(); ++x) {
+      const int g = qGreen(shaded.pixel(x, y));
+      darkened += g - qGreen(wired.pixel(x, y)) > 40;
+      darkenedBack += g - qGreen(back.pixel(x, y)) > 40;
+    }
+  EXPECT_GT(darkened, 1000);
+  EXPECT_EQ(darkenedBack, 0);
 
   store.remove(s);
   for (int id : hidden) {
