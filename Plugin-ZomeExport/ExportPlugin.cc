@@ -23,6 +23,20 @@ QString filterFor(const zome::io::ExportFormat& f) {
   return QString("%1 (%2)").arg(QString::fromStdString(f.filterName), patterns.join(' '));
 }
 
+// The registry's keys / extensions, for messages.
+QString knownKeys() {
+  QStringList keys;
+  for (const zome::io::ExportFormat& f : zome::io::exportFormats()) keys << QString::fromStdString(f.key);
+  return keys.join(", ");
+}
+QString knownExtensions() {
+  QStringList extensions;
+  for (const zome::io::ExportFormat& f : zome::io::exportFormats())
+    for (const std::string& e : f.extensions)
+      if (!extensions.contains(QString::fromStdString(e))) extensions << QString::fromStdString(e);
+  return extensions.join(' ');
+}
+
 }  // namespace
 
 void ExportPlugin::initializePlugin() {}
@@ -33,8 +47,11 @@ void ExportPlugin::pluginsInitialized() {
   emit setSlotDescription("saveBom(int,QString)", "Write the parts list (JSON if the path ends in .json, CSV otherwise)",
                           {"id", "path"}, {"id of a Zome model object", "output file (.csv or .json)"});
   emit setSlotDescription("save(int,QString)",
-                          "Write a Zome model in the format its extension names (.vZome .obj .ply .off .csv .json .html .svg)",
+                          "Write a Zome model in the format its extension names (" + knownExtensions() + ")",
                           {"id", "path"}, {"id of a Zome model object", "output file"});
+  emit setSlotDescription("saveFormat(int,QString,QString)",
+                          "Write a Zome model in the export format `key` names, whatever the extension (as zome export --<key>)",
+                          {"id", "key", "path"}, {"id of a Zome model object", "format: " + knownKeys(), "output file"});
   emit setSlotDescription("saveObject(int,QString)", "FileInterface: the same as save(id, path)", {"id", "path"},
                           {"id of a Zome model object", "output file"});
   emit setSlotDescription("partsList(int)", "The parts list as JSON text (balls, struts per kind, panels, totals, dimensions)",
@@ -51,13 +68,11 @@ void ExportPlugin::pluginsInitialized() {
 }
 
 QString ExportPlugin::getSaveFilters() {
-  // One filter per table entry; struts-obj has no extension of its own (.obj is the panel mesh),
-  // and the CSV parts list offers .csv only (.json is the JSON parts list).
+  // One filter per table entry (struts as solids by their .struts.obj); the CSV parts list offers
+  // .csv only (.json is the JSON parts list).
   QStringList filters;
-  for (const zome::io::ExportFormat& f : zome::io::exportFormats()) {
-    if (f.key == "struts-obj") continue;
+  for (const zome::io::ExportFormat& f : zome::io::exportFormats())
     filters << (f.key == "bom" ? QString("%1 (*.csv)").arg(QString::fromStdString(f.filterName)) : filterFor(f));
-  }
   return filters.join(";;");
 }
 
@@ -70,8 +85,10 @@ bool ExportPlugin::write(int id, const QString& path, const QString& formatKey, 
   const zome::io::ExportFormat* format = formatKey.isEmpty() ? zome::io::exportFormatForPath(path.toStdString())
                                                              : zome::io::findExportFormat(formatKey.toStdString());
   if (!format) {
-    emit log(LOGERR, QString("%1: no export format for '%2' (extensions: .vZome .obj .ply .off .csv .json .html .svg)")
-                         .arg(call, path));
+    if (!formatKey.isEmpty())
+      emit log(LOGERR, QString("%1: no export format '%2' (known: %3)").arg(call, formatKey, knownKeys()));
+    else
+      emit log(LOGERR, QString("%1: no export format for '%2' (extensions: %3)").arg(call, path, knownExtensions()));
     return false;
   }
   try {
@@ -85,7 +102,10 @@ bool ExportPlugin::write(int id, const QString& path, const QString& formatKey, 
     emit log(LOGERR, QString("%1: %2").arg(call, e.what()));
     return false;
   }
-  emit scriptInfo(QString("%1(%2, %3)").arg(call).arg(id).arg(quoted(path)));
+  if (call.endsWith(".saveFormat"))
+    emit scriptInfo(QString("%1(%2, %3, %4)").arg(call).arg(id).arg(quoted(formatKey), quoted(path)));
+  else
+    emit scriptInfo(QString("%1(%2, %3)").arg(call).arg(id).arg(quoted(path)));
   return true;
 }
 
@@ -93,6 +113,13 @@ bool ExportPlugin::saveObject(int id, QString path) { return write(id, path, QSt
 bool ExportPlugin::saveVZome(int id, QString path) { return write(id, path, "vzome", "zomeexport.saveVZome"); }
 bool ExportPlugin::saveBom(int id, QString path) { return write(id, path, "bom", "zomeexport.saveBom"); }
 bool ExportPlugin::save(int id, QString path) { return write(id, path, QString(), "zomeexport.save"); }
+bool ExportPlugin::saveFormat(int id, QString key, QString path) {
+  if (key.isEmpty()) {
+    emit log(LOGERR, QString("zomeexport.saveFormat: no format given (known: %1)").arg(knownKeys()));
+    return false;
+  }
+  return write(id, path, key, "zomeexport.saveFormat");
+}
 
 QString ExportPlugin::partsList(int id) {
   studio::ZomeModelObject* object = PluginFunctions::zomeModel(id);

@@ -61,8 +61,12 @@ public slots:
   bool saveVZome(int id, QString path);
   /// Writes the parts list of model `id`: JSON if `path` ends in .json, CSV otherwise (as --bom).
   bool saveBom(int id, QString path);
-  /// Writes model `id` in the format the extension names (the export table's extensions).
+  /// Writes model `id` in the format the extension names (the export table's extensions;
+  /// .struts.obj: balls and struts as solids).
   bool save(int id, QString path);
+  /// Writes model `id` in the export format `key` names ("vzome", "obj", "struts-obj", ...: the
+  /// keys of zome::io::exportFormats(), as `zome export --<key>`), whatever the extension.
+  bool saveFormat(int id, QString key, QString path);
   /// The parts list of model `id` as JSON text (the file `zome export --bom-json` writes); "" on error.
   QString partsList(int id);
   /// The factor that scales every part so model `id` measures `size` ("1.4m", "80cm", "30in")

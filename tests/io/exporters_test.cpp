@@ -50,7 +50,9 @@ TEST(Exporters, FormatByExtension) {
   };
   EXPECT_EQ(key("a/b.vZome"), "vzome");
   EXPECT_EQ(key("B.VZOME"), "vzome");
-  EXPECT_EQ(key("m.obj"), "obj");  // the panel mesh wins over struts-obj (table order)
+  EXPECT_EQ(key("m.obj"), "obj");  // .obj is the panel mesh
+  EXPECT_EQ(key("m.struts.obj"), "struts-obj");  // the longer extension wins
+  EXPECT_EQ(key("M.Struts.OBJ"), "struts-obj");
   EXPECT_EQ(key("m.ply"), "ply");
   EXPECT_EQ(key("m.off"), "off");
   EXPECT_EQ(key("parts.csv"), "bom");

@@ -45,6 +45,22 @@ TEST(Batch, ExportSlotsMatchTheCliByteForByte) {
   EXPECT_EQ(slurp(scratch.path("o.ply")), slurp(scratch.path("cli.ply")));
   EXPECT_EQ(slurp(scratch.path("m.svg")), slurp(scratch.path("cli.svg")));
   for (const char* f : {"m.obj", "m.mtl", "m.off", "m.csv", "m.html"}) EXPECT_FALSE(slurp(scratch.path(f)).isEmpty()) << f;
+  EXPECT_EQ(slurp(scratch.path("k.vZome")), vzome);
+
+  // Balls and struts as solids: `zome export --struts-obj` under the same file names (the .obj
+  // names its .mtl), in a folder of its own.
+  ASSERT_TRUE(QDir(scratch.dir()).mkpath("cli"));
+  const RunResult struts = runProgram(ZOME_CLI, {"export", "grid3x2.zome.json", "--struts-obj", "cli/s.struts.obj"},
+                                      scratch.dir());
+  ASSERT_EQ(struts.exitCode, 0) << str(struts.err);
+  const RunResult strutsK = runProgram(ZOME_CLI, {"export", "grid3x2.zome.json", "--struts-obj", "cli/k.obj"}, scratch.dir());
+  ASSERT_EQ(strutsK.exitCode, 0) << str(strutsK.err);
+  for (const char* f : {"s.struts.obj", "s.struts.mtl", "k.obj", "k.mtl"}) {
+    const QByteArray cliBytes = slurp(scratch.path(QString("cli/") + f));
+    EXPECT_FALSE(cliBytes.isEmpty()) << f;
+    EXPECT_EQ(slurp(scratch.path(f)), cliBytes) << f;
+  }
+  EXPECT_NE(slurp(scratch.path("k.obj")), slurp(scratch.path("m.obj"))) << "struts as solids are not the panel mesh";
 }
 
 TEST(Batch, ScriptErrorsNameFileAndLine) {
@@ -82,7 +98,8 @@ TEST(Batch, BadFilesAreErrorLinesNotCrashes) {
   EXPECT_TRUE(r.err.contains("viewcontrol.setViewPreset: unknown view 'sideways'")) << str(r.err);
   EXPECT_TRUE(r.err.contains("viewcontrol.setObjectDrawMode: draw mode 'Points'")) << str(r.err);
   EXPECT_TRUE(r.err.contains("is not a surface")) << str(r.err);
-  EXPECT_EQ(r.out.count(QStringLiteral("false\n")), 2 + 3) << str(r.out);  // two saveVZome, three view refusals
+  EXPECT_TRUE(r.err.contains("zomeexport.saveFormat: no export format 'nope'")) << str(r.err);
+  EXPECT_EQ(r.out.count(QStringLiteral("false\n")), 2 + 4) << str(r.out);  // two saveVZome, four new refusals
   // Each problem is one line.
   for (const QString& line : r.err.split('\n', Qt::SkipEmptyParts))
     EXPECT_TRUE(line.startsWith("error: ") || line.startsWith("QStandardPaths")) << str(line);

@@ -61,7 +61,7 @@ TEST(Plugins, ExportPluginHasOpenFlipperInterfaces) {
   EXPECT_NE(qobject_cast<ScriptInterface*>(plugin), nullptr);
   EXPECT_TRUE(hasMethod(plugin, "noguiSupported()"));  // loaded in batch mode
   for (const char* slot : {"saveVZome(int,QString)", "saveBom(int,QString)", "save(int,QString)", "partsList(int)",
-                           "saveObject(int,QString)", "partsScale(int,QString,QString)"})
+                           "saveObject(int,QString)", "partsScale(int,QString,QString)", "saveFormat(int,QString,QString)"})
     EXPECT_TRUE(hasMethod(plugin, slot)) << slot;
 }
 
@@ -70,15 +70,17 @@ TEST(Plugins, SaveFiltersComeFromTheExportTable) {
   ASSERT_NE(file, nullptr);
   EXPECT_EQ(file->supportedType(), DATA_ZOME_MODEL);
   const QStringList filters = file->getSaveFilters().split(";;");
-  // Every table format but struts-obj (which shares .obj with the panel mesh) has a filter.
-  EXPECT_EQ(filters.size(), int(zome::io::exportFormats().size()) - 1);
+  // Every table format has a filter (struts as solids by their .struts.obj).
+  EXPECT_EQ(filters.size(), int(zome::io::exportFormats().size()));
+  EXPECT_TRUE(filters.contains("Balls and struts OBJ (*.struts.obj)"));
   EXPECT_TRUE(filters.contains("vZome (*.vzome)"));
   EXPECT_TRUE(filters.contains("Parts list CSV (*.csv)"));
   EXPECT_TRUE(filters.contains("Parts list JSON (*.json)"));
   for (const QString& f : filters) {
     const QString pattern = f.mid(f.indexOf("(*") + 2).section(' ', 0, 0).remove(')');
     const zome::io::ExportFormat* format = zome::io::exportFormatForPath(("x" + pattern).toStdString());
-    EXPECT_NE(format, nullptr) << f.toStdString();
+    ASSERT_NE(format, nullptr) << f.toStdString();
+    EXPECT_TRUE(f.startsWith(QString::fromStdString(format->filterName))) << "the filter saves its own format: " << f.toStdString();
   }
 }
 

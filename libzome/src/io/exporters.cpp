@@ -43,7 +43,8 @@ std::vector<ExportFormat> makeFormats() {
   f.push_back({"off", {".off"}, "F.off", "panel mesh as OFF with per-face colours", "Panel mesh OFF",
                [](const ZomeModel& m, const std::string& p, const ExportOptions& o) { writeOff(m, p, o.mesh); },
                noCompanions, fixed("panel mesh")});
-  f.push_back({"struts-obj", {".obj"}, "F.obj", "balls and struts as solids, with F.mtl beside it",
+  // By extension .obj is the panel mesh: balls and struts take the double extension .struts.obj.
+  f.push_back({"struts-obj", {".struts.obj"}, "F.obj", "balls and struts as solids, with F.mtl beside it",
                "Balls and struts OBJ",
                [](const ZomeModel& m, const std::string& p, const ExportOptions& o) { writeStrutsObj(m, p, o.solid); },
                mtlCompanion, [](const PartsList&, const ExportOptions& o) {
@@ -95,12 +96,18 @@ const ExportFormat* exportFormatForPath(const std::string& path) {
   const std::string name = lower(path);
   if (endsWith(name, ".zome.json")) return nullptr;
   // "bom" also takes .json (as JSON) on the command line, but by extension .json means bom-json.
+  // The longest matching extension wins (".struts.obj" over ".obj"), then table order.
+  const ExportFormat* best = nullptr;
+  size_t bestLength = 0;
   for (const ExportFormat& f : exportFormats()) {
     if (f.key == "bom" && endsWith(name, ".json")) continue;
     for (const std::string& ext : f.extensions)
-      if (endsWith(name, ext)) return &f;
+      if (endsWith(name, ext) && ext.size() > bestLength) {
+        best = &f;
+        bestLength = ext.size();
+      }
   }
-  return nullptr;
+  return best;
 }
 
 std::string writtenMessage(const ExportFormat& format, const std::string& path, const PartsList& parts,

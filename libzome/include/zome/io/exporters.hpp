@@ -45,8 +45,9 @@ const std::vector<ExportFormat>& exportFormats();
 /// The format with this key, nullptr if none.
 const ExportFormat* findExportFormat(const std::string& key);
 
-/// The format a file name asks for, by its extension (case-insensitive); the first format in
-/// table order wins (".obj" is the panel mesh, ".json" the JSON parts list). A name ending in
+/// The format a file name asks for, by its extension (case-insensitive); the longest matching
+/// extension wins, then table order (".obj" is the panel mesh, ".struts.obj" the balls and struts
+/// as solids, ".json" the JSON parts list). A name ending in
 /// ".zome.json" (the native model format, written by io::writeModel) and an unknown extension
 /// give nullptr.
 const ExportFormat* exportFormatForPath(const std::string& path);
