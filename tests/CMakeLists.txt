@@ -59,6 +59,14 @@ if(TARGET zome-studio AND TARGET Plugin-ZomeRationalize)
   set(EX "${OUT}/rationalize_example")
   add_test(NAME studio.rationalize.example
            COMMAND sh -c "rm -rf '${EX}' && mkdir -p '${EX}/in' '${EX}/out' && cp '${ZOME_MESHES}/hemisphere_disk.obj' '${EX}/in/' && sed -e 's|var folder = \"data\";|var folder = \"${EX}/in\";|' -e 's|var out = \"/tmp\";|var out = \"${EX}/out\";|' -e 's|setFaces(300)|setFaces(40)|' '${PROJECT_SOURCE_DIR}/docs/examples/rationalize_folder.ofs' > '${EX}/run.ofs' && '$<TARGET_FILE:zome-studio>' -b '${EX}/run.ofs' && test -s '${EX}/out/hemisphere_disk.vZome' && test -s '${EX}/out/hemisphere_disk.csv' && test -s '${EX}/out/hemisphere_disk.zome.json'")
+  # A surface that is not a disk (three boundary loops) grows in the studio as in the CLI: the
+  # Session repairs it as `zome rationalize` repairs the file (tests/studio/scripts/repaired_grow.ofs.in).
+  configure_file("${CMAKE_CURRENT_SOURCE_DIR}/studio/scripts/repaired_grow.ofs.in"
+                 "${CMAKE_CURRENT_BINARY_DIR}/repaired_grow.ofs" @ONLY)
+  add_test(NAME studio.rationalize.repaired
+           COMMAND sh -c "'$<TARGET_FILE:zome>' rationalize '${ZOME_MESHES}/head_3loops.off' --faces 60 --tries 1 -o '${OUT}/repaired_grow_cli.zome.json' --quiet && '$<TARGET_FILE:zome-studio>' -b '${CMAKE_CURRENT_BINARY_DIR}/repaired_grow.ofs'")
+  set_tests_properties(studio.rationalize.repaired PROPERTIES
+                       LABELS studio ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
   # The pick needs a real viewer: under Xvfb, when it is installed.
   find_program(XVFB_RUN xvfb-run)
   if(XVFB_RUN)

@@ -20,6 +20,7 @@
 #include "zome/mesh_io.hpp"
 #include "zome/observer_fan.hpp"
 #include "zome/parameters.hpp"
+#include "zome/prepare_input.hpp"
 #include "zome/rationalize.hpp"
 #include "zome/trace.hpp"
 
@@ -263,32 +264,17 @@ int runRationalize(int argc, char** argv) {
   opt.limits.cancel = &gInterrupted;
   opt.validate();
 
+  // The repairs and what they mean for the run (seed vertex, filled holes): libzome's, as the studio's.
   const PrepareOptions repair = repairOptions(args);
-  const PreparedSurface prepared = prepareSurface(readPolygonSoup(input), repair);
+  const PreparedInput in = prepareInput(readPolygonSoup(input), repair);
+  const PreparedSurface& prepared = in.prepared;
   // The checkpoint names the input file by its bytes (the repairs are covered by the surface's
   // fingerprint, taken by libzome).
   if (!opt.checkpoint.path.empty()) opt.checkpoint.inputIdentity = fileFingerprint(input);
   if (!args.has("--quiet")) printRepairSteps(prepared, std::cout);
   const TriMesh& mesh = prepared.mesh;
-  // --seed-vertex names a vertex of the file; a repaired mesh numbers its vertices differently,
-  // so the seed becomes that vertex's position (the start is the surface point closest to it).
-  if (opt.seedVertex && !prepared.unchanged()) {
-    if (*opt.seedVertex >= (long)prepared.input.vertices)
-      throw OptionsError("--seed-vertex " + std::to_string(*opt.seedVertex) + " is out of range (the file has " +
-                         std::to_string(prepared.input.vertices) + " vertices)");
-    const PolygonSoup soup = readPolygonSoup(input);
-    opt.seedPoint = soup.points[(size_t)*opt.seedVertex];
-    opt.seedVertex.reset();
-    if (!opt.seedPoint->allFinite()) throw OptionsError("--seed-vertex: that vertex has a non-finite coordinate");
-  }
+  in.adapt(opt, "--seed-vertex");  // a seed vertex of the file on the repaired mesh; the filled holes
 
-  // Holes filled inside the rim: those larger than a panel are left open after growing (libzome).
-  std::vector<size_t> holeIndex;  // opt.filledHoles[j] is prepared.holes[holeIndex[j]]
-  for (size_t k = 0; k < prepared.holes.size(); ++k)
-    if (!prepared.holes[k].beforeCut && !prepared.holes[k].patch.empty()) {
-      opt.filledHoles.push_back(prepared.holes[k].patch);
-      holeIndex.push_back(k);
-    }
   ProgressLine progress(args.has("--quiet"));
   std::unique_ptr<TraceFiles> trace;
   if (auto t = args.value("--trace")) {
@@ -316,21 +302,12 @@ int runRationalize(int argc, char** argv) {
   // Every grown model must pass the validator; one that does not is an engine bug.
   const CheckReport check = checkModel(r.model);
   r.report["check"] = check.toJson();
-  r.report["input"] = prepared.toJson();
-  for (size_t k = 0; k < prepared.holes.size(); ++k) r.report["input"]["holes_filled"][k]["larger_than_a_panel"] = false;
-  if (r.report.contains("holes")) {
-    // What was done with each hole filled inside the rim (left open, or covered and why).
-    for (const auto& h : r.report["holes"]["holes"]) {
-      const size_t k = holeIndex[h["hole"].get<size_t>()];
-      auto& entry = r.report["input"]["holes_filled"][k];
-      entry["larger_than_a_panel"] = h["larger_than_a_panel"];
-      entry["opened"] = h["opened"];
-      entry["what"] = h["what"];
-      if (h["larger_than_a_panel"].get<bool>() && !args.has("--quiet"))
-        std::cout << "input: hole " << k + 1 << " (area " << h["area"].get<double>()
+  in.addToReport(r.report);
+  if (r.report.contains("holes") && !args.has("--quiet"))
+    for (const auto& h : r.report["holes"]["holes"])
+      if (h["larger_than_a_panel"].get<bool>())
+        std::cout << "input: hole " << in.holeIndex[h["hole"].get<size_t>()] + 1 << " (area " << h["area"].get<double>()
                   << ") is larger than a panel (b0^2): " << h["what"].get<std::string>() << "\n";
-    }
-  }
   io::writeModel(r.model, *output);
   if (auto rp = args.value("--report")) io::writeFileAtomically(*rp, r.report.dump(2) + "\n");
   if (!check.ok()) {

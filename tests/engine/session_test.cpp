@@ -14,6 +14,7 @@
 #include "zome/error.hpp"
 #include "zome/io/model_json.hpp"
 #include "zome/mesh_io.hpp"
+#include "zome/prepare_input.hpp"
 #include "zome/session.hpp"
 #include "zome/surface.hpp"
 
@@ -266,4 +267,42 @@ TEST(Session, PausedStepsAndResumedGrowthEqualsOneGo) {
   g->resume();
   driver.join();
   expectSameModel(g->result().model, oneGo, "paused, stepped, resumed vs one go");
+}
+
+// An input that is not a disk (the studio hands the Session the surface as read) is repaired as
+// `zome rationalize` repairs the file: both grow the same model and report the same repairs.
+TEST(Session, RepairsANonDiskAsTheCliDoes) {
+  const TriMesh input = readSurface(mesh("head_3loops.off"));
+  const RationalizeOptions o = small(60);
+  Session s(input, o);
+  ASSERT_NE(s.repairs(), nullptr) << "head_3loops.off has three boundary loops";
+  EXPECT_FALSE(s.repairs()->prepared.steps.empty());
+  EXPECT_FALSE(s.repairs()->filledHoles.empty());
+  EXPECT_EQ(s.input().n_vertices(), input.n_vertices());  // seeds and the field stay on the ORIGINAL
+  EXPECT_EQ(s.field().size(), input.n_vertices());
+  const RationalizeResult r = s.start(o)->finish();
+  ASSERT_FALSE(r.model.panels.empty());
+  EXPECT_TRUE(checkModel(r.model).ok());
+
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  const std::string file = dir + "/session_repaired_cli.zome.json", report = dir + "/session_repaired_cli.json";
+  const clitest::CliRun cli = clitest::runZome("rationalize '" + mesh("head_3loops.off") + "' -o '" + file +
+                                               "' --report '" + report + "' --faces 60 --tries 1 --quiet");
+  ASSERT_EQ(cli.exitCode, 0) << cli.err;
+  EXPECT_EQ(clitest::slurpFile(file), io::modelToText(r.model));
+  const nlohmann::json cliReport = nlohmann::json::parse(clitest::slurpFile(report));
+  EXPECT_EQ(cliReport["input"].dump(), r.report["input"].dump());
+  EXPECT_EQ(cliReport["error"].dump(), r.report["error"].dump());  // measured on the same (repaired) mesh
+
+  // A seed at a vertex of the file: the CLI's --seed-vertex on the repaired mesh.
+  s.setSeedVertex(5);
+  EXPECT_EQ(s.seedVertex(), 5);
+  const RationalizeResult seeded = s.start(o)->finish();
+  const clitest::CliRun cliSeeded = clitest::runZome("rationalize '" + mesh("head_3loops.off") + "' -o '" + file +
+                                                     "' --faces 60 --tries 1 --seed-vertex 5 --quiet");
+  ASSERT_EQ(cliSeeded.exitCode, 0) << cliSeeded.err;
+  EXPECT_EQ(clitest::slurpFile(file), io::modelToText(seeded.model));
+
+  // A disk needs no repair.
+  EXPECT_EQ(Session(readDisk("nefertiti_disk.off"), o).repairs(), nullptr);
 }

@@ -29,6 +29,7 @@ namespace zome {
 class Grower;
 class Surface;
 class Growth;
+struct PreparedInput;
 
 /// The vertex of `mesh` nearest `p` (lowest index on ties), -1 for a non-finite point or an empty mesh.
 long nearestVertex(const TriMesh& mesh, const Eigen::Vector3d& p);
@@ -41,6 +42,10 @@ public:
   /// Prepares `input` (copied) at the scale `options` asks for (faces | scale | heightMetres |
   /// widthMetres, facesScale, facesExponent, allowRemesh, and grow.maxPanels for the size check),
   /// seeded as it says (seedVertex | seedPoint | the harmonic centre).
+  /// An input that is not a disk (MeshReport::isDisk) is first repaired as `zome rationalize`
+  /// repairs a file (prepareInput, zome/prepare_input.hpp, default repair options): holes filled,
+  /// a closed surface cut open, ...; the surface, the scale, the metrics and the holes left open
+  /// then refer to the repaired mesh, seeds and field() still to the ORIGINAL input.
   /// @throws InputError for an unusable surface, OptionsError for bad options or a scale that
   ///         would need more than grow.maxPanels panels.
   explicit Session(const TriMesh& input, const RationalizeOptions& options = {});
@@ -48,7 +53,9 @@ public:
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
 
-  const TriMesh& input() const;     ///< the ORIGINAL input (seed indices and metrics refer to it)
+  const TriMesh& input() const;     ///< the ORIGINAL input (seed indices and field() refer to it)
+  /// The repairs made to an input that was not a disk (steps, filled holes), nullptr for a disk.
+  const PreparedInput* repairs() const;
   const Surface& surface() const;   ///< the prepared surface, the same object for every seed
   double b0World() const;           ///< world length of b0 at the requested scale
   double area() const;              ///< area of the input, world units²

@@ -1,3 +1,6 @@
+// GCC 12 reports a false "may be used uninitialized" inside OpenMesh's property vectors
+// (PropertyT<Vec3d>::push_back, reached through the repaired mesh's copy); the pragma precedes every include.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include "zome/session.hpp"
 
 #include <algorithm>
@@ -14,11 +17,13 @@
 #include "zome/checkpoint.hpp"
 #include "zome/error.hpp"
 #include "zome/grower.hpp"
+#include "zome/inspect.hpp"
 #include "zome/io/atomic_file.hpp"
 #include "zome/io/physical.hpp"
 #include "zome/metrics.hpp"
 #include "zome/open_holes.hpp"
 #include "zome/parameters.hpp"
+#include "zome/prepare_input.hpp"
 #include "zome/statistics.hpp"
 #include "zome/surface.hpp"
 #include "zome/symmetry.hpp"
@@ -68,7 +73,11 @@ double resolveB0(const TriMesh& input, double area, const RationalizeOptions& o)
 
 // ---------------------------------------------------------------------------------------------
 struct Session::Impl {
-  TriMesh input;
+  TriMesh input;  // the ORIGINAL input: seed indices, field() and nearestVertex() refer to it
+  // Set when the input is not a disk: the CLI's repairs (prepare_input.hpp); the surface, the
+  // scale, the metrics and the filled holes then refer to the repaired mesh, as in the CLI.
+  std::optional<PreparedInput> repair;
+  const TriMesh& mesh() const { return repair ? repair->prepared.mesh : input; }
   RationalizeOptions options;  // as prepared (scale fields authoritative); seed fields follow the seed
   double area = 0, b0 = 0, prepareSeconds = 0;
   std::unique_ptr<Surface> surface;
@@ -90,7 +99,11 @@ struct Session::Impl {
   // start projected onto S (the first node lies on S).
   void applySeed() {
     Eigen::Vector3d s;
-    if (seedKind == SeedKind::Vertex) {
+    if (seedKind == SeedKind::Vertex && repair) {
+      // The repairs renumbered the vertices: the start is the surface point nearest the vertex (the CLI's way).
+      s = repair->inputPoint(seedVertex);
+      surface->setStart(s);
+    } else if (seedKind == SeedKind::Vertex) {
       surface->setStartVertex((int)seedVertex);
       s = vertexPoint(input, seedVertex);
     } else if (seedKind == SeedKind::Point) {
@@ -105,13 +118,15 @@ struct Session::Impl {
     if (options.symmetry.enabled) {
       // Σ given or fitted, refused when S is not symmetric about it; the start moves to the point of
       // S ∩ Σ closest to the seed and the field is computed from there.
-      symmetry = prepareSymmetry(input, *surface, options.symmetry, start, 16);
+      symmetry = prepareSymmetry(mesh(), *surface, options.symmetry, start, 16);
       start = symmetry->start;
       surface->setStart(start);
     }
     options.seedVertex.reset();
     options.seedPoint.reset();
-    if (seedKind == SeedKind::Vertex) options.seedVertex = seedVertex;
+    // On a repaired input a vertex seed is run as its point, as the CLI runs it (the same parameters).
+    if (seedKind == SeedKind::Vertex && repair) options.seedPoint = repair->inputPoint(seedVertex);
+    else if (seedKind == SeedKind::Vertex) options.seedVertex = seedVertex;
     if (seedKind == SeedKind::Point) options.seedPoint = seedPoint;
   }
 };
@@ -122,9 +137,15 @@ Session::Session(const TriMesh& input, const RationalizeOptions& options) : impl
   Impl& m = *impl_;
   m.input = input;
   m.options = options;
-  m.area = meshArea(input);
+  {
+    // What is not a disk gets the CLI's repairs, so the studio grows on what `zome rationalize` does.
+    PolygonSoup soup = polygonSoup(input);
+    if (!inspectPolygons(soup).isDisk()) m.repair = prepareInput(soup);
+  }
+  const TriMesh& mesh = m.mesh();
+  m.area = meshArea(mesh);
   if (!(m.area > 0) || !std::isfinite(m.area)) throw InputError("the surface has no area");
-  m.b0 = resolveB0(input, m.area, options);
+  m.b0 = resolveB0(mesh, m.area, options);
   // A scale far too small for the surface would mean millions of panels and hours of growing:
   // refuse it up front, with the estimate, rather than grow until a limit stops it.
   const double expectedFaces = options.facesScale * std::pow(std::sqrt(m.area) / m.b0, options.facesExponent);
@@ -139,7 +160,7 @@ Session::Session(const TriMesh& input, const RationalizeOptions& options) : impl
   SurfaceOptions so;
   so.targetEdgeLength = m.b0 / 4;
   so.allowRemesh = options.allowRemesh;
-  m.surface = std::make_unique<Surface>(input, so);
+  m.surface = std::make_unique<Surface>(mesh, so);
   m.centreVertex = nearestVertex(m.surface->harmonicCentre());
   if (options.seedVertex) {
     if (*options.seedVertex >= (long)input.n_vertices())
@@ -158,6 +179,7 @@ Session::Session(const TriMesh& input, const RationalizeOptions& options) : impl
 Session::~Session() = default;
 
 const TriMesh& Session::input() const { return impl_->input; }
+const PreparedInput* Session::repairs() const { return impl_->repair ? &*impl_->repair : nullptr; }
 const Surface& Session::surface() const { return *impl_->surface; }
 double Session::b0World() const { return impl_->b0; }
 double Session::area() const { return impl_->area; }
@@ -356,7 +378,7 @@ struct Growth::Impl {
       t.model = modelOf(*t.grower);
       t.stats = t.grower->stats();
       t.repairs = t.grower->repairs();
-      t.metrics = measureModel(t.model, session.input, session.b0);
+      t.metrics = measureModel(t.model, session.mesh(), session.b0);
       t.measured = true;
     } catch (...) {
       t.error = std::current_exception();
@@ -422,6 +444,7 @@ std::unique_ptr<Growth> Session::start(const RationalizeOptions& options, Observ
   g.options = options;
   g.options.seedVertex = impl_->options.seedVertex;
   g.options.seedPoint = impl_->options.seedPoint;
+  if (impl_->repair) g.options.filledHoles = impl_->repair->filledHoles;  // patches of the repaired mesh
   g.user = observer;
   g.live = liveSnapshot;
   g.g = options.grow;
@@ -451,7 +474,7 @@ std::unique_ptr<Growth> Session::start(const RationalizeOptions& options, Observ
   const CheckpointOptions& ck = options.checkpoint;
   if (!ck.path.empty() || !ck.resumeFrom.empty()) {
     g.identity.inputIdentity = ck.inputIdentity;
-    g.identity.surface = meshFingerprint(impl_->input);
+    g.identity.surface = meshFingerprint(impl_->mesh());
     g.identity.options = checkpointOptionsJson(g.options);
   }
   if (!ck.path.empty())
@@ -596,7 +619,7 @@ const RationalizeResult& Growth::finish() {
     t.model = modelOf(*t.grower);
     t.stats = t.grower->stats();
     t.repairs = t.grower->repairs();
-    t.metrics = measureModel(t.model, m.session.input, m.session.b0);
+    t.metrics = measureModel(t.model, m.session.mesh(), m.session.b0);
     t.measured = true;
   }
   // A try that failed (e.g. no panel fits at the start in its orientation) is skipped; only when
@@ -620,7 +643,7 @@ const RationalizeResult& Growth::finish() {
   // Holes of the input larger than a panel: left open where the model stays valid.
   nlohmann::json holesJson;
   if (!m.options.filledHoles.empty() && !m.session.symmetry) {
-    const OpenHolesResult oh = openLargeHoles(result.model, m.session.input, m.options.filledHoles, m.session.b0);
+    const OpenHolesResult oh = openLargeHoles(result.model, m.session.mesh(), m.options.filledHoles, m.session.b0);
     if (oh.opened > 0) result.metrics = measureModel(result.model, oh.surfaceWithoutOpened, m.session.b0);
     holesJson = oh.toJson();
   }
@@ -682,6 +705,7 @@ const RationalizeResult& Growth::finish() {
   rep["chosenTry"] = chosen;
   rep["tries"] = triesJson;
   if (!holesJson.is_null()) rep["holes"] = holesJson;
+  if (m.session.repair) m.session.repair->addToReport(rep);  // what the CLI's report says of its repairs
   if (m.session.symmetry) {
     rep["symmetry"] = m.session.symmetry->report(result.model, m.session.b0);
     result.model.extra["symmetry"] = rep["symmetry"];
