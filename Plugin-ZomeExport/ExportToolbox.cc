@@ -17,6 +17,7 @@
 #include "studio/common/PluginFunctions.hh"
 #include "studio/common/ZomeModelObject.hh"
 #include "zome/io/bom.hpp"
+#include "zome/io/exporters.hpp"
 #include "zome/io/physical.hpp"
 
 ExportToolbox::ExportToolbox(ExportPlugin* plugin, QWidget* parent) : QWidget(parent), plugin_(plugin) {
@@ -153,6 +154,17 @@ QString ExportToolbox::tableText() const {
 void ExportToolbox::saveClicked() {
   const int id = currentModel();
   if (id < 0) return;
-  const QString path = QFileDialog::getSaveFileName(this, QStringLiteral("Save Zome model"), QString(), plugin_->getSaveFilters());
-  if (!path.isEmpty()) plugin_->save(id, path);
+  QString filter;
+  const QString path =
+      QFileDialog::getSaveFileName(this, QStringLiteral("Save Zome model"), QString(), plugin_->getSaveFilters(), &filter);
+  if (path.isEmpty()) return;
+  // The chosen filter decides the format when the name's extension names another one or none
+  // (e.g. the struts filter with "model.obj"); otherwise the extension does, as for the script slot.
+  const zome::io::ExportFormat* byName = zome::io::exportFormatForPath(path.toStdString());
+  for (const zome::io::ExportFormat& f : zome::io::exportFormats())
+    if (filter.startsWith(QString::fromStdString(f.filterName) + " (") && byName != &f) {
+      plugin_->saveFormat(id, QString::fromStdString(f.key), path);
+      return;
+    }
+  plugin_->save(id, path);
 }
