@@ -64,22 +64,31 @@ INSTANTIATE_TEST_SUITE_P(SharedMeshes, DiskSurfaces,
                            return n.substr(0, n.find('.'));
                          });
 
-TEST(Rationalize, NonDiskInputsGetAClearError) {
+// A mesh that is not a disk: the reader refuses it when a disk is required; the pipeline, handed the
+// mesh directly, repairs it as `zome rationalize` repairs the file (holes inside the rim filled,
+// zome/prepare_input.hpp) and grows a valid model, or refuses it with a clear error when the
+// default repairs cannot make a disk (a closed surface needs a cut).
+TEST(Rationalize, NonDiskInputsAreRepairedOrGetAClearError) {
   for (const char* name : {"bunny_closed.obj", "head_3loops.off", "suzanne_head_2loops.obj"}) {
-    // The reader refuses them when a disk is required ...
     ReadOptions ro;
     ro.requireDisk = true;
     EXPECT_THROW(readSurface(mesh(name), ro), InputError) << name;
-    // ... and the pipeline refuses them too when handed the mesh directly.
-    const TriMesh m = readSurface(mesh(name));
-    RationalizeOptions opt;
-    opt.faces = 100;
-    try {
-      rationalize(m, opt);
-      ADD_FAILURE() << name << " was accepted";
-    } catch (const InputError& e) {
-      EXPECT_GT(std::string(e.what()).size(), 10u);
-    }
+  }
+  RationalizeOptions opt;
+  opt.faces = 60;
+  opt.tries = 1;
+  try {
+    rationalize(readSurface(mesh("bunny_closed.obj")), opt);
+    ADD_FAILURE() << "bunny_closed.obj was accepted without a cut";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("closed surface"), std::string::npos) << e.what();
+  }
+  for (const char* name : {"head_3loops.off", "suzanne_head_2loops.obj"}) {
+    const RationalizeResult r = rationalize(readSurface(mesh(name)), opt);
+    EXPECT_FALSE(r.model.panels.empty()) << name;
+    EXPECT_TRUE(checkModel(r.model).ok()) << name;
+    ASSERT_TRUE(r.report.contains("input")) << name;
+    EXPECT_FALSE(r.report["input"]["steps"].empty()) << name << ": the repairs are reported";
   }
 }
 
