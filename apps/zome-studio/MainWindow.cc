@@ -24,8 +24,10 @@
 #include "Core.hh"
 #include "Logger.hh"
 #include "PluginManager.hh"
+#include "ViewControl.hh"
 #include "studio/common/ObjectStore.hh"
 #include "studio/common/PluginFunctions.hh"
+#include "studio/common/SurfaceObject.hh"
 #include "studio/common/ViewerProxy.hh"
 
 namespace studio {
@@ -106,6 +108,31 @@ void MainWindow::buildMenus() {
   view->addAction(QStringLiteral("View all"), this, [] { PluginFunctions::viewAll(); }, QKeySequence(Qt::Key_Space));
   view->addAction(QStringLiteral("View home"), this, [] {
     if (ViewerProxy* v = PluginFunctions::viewer()) v->viewHome();
+  });
+  // The standard views (viewcontrol.setViewPreset), Ctrl+1 .. Ctrl+6 in menu order.
+  QMenu* presets = view->addMenu(QStringLiteral("Standard views"));
+  const QStringList& names = ViewControl::viewPresetNames();
+  for (int i = 0; i < names.size(); ++i) {
+    const QString name = names[i];
+    QAction* a = presets->addAction(name.left(1).toUpper() + name.mid(1), this,
+                                    [name] { ViewControl::showViewPreset(PluginFunctions::viewer(), name); },
+                                    QKeySequence(Qt::CTRL | (Qt::Key_1 + i)));
+    a->setObjectName(QStringLiteral("view:") + name);
+  }
+  // Wireframe of every surface (viewcontrol.setDrawMode): the check mark shows whether all have it.
+  QAction* wireframe = view->addAction(QStringLiteral("Wireframe"));
+  wireframe->setObjectName(QStringLiteral("view:wireframe"));
+  wireframe->setCheckable(true);
+  wireframe->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_W));
+  connect(wireframe, &QAction::triggered, this, [this](bool on) { ViewControl::setWireframe(store_, -1, on); });
+  connect(view, &QMenu::aboutToShow, this, [this, wireframe] {
+    bool all = false;
+    for (int id : store_.ids())
+      if (auto* s = store_.get<SurfaceObject>(id)) {
+        all = s->wireframe;
+        if (!all) break;
+      }
+    wireframe->setChecked(all);
   });
   view->addSeparator();
   QAction* toolbox = toolboxDock_->toggleViewAction();

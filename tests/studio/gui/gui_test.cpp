@@ -350,3 +350,56 @@ TEST(StudioWindow, ClickPicksTheVertexUnderThePixelThenShortcutsGrowPauseStepRes
   const QString report = call<QString>("zomerationalize", "report", Q_ARG(int, model));
   EXPECT_TRUE(report.contains(QString("\"seedVertex\": %1").arg(seed))) << "grown from the clicked seed";
 }
+
+// The View menu reaches the viewer: the standard views (View > Standard views, Ctrl+1 .. Ctrl+6)
+// turn the camera, and View > Wireframe (Ctrl+Shift+W) draws the surfaces' edges into the frame.
+TEST(StudioWindow, ViewMenuTurnsTheCameraAndTogglesTheWireframe) {
+  REQUIRE_DISPLAY();
+  studio::MainWindow& window = *host().window();
+  studio::ObjectStore& store = host().store();
+  std::vector<int> hidden;  // what earlier tests left, out of the frame
+  for (int id : store.ids())
+    if (store.get(id)->visible) {
+      store.get(id)->visible = false;
+      store.notifyChanged(id);
+      hidden.push_back(id);
+    }
+  const int s = window.openFile(ZOME_MESHES "/hemisphere_disk.obj");
+  ASSERT_GT(s, 0);
+
+  QAction* top = window.findChild<QAction*>("view:top");
+  ASSERT_NE(top, nullptr);
+  top->trigger();
+  EXPECT_LT((viewer()->camera().viewDirection() - QVector3D(0, -1, 0)).length(), 1e-5f) << "top looks down";
+  QTest::keyClick(&window, Qt::Key_6, Qt::ControlModifier);  // bottom
+  EXPECT_LT((viewer()->camera().viewDirection() - QVector3D(0, 1, 0)).length(), 1e-5f) << "Ctrl+6: bottom";
+  QTest::keyClick(&window, Qt::Key_3, Qt::ControlModifier);  // left
+  EXPECT_LT((viewer()->camera().viewDirection() - QVector3D(1, 0, 0)).length(), 1e-5f) << "Ctrl+3: left";
+  QTest::keyClick(&window, Qt::Key_1, Qt::ControlModifier);  // front: along -z onto the pole
+  EXPECT_LT((viewer()->camera().viewDirection() - QVector3D(0, 0, -1)).length(), 1e-5f) << "Ctrl+1: front";
+
+  const QImage shaded = frame();
+  ASSERT_NE(window.findChild<QAction*>("view:wireframe"), nullptr);
+  QTest::keyClick(&window, Qt::Key_W, Qt::ControlModifier | Qt::ShiftModifier);
+  EXPECT_TRUE(PluginFunctions::surface(s)->wireframe);
+  const QImage wired = frame();
+  QTest::keyClick(&window, Qt::Key_W, Qt::ControlModifier | Qt::ShiftModifier);
+  EXPECT_FALSE(PluginFunctions::surface(s)->wireframe);
+  const QImage back = frame();
+  // The dark edges over the lit surface: many pixels darker with the wireframe, none without.
+  int darkened = 0, darkenedBack = 0;
+  for (int y = 0; y < shaded.height(); ++y)
+    for (int x = 0; x < shaded.width(); ++x) {
+      const int g = qGreen(shaded.pixel(x, y));
+      darkened += g - qGreen(wired.pixel(x, y)) > 40;
+      darkenedBack += g - qGreen(back.pixel(x, y)) > 40;
+    }
+  EXPECT_GT(darkened, 1000);
+  EXPECT_EQ(darkenedBack, 0);
+
+  store.remove(s);
+  for (int id : hidden) {
+    store.get(id)->visible = true;
+    store.notifyChanged(id);
+  }
+}
