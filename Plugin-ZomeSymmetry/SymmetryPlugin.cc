@@ -101,6 +101,12 @@ bool SymmetryPlugin::storePlane(int surfaceId, SurfaceState& s, const Eigen::Vec
   p.point = point;
   p.normal = normal.normalized();
   studio::SurfaceObject* surface = PluginFunctions::surface(surfaceId);
+  // The engine's rule (prepareSymmetry refuses the same plane with the same words at growth).
+  const std::string problem = zome::symmetryPlaneProblem(surface->mesh, p);
+  if (!problem.empty()) {
+    fail(QString("%1: %2").arg(call, QString::fromStdString(problem)));
+    return false;
+  }
   try {
     s.residual = zome::symmetryResidual(surface->mesh, *q, p);
   } catch (const std::exception& e) {

@@ -82,9 +82,10 @@ if(TARGET zome-studio AND TARGET Plugin-ZomeSymmetry AND TARGET Plugin-ZomeRatio
   add_test(NAME studio.symmetry.grow
            COMMAND sh -c "rm -f '${OUT}/symmetry_studio.zome.json' && '$<TARGET_FILE:zome>' rationalize '${ZOME_MESHES}/hemisphere_disk.obj' --faces 60 --symmetry auto -o '${OUT}/symmetry_cli.zome.json' --quiet && '$<TARGET_FILE:zome-studio>' -b '${CMAKE_CURRENT_BINARY_DIR}/symmetry_grow.ofs' && '$<TARGET_FILE:zome>' check '${OUT}/symmetry_studio.zome.json'")
   # Refusals are error lines: the script runs to its end and the host exits 1 (docs/studio.md);
-  # exactly one line per refused call (9).
+  # exactly one line per refused call: 11 of zomesymmetry, 1 of zomerationalize (the asymmetric
+  # bunny's growth, naming the residual).
   add_test(NAME studio.symmetry.errors
-           COMMAND sh -c "'$<TARGET_FILE:zome-studio>' -b '${CMAKE_CURRENT_BINARY_DIR}/symmetry_errors.ofs' >'${OUT}/symmetry_errors.out' 2>&1; rc=$?; cat '${OUT}/symmetry_errors.out'; [ $rc -eq 1 ] && grep -q 'zomesymmetry errors ok' '${OUT}/symmetry_errors.out' && [ $(grep -c '^error: zomesymmetry[.]' '${OUT}/symmetry_errors.out') -eq 9 ]")
+           COMMAND sh -c "'$<TARGET_FILE:zome-studio>' -b '${CMAKE_CURRENT_BINARY_DIR}/symmetry_errors.ofs' >'${OUT}/symmetry_errors.out' 2>&1; rc=$?; cat '${OUT}/symmetry_errors.out'; [ $rc -eq 1 ] && grep -q 'zomesymmetry errors ok' '${OUT}/symmetry_errors.out' && [ $(grep -c '^error: zomesymmetry[.]' '${OUT}/symmetry_errors.out') -eq 11 ] && [ $(grep -c '^error: zomerationalize' '${OUT}/symmetry_errors.out') -eq 1 ] && [ $(grep -c '^error: ' '${OUT}/symmetry_errors.out') -eq 12 ] && grep '^error: zomerationalize' '${OUT}/symmetry_errors.out' | grep -q 'not mirror symmetric enough'")
   set_tests_properties(studio.symmetry.grow studio.symmetry.errors PROPERTIES
                        LABELS studio ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
 endif()

@@ -245,6 +245,8 @@ TEST(SymmetryErrors, APlaneThatMissesTheSurfaceAndPlaneTypesTwoAndThreeAreRefuse
   opt.symmetry.plane = SymmetryPlane{{100, 0, 0}, {1, 0, 0}};
   const std::string what = thrown<InputError>([&] { rationalize(input, opt); });
   EXPECT_NE(what.find("misses the surface"), std::string::npos) << what;
+  EXPECT_EQ(symmetryPlaneProblem(input, *opt.symmetry.plane), what) << "the rule the studio's setPlane uses";
+  EXPECT_EQ(symmetryPlaneProblem(input, SymmetryPlane{{0, 0, 0}, {1, 0, 0}}), "");
 
   opt.symmetry.plane = SymmetryPlane{{0, 0, 0}, {1, 0, 0}};
   opt.symmetry.planeType = 2;

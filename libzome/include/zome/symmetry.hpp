@@ -69,6 +69,11 @@ struct PlaneSection {
 };
 PlaneSection planeSection(const TriMesh& mesh, const SymmetryPlane& plane);
 
+/// Why symmetry mode cannot use `plane` on the surface `mesh`: empty when the plane crosses a
+/// triangle; otherwise the one-line reason prepareSymmetry refuses it with ("the symmetry plane
+/// (…) misses the surface: it crosses no triangle"). A plane outside the bounding box is one.
+std::string symmetryPlaneProblem(const TriMesh& mesh, const SymmetryPlane& plane);
+
 /// How far S is from its mirror image: the RMS of the distances from mirrored sample points of S
 /// (its vertices, at most `maxSamples` of them, evenly picked) to S (closest points by `surface`,
 /// an AABB tree of S), divided by the diagonal of S's bounding box. 0 for an exactly symmetric S.

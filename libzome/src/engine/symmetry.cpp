@@ -193,6 +193,11 @@ std::string formatPlane(const SymmetryPlane& p) {
 }
 }  // namespace
 
+std::string symmetryPlaneProblem(const TriMesh& mesh, const SymmetryPlane& plane) {
+  if (!planeSection(mesh, plane).empty()) return "";
+  return "the symmetry plane (" + formatPlane(plane) + ") misses the surface: it crosses no triangle";
+}
+
 SymmetrySetup prepareSymmetry(const TriMesh& input, const SurfaceQuery& surface, const SymmetryOptions& options,
                               const Eigen::Vector3d& start, int tries) {
   options.validate();
@@ -209,8 +214,7 @@ SymmetrySetup prepareSymmetry(const TriMesh& input, const SurfaceQuery& surface,
     s.fitted = true;
   }
   s.section = planeSection(input, s.plane);
-  if (s.section.empty())
-    throw InputError("the symmetry plane (" + formatPlane(s.plane) + ") misses the surface: it crosses no triangle");
+  if (s.section.empty()) throw InputError(symmetryPlaneProblem(input, s.plane));
   s.residual = symmetryResidual(input, surface, s.plane);
   if (!(s.residual <= options.maxResidual)) {
     char buf[400];
