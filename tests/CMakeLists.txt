@@ -71,22 +71,31 @@ if(TARGET zome-studio AND TARGET Plugin-ZomeRationalize)
                        LABELS studio ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
 endif()
 
-# Plugin-ZomeSymmetry's batch scripts: the studio's symmetry-mode model equals the CLI's
-# (`zome rationalize --symmetry auto`, same options) and passes `zome check`; the slots' refusals.
+# Plugin-ZomeSymmetry's batch scripts: on each symmetric shared surface the studio's symmetry-mode
+# model equals the CLI's about the studio's fitted plane (same options) and passes `zome check`;
+# the slots' refusals.
 if(TARGET zome-studio AND TARGET Plugin-ZomeSymmetry AND TARGET Plugin-ZomeRationalize)
   set(OUT "${CMAKE_CURRENT_BINARY_DIR}")
-  foreach(script grow errors)
-    configure_file("${PROJECT_SOURCE_DIR}/Plugin-ZomeSymmetry/tests/${script}.ofs.in"
-                   "${CMAKE_CURRENT_BINARY_DIR}/symmetry_${script}.ofs" @ONLY)
+  configure_file("${PROJECT_SOURCE_DIR}/Plugin-ZomeSymmetry/tests/errors.ofs.in"
+                 "${CMAKE_CURRENT_BINARY_DIR}/symmetry_errors.ofs" @ONLY)
+  set(_symmetry_tests studio.symmetry.errors)
+  foreach(SYM_MESH hemisphere_disk.obj suzanne_face_disk.obj nefertiti_disk.off)
+    get_filename_component(SYM_NAME "${SYM_MESH}" NAME_WE)
+    foreach(script fit grow)
+      configure_file("${PROJECT_SOURCE_DIR}/Plugin-ZomeSymmetry/tests/${script}.ofs.in"
+                     "${CMAKE_CURRENT_BINARY_DIR}/symmetry_${script}_${SYM_NAME}.ofs" @ONLY)
+    endforeach()
+    # fit.ofs prints the studio's plane; the CLI grows about it; grow.ofs compares; zome check.
+    add_test(NAME studio.symmetry.grow.${SYM_NAME}
+             COMMAND sh -c "rm -f '${OUT}/symmetry_studio_${SYM_NAME}.zome.json' '${OUT}/symmetry_cli_${SYM_NAME}.zome.json' && plane=$('$<TARGET_FILE:zome-studio>' -b '${CMAKE_CURRENT_BINARY_DIR}/symmetry_fit_${SYM_NAME}.ofs' 2>&1 | sed -n 's/^plane: //p') && echo \"studio plane: $plane\" && '$<TARGET_FILE:zome>' rationalize '${ZOME_MESHES}/${SYM_MESH}' --faces 60 --symmetry=$plane -o '${OUT}/symmetry_cli_${SYM_NAME}.zome.json' --quiet && '$<TARGET_FILE:zome-studio>' -b '${CMAKE_CURRENT_BINARY_DIR}/symmetry_grow_${SYM_NAME}.ofs' && '$<TARGET_FILE:zome>' check '${OUT}/symmetry_studio_${SYM_NAME}.zome.json'")
+    list(APPEND _symmetry_tests studio.symmetry.grow.${SYM_NAME})
   endforeach()
-  add_test(NAME studio.symmetry.grow
-           COMMAND sh -c "rm -f '${OUT}/symmetry_studio.zome.json' && '$<TARGET_FILE:zome>' rationalize '${ZOME_MESHES}/hemisphere_disk.obj' --faces 60 --symmetry auto -o '${OUT}/symmetry_cli.zome.json' --quiet && '$<TARGET_FILE:zome-studio>' -b '${CMAKE_CURRENT_BINARY_DIR}/symmetry_grow.ofs' && '$<TARGET_FILE:zome>' check '${OUT}/symmetry_studio.zome.json'")
   # Refusals are error lines: the script runs to its end and the host exits 1 (docs/studio.md);
   # exactly one line per refused call: 11 of zomesymmetry, 1 of zomerationalize (the asymmetric
   # bunny's growth, naming the residual).
   add_test(NAME studio.symmetry.errors
            COMMAND sh -c "'$<TARGET_FILE:zome-studio>' -b '${CMAKE_CURRENT_BINARY_DIR}/symmetry_errors.ofs' >'${OUT}/symmetry_errors.out' 2>&1; rc=$?; cat '${OUT}/symmetry_errors.out'; [ $rc -eq 1 ] && grep -q 'zomesymmetry errors ok' '${OUT}/symmetry_errors.out' && [ $(grep -c '^error: zomesymmetry[.]' '${OUT}/symmetry_errors.out') -eq 11 ] && [ $(grep -c '^error: zomerationalize' '${OUT}/symmetry_errors.out') -eq 1 ] && [ $(grep -c '^error: ' '${OUT}/symmetry_errors.out') -eq 12 ] && grep '^error: zomerationalize' '${OUT}/symmetry_errors.out' | grep -q 'not mirror symmetric enough'")
-  set_tests_properties(studio.symmetry.grow studio.symmetry.errors PROPERTIES
+  set_tests_properties(${_symmetry_tests} PROPERTIES
                        LABELS studio ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
 endif()
 
