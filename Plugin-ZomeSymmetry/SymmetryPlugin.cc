@@ -18,6 +18,8 @@
 #include "studio/common/PluginFunctions.hh"
 #include "studio/common/SurfaceObject.hh"
 #include "studio/common/ZomeModelObject.hh"
+#include "zome/io/palette.hpp"
+#include "zome/lattice.hpp"
 #include "zome/surface.hpp"
 #include "zome/symmetry.hpp"
 
@@ -26,6 +28,14 @@ namespace {
 const char* kPickMode = "symmetry3";
 const QString kPlaneOverlay = QStringLiteral("symmetry/plane");
 const QString kChainOverlay = QStringLiteral("symmetry/chain");
+const QString kZomePlaneOverlay = QStringLiteral("symmetry/zomeplane");
+
+bool sameSegments(const studio::Overlay& a, const studio::Overlay& b) {
+  if (a.segments.size() != b.segments.size()) return false;
+  for (size_t i = 0; i < a.segments.size(); ++i)
+    if (a.segments[i].from != b.segments[i].from || a.segments[i].to != b.segments[i].to) return false;
+  return true;
+}
 
 Eigen::Vector3d toEigen(const zome::TriMesh::Point& p) { return {p[0], p[1], p[2]}; }
 
@@ -236,12 +246,33 @@ void SymmetryPlugin::drawChain(int modelId) {
   if (symmetric)
     for (const auto& [a, b] : zome::mirrorChainEdges(object->model))
       chain.segments.push_back({object->model.worldPosition(a), object->model.worldPosition(b), 5, {1.0f, 0.5f, 0.0f, 1.0f}});  // orange: not the section's magenta
+  // The type-1 Zome plane the lattice is aligned to: its 12 in-plane slot directions (libzome's
+  // mirrorPlaneDirections) from the lattice origin, the first node on Σ, each as long as a long
+  // strut, in the strut colours.
+  studio::Overlay plane;
+  if (symmetric && !object->model.nodes.empty()) {
+    const zome::Lattice& L = zome::Lattice::instance();
+    const zome::Transform& t = object->model.transform;
+    for (int d : zome::mirrorPlaneDirections()) {
+      const zome::io::Rgb c = zome::io::strutColor(L.direction(d).color);
+      plane.segments.push_back({t.apply(zome::GVec3{}), t.apply(L.strutVector(d, 2)), 4,
+                                {c.r / 255.f, c.g / 255.f, c.b / 255.f, 1.0f}});
+    }
+  }
   auto it = object->overlays.find(kChainOverlay);
   const size_t before = it == object->overlays.end() ? 0 : it->second.segments.size();
-  if (chain.empty() && it == object->overlays.end()) return;
+  auto ip = object->overlays.find(kZomePlaneOverlay);
+  const bool planeChanged = ip == object->overlays.end() ? !plane.empty() : !sameSegments(ip->second, plane);
+  if (chain.empty() && it == object->overlays.end() && !planeChanged) return;
   object->overlays[kChainOverlay] = chain;
-  // Tell the viewer only when the chain grew or shrank (this runs on every change of the model).
-  if (chain.segments.size() != before) PluginFunctions::objectChanged(modelId);
+  if (planeChanged) {
+    const bool visible = ip == object->overlays.end() || ip->second.visible;  // a hidden overlay stays hidden
+    object->overlays[kZomePlaneOverlay] = plane;
+    object->overlays[kZomePlaneOverlay].visible = visible;
+  }
+  // Tell the viewer only when the chain grew or shrank or the orientation changed (this runs on
+  // every change of the model).
+  if (chain.segments.size() != before || planeChanged) PluginFunctions::objectChanged(modelId);
 }
 
 void SymmetryPlugin::slotObjectUpdated(int id) {

@@ -99,6 +99,28 @@ if(TARGET zome-studio AND TARGET Plugin-ZomeSymmetry AND TARGET Plugin-ZomeRatio
                        LABELS studio ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
 endif()
 
+# Plugin-ZomeSymmetry in the real window (under xvfb-run; skips without a display): the aligned
+# Zome plane's overlay and pixels.
+if(TARGET zome_studio_host AND TARGET studio_viewer AND TARGET Plugin-ZomeSymmetry AND TARGET Plugin-ZomeRationalize)
+  find_package(Qt5 COMPONENTS Widgets Test REQUIRED)
+  add_executable(test_symmetry_gui "${PROJECT_SOURCE_DIR}/Plugin-ZomeSymmetry/tests/symmetry_gui_test.cpp"
+                                   "${CMAKE_CURRENT_SOURCE_DIR}/studio/gui/gui_test_main.cpp")
+  target_link_libraries(test_symmetry_gui PRIVATE zome_studio_host GTest::gtest Qt5::Test)
+  target_include_directories(test_symmetry_gui PRIVATE "${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(test_symmetry_gui PRIVATE
+    ZOME_MESHES="${ZOME_MESHES}"
+    ZOME_STUDIO_PLUGINS="${ZOME_STUDIO_PLUGIN_DIR}")
+  add_dependencies(test_symmetry_gui Plugin-ZomeExport Plugin-ZomeRationalize Plugin-ZomeSymmetry)
+  find_program(ZOME_SYMMETRY_XVFB_RUN xvfb-run)
+  if(ZOME_SYMMETRY_XVFB_RUN)
+    add_test(NAME studio.symmetry.gui
+             COMMAND "${ZOME_SYMMETRY_XVFB_RUN}" -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:test_symmetry_gui>)
+  else()
+    add_test(NAME studio.symmetry.gui COMMAND test_symmetry_gui)
+  endif()
+  set_tests_properties(studio.symmetry.gui PROPERTIES LABELS studio TIMEOUT 300)
+endif()
+
 # A short deterministic fuzzing run (fuzz/run_fuzz.sh: 12000 inputs per libFuzzer target from a
 # fixed seed, in its own clang build folder) when clang is installed; skipped (exit 77) otherwise.
 find_program(ZOME_CLANGXX clang++)

@@ -103,6 +103,30 @@ TEST(SymmetryLattice, AlignedRotationMapsTheLatticeMirrorOntoThePlane) {
   }
 }
 
+TEST(SymmetryLattice, MirrorPlaneDirectionsAreTheTwelveInPlaneSlotsOfTheAlignedPlane) {
+  // What the studio draws as the aligned Zome plane: 2 blue, 2 yellow and 2 red axes in x = 0.
+  const Lattice& L = Lattice::instance();
+  const std::vector<int>& dirs = mirrorPlaneDirections();
+  ASSERT_EQ(dirs.size(), 12u);
+  int perColour[3] = {0, 0, 0};
+  const std::set<int> set(dirs.begin(), dirs.end());
+  for (int d : dirs) {
+    EXPECT_TRUE(L.direction(d).vector0.x.isZero()) << d;
+    EXPECT_TRUE(set.count(L.direction(d).opposite)) << "both senses of an axis";
+    ++perColour[(int)L.direction(d).color];
+  }
+  EXPECT_EQ(perColour[0], 4);
+  EXPECT_EQ(perColour[1], 4);
+  EXPECT_EQ(perColour[2], 4);
+  int others = 0;
+  for (const Direction& d : L.directions()) others += d.vector0.x.isZero() ? 0 : 1;
+  EXPECT_EQ(others, kNumDirections - 12) << "every in-plane slot is listed";
+  // Through the aligned rotation they lie in Σ.
+  const Eigen::Vector3d n = Eigen::Vector3d(0.2, 0.9, -0.4).normalized();
+  const Eigen::Matrix3d R = mirrorAlignedRotation(n, 0.7);
+  for (int d : dirs) EXPECT_NEAR(n.dot(R * L.direction(d).unit), 0, 1e-12);
+}
+
 TEST(SymmetryFitTest, FindsTheMirrorPlaneOfASymmetricSurfaceAndMeasuresAnAsymmetricOne) {
   const TriMesh hemi = readDisk("hemisphere_disk.obj");
   Surface s(hemi);

@@ -44,6 +44,11 @@ bool reflectionPreservesSlots(const GVec3& normal);
 /// the reflection maps some slot to no slot; types 4-6 have no slot along their normal).
 std::string mirrorPlaneTypeProblem(int planeType);
 
+/// The slot directions lying in the lattice mirror x = 0 (exact test): the in-plane axes of the
+/// type-1 Zome plane the model is aligned to, 2 blue, 2 yellow and 2 red axes in both senses
+/// (12 indices, ascending). world = transform.rotation · vector0 gives them in a model's frame.
+const std::vector<int>& mirrorPlaneDirections();
+
 /// The rotation about the lattice x axis that turns the lattice's in-plane directions of x = 0
 /// by `angle` (radians), followed by the map of the x axis onto `normal`: lattice → world.
 Eigen::Matrix3d mirrorAlignedRotation(const Eigen::Vector3d& normal, double angle);

@@ -68,6 +68,16 @@ Eigen::Matrix3d mirrorAlignedRotation(const Eigen::Vector3d& normal, double angl
   return A * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitX()).toRotationMatrix();
 }
 
+const std::vector<int>& mirrorPlaneDirections() {
+  static const std::vector<int> ids = [] {
+    std::vector<int> out;
+    for (const Direction& d : Lattice::instance().directions())
+      if (onMirror(d.vector0)) out.push_back(d.index);
+    return out;
+  }();
+  return ids;
+}
+
 void SymmetryOptions::validate() const {
   if (!enabled) return;
   if (planeType < 1 || planeType > 3)

@@ -1,0 +1,191 @@
+// Plugin-ZomeSymmetry in Zome Studio's window under Xvfb (tests/CMakeLists.txt: studio.symmetry.gui):
+// the aligned Zome plane a symmetric model is grown in (its overlay's content and its pixels).
+#include <cmath>
+#include <memory>
+
+#include <QAction>
+#include <QApplication>
+#include <QMouseEvent>
+#include <QPushButton>
+#include <QTest>
+#include <QToolBox>
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "Host.hh"
+#include "MainWindow.hh"
+#include "PluginManager.hh"
+#include "studio/common/ObjectStore.hh"
+#include "studio/common/PluginFunctions.hh"
+#include "studio/common/SurfaceObject.hh"
+#include "studio/common/ZomeModelObject.hh"
+#include "studio/viewer/GLViewer.hh"
+#include "zome/io/palette.hpp"
+#include "zome/lattice.hpp"
+#include "zome/symmetry.hpp"
+
+extern bool guiHaveDisplay;
+
+namespace {
+
+#define REQUIRE_DISPLAY() \
+  if (!guiHaveDisplay) GTEST_SKIP() << "no X display (run under xvfb-run -a)"
+
+// One host for the process (plugin instances are process-wide); it goes before the QApplication.
+std::unique_ptr<studio::Host> h;
+struct HostEnvironment : ::testing::Environment {
+  void TearDown() override { h.reset(); }
+};
+const ::testing::Environment* const kHostEnvironment = ::testing::AddGlobalTestEnvironment(new HostEnvironment);
+
+studio::Host& host() {
+  if (!h) {
+    h = std::make_unique<studio::Host>(/*batch=*/false);
+    h->window()->resize(1280, 800);
+    h->window()->show();
+    EXPECT_TRUE(QTest::qWaitForWindowExposed(h->window()));
+    h->window()->activateWindow();
+    EXPECT_TRUE(QTest::qWaitForWindowActive(h->window()));
+  }
+  return *h;
+}
+
+QObject* plugin(const char* rpcName) {
+  const studio::PluginInfo* p = host().plugins().find(rpcName);
+  return p ? p->plugin : nullptr;
+}
+
+template <class R, class... A>
+R call(const char* rpcName, const char* slot, A... args) {
+  R r{};
+  EXPECT_TRUE(QMetaObject::invokeMethod(plugin(rpcName), slot, Qt::DirectConnection,
+                                        QReturnArgument<R>(QMetaType::typeName(qMetaTypeId<R>()), r), args...))
+      << slot;
+  return r;
+}
+
+studio::GLViewer* viewer() { return qobject_cast<studio::GLViewer*>(host().viewerWidget()); }
+
+QPointF project(const Eigen::Vector3d& p) {
+  studio::GLViewer* v = viewer();
+  const studio::Camera& c = v->camera();
+  const QVector4D clip = c.projectionMatrix(float(v->width()) / float(v->height())) * c.viewMatrix() *
+                         QVector4D(float(p.x()), float(p.y()), float(p.z()), 1);
+  return {(clip.x() / clip.w() + 1) * 0.5 * v->width(), (1 - clip.y() / clip.w()) * 0.5 * v->height()};
+}
+
+QImage frame() {
+  QTest::qWait(60);  // the store's change signals reach the viewer, which repaints
+  return viewer()->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+}
+
+// A Zome colour shaded or not: compare directions in RGB (greys never match).
+bool nearColor(QRgb p, zome::io::Rgb c, double maxDegrees = 12) {
+  const double a[3] = {double(qRed(p)), double(qGreen(p)), double(qBlue(p))};
+  const double b[3] = {double(c.r), double(c.g), double(c.b)};
+  double dot = 0, na = 0, nb = 0;
+  for (int i = 0; i < 3; ++i) dot += a[i] * b[i], na += a[i] * a[i], nb += b[i] * b[i];
+  if (na < 400 || nb == 0) return false;
+  if (std::max({a[0], a[1], a[2]}) - std::min({a[0], a[1], a[2]}) < 70) return false;
+  return std::acos(std::min(1.0, dot / std::sqrt(na * nb))) * 180 / M_PI < maxDegrees;
+}
+
+struct PlaneJson {
+  Eigen::Vector3d point, normal;
+};
+PlaneJson plane(int surfaceId) {
+  const nlohmann::json j = nlohmann::json::parse(call<QString>("zomesymmetry", "plane", Q_ARG(int, surfaceId)).toStdString());
+  EXPECT_TRUE(j["point"].is_array());
+  if (!j["point"].is_array()) return {};
+  const auto v = [](const nlohmann::json& a) {
+    return Eigen::Vector3d(a[0].get<double>(), a[1].get<double>(), a[2].get<double>());
+  };
+  return {v(j["point"]), v(j["normal"])};
+}
+
+int surfaceId = -1;
+int openHemisphere() {
+  if (surfaceId < 0) {
+    surfaceId = host().window()->openFile(ZOME_MESHES "/hemisphere_disk.obj");
+    viewer()->setView(studio::GLViewer::ViewPreset::Front);  // along -z onto the pole
+  }
+  return surfaceId;
+}
+
+}  // namespace
+
+TEST(SymmetryWindow, TheGrownModelShowsTheAlignedZomePlaneInStrutColours) {
+  REQUIRE_DISPLAY();
+  const int s = openHemisphere();
+  ASSERT_GT(s, 0);
+  const double r = call<double>("zomesymmetry", "fitPlane", Q_ARG(int, s));
+  ASSERT_GE(r, 0);
+  ASSERT_TRUE(call<bool>("zomesymmetry", "setEnabled", Q_ARG(int, s), Q_ARG(bool, true)));
+  ASSERT_TRUE(call<bool>("zomerationalize", "setFaces", Q_ARG(int, 40)));
+  const int m = call<int>("zomerationalize", "grow", Q_ARG(int, s));
+  ASSERT_GT(m, s);
+  ASSERT_TRUE(call<bool>("zomesymmetry", "setEnabled", Q_ARG(int, s), Q_ARG(bool, false)));
+  studio::ZomeModelObject* model = PluginFunctions::zomeModel(m);
+  ASSERT_NE(model, nullptr);
+  const PlaneJson sigma = plane(s);
+
+  // The overlay: the 12 in-plane slot directions of the aligned type-1 plane, from the first node
+  // (on Σ), in Σ, in both senses, 4 per strut colour, each as long as a long strut.
+  ASSERT_TRUE(model->overlays.count("symmetry/zomeplane"));
+  const studio::Overlay& o = model->overlays.at("symmetry/zomeplane");
+  ASSERT_EQ(o.segments.size(), 12u);
+  const zome::Transform& t = model->model.transform;
+  const Eigen::Vector3d origin = t.apply(zome::GVec3{});
+  EXPECT_NEAR(sigma.normal.dot(origin - sigma.point), 0, 1e-9) << "the lattice origin lies on Σ";
+  const double longest = t.scale * zome::Lattice::instance().strutLength({0, 2});
+  int colours[3] = {0, 0, 0};
+  for (const studio::Overlay::Segment& seg : o.segments) {
+    EXPECT_NEAR((seg.from - origin).norm(), 0, 1e-12);
+    const Eigen::Vector3d d = seg.to - seg.from;
+    EXPECT_NEAR(sigma.normal.dot(d) / d.norm(), 0, 1e-9) << "in Σ";
+    bool opposite = false;
+    for (const studio::Overlay::Segment& other : o.segments)
+      opposite = opposite || ((other.to - other.from).normalized() + d.normalized()).norm() < 1e-9;
+    EXPECT_TRUE(opposite) << "both senses of each axis";
+    for (int c = 0; c < 3; ++c) {
+      const zome::io::Rgb z = zome::io::strutColor(zome::Color(c));
+      if (std::abs(seg.color.r - z.r / 255.f) < 1e-6 && std::abs(seg.color.g - z.g / 255.f) < 1e-6 &&
+          std::abs(seg.color.b - z.b / 255.f) < 1e-6) {
+        ++colours[c];
+        const int firstOfColour = c == 0 ? 0 : c == 1 ? 30 : 50;  // blue 0..29, yellow 30..49, red 50..61
+        EXPECT_NEAR(d.norm(), t.scale * zome::Lattice::instance().strutLength({firstOfColour, 2}), 1e-9 * longest)
+            << "a long strut of its colour";
+      }
+    }
+  }
+  EXPECT_EQ(colours[0], 4) << "blue";
+  EXPECT_EQ(colours[1], 4) << "yellow";
+  EXPECT_EQ(colours[2], 4) << "red";
+
+  // In the pixels: hiding the overlay takes strut-coloured pixels away around the origin.
+  const QImage shown = frame();
+  model->overlays["symmetry/zomeplane"].visible = false;
+  PluginFunctions::objectChanged(m);
+  const QImage hidden = frame();
+  model->overlays["symmetry/zomeplane"].visible = true;
+  PluginFunctions::objectChanged(m);
+  EXPECT_EQ(frame(), shown) << "shown again, the same frame";
+  const QPointF centre = project(origin);
+  double reach = 0;  // the overlay's projected extent
+  for (const studio::Overlay::Segment& seg : o.segments) reach = std::max(reach, QLineF(centre, project(seg.to)).length());
+  int changed = 0, coloured = 0, far = 0;
+  for (int y = 0; y < shown.height(); ++y)
+    for (int x = 0; x < shown.width(); ++x) {
+      if (shown.pixel(x, y) == hidden.pixel(x, y)) continue;
+      ++changed;
+      if (QLineF(QPointF(x + 0.5, y + 0.5), centre).length() > reach + 4) ++far;
+      for (int c = 0; c < 3; ++c) coloured += nearColor(shown.pixel(x, y), zome::io::strutColor(zome::Color(c))) ? 1 : 0;
+    }
+  std::printf("[symmetry gui] Zome plane overlay: %d pixels change, %d in strut colours, %d beyond its reach "
+              "(%.0f px)\n",
+              changed, coloured, far, reach);
+  EXPECT_GE(reach, 20) << "the overlay is more than a dot on screen";
+  EXPECT_GE(coloured, 2 * reach) << "several segments show, a few pixels wide";
+  EXPECT_EQ(far, 0) << "only around the first node";
+}
