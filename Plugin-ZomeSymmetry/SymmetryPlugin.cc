@@ -26,9 +26,14 @@
 namespace {
 
 const char* kPickMode = "symmetry3";
+const char* kMoveMode = "symmetryMove";  // drag: move the plane along its normal, Shift/Ctrl: turn it
 const QString kPlaneOverlay = QStringLiteral("symmetry/plane");
 const QString kChainOverlay = QStringLiteral("symmetry/chain");
 const QString kZomePlaneOverlay = QStringLiteral("symmetry/zomeplane");
+// The drag's gains: a pixel moves the plane by this fraction of the surface's bounding-box
+// diagonal, or turns it by this angle (radians; 0.25°).
+constexpr double kMovePerPixel = 1.0 / 500;
+constexpr double kTurnPerPixel = 0.25 * M_PI / 180;
 
 bool sameSegments(const studio::Overlay& a, const studio::Overlay& b) {
   if (a.segments.size() != b.segments.size()) return false;
@@ -66,6 +71,7 @@ void SymmetryPlugin::pluginsInitialized() {
   emit setSlotDescription("setEnabled(int,bool)", "Grow the surface in symmetry mode (an exactly mirror-symmetric model)",
                           {"surfaceId", "enabled"}, {"id of a surface", "true or false"});
   emit addPickMode(kPickMode);
+  emit addPickMode(kMoveMode);
   // The toolbox needs a QApplication (the host always makes one; a QCoreApplication test does not).
   if (qobject_cast<QApplication*>(QCoreApplication::instance())) buildToolbox();
 }
@@ -302,7 +308,9 @@ void SymmetryPlugin::slotAllCleared() {
 // ---------------------------------------------------------------------------------------------
 // "symmetry3": three clicked surface points define the plane.
 void SymmetryPlugin::slotMouseEvent(QMouseEvent* event) {
-  if (PluginFunctions::actionMode() != studio::ActionMode::Picking || PluginFunctions::pickMode() != kPickMode) return;
+  if (PluginFunctions::actionMode() != studio::ActionMode::Picking) return;
+  if (PluginFunctions::pickMode() == kMoveMode) return dragPlane(event);
+  if (PluginFunctions::pickMode() != kPickMode) return;
   if (event->type() != QEvent::MouseButtonPress || event->button() != Qt::LeftButton) return;
   const studio::PickResult hit = PluginFunctions::pick(event->pos());
   if (!hit.hit() || !PluginFunctions::surface(hit.objectId)) return;
@@ -324,8 +332,57 @@ void SymmetryPlugin::slotMouseEvent(QMouseEvent* event) {
   if (!setPlane(id, c.x(), c.y(), c.z(), n.x(), n.y(), n.z())) drawPlane(id);  // collinear points: refused
 }
 
+// "symmetryMove": a left drag moves the plane along its normal (up = +normal), Shift-drag turns it
+// about its first in-plane axis, Ctrl-drag about the second (right = positive angle). The drag is
+// measured from the press, so going back restores the plane; every step goes through setPlane
+// (a plane that would miss the surface is refused and the last one stays).
+void SymmetryPlugin::dragPlane(QMouseEvent* event) {
+  if (event->type() == QEvent::MouseButtonPress && event->button() == Qt::LeftButton) {
+    const studio::PickResult hit = PluginFunctions::pick(event->pos());
+    int id = hit.hit() && PluginFunctions::surface(hit.objectId) ? hit.objectId : -1;
+    if (id < 0 || !PluginFunctions::surface(id)->symmetry.plane) id = toolboxSurface();
+    const studio::SurfaceObject* surface = PluginFunctions::surface(id);
+    SurfaceState* s = surface && surface->symmetry.plane ? state(id, "drag") : nullptr;
+    if (!s || !query(id, *s, "drag")) {
+      emit log(LOGINFO, "zomesymmetry: no plane to move: fit, set or pick one first");
+      return;
+    }
+    drag_ = Drag{};
+    drag_.surfaceId = id;
+    drag_.press = event->pos();
+    drag_.plane = *surface->symmetry.plane;
+    drag_.kind = event->modifiers() & Qt::ShiftModifier     ? Drag::TurnU
+                 : event->modifiers() & Qt::ControlModifier ? Drag::TurnW
+                                                            : Drag::Move;
+    drag_.length = s->surface->bounds().diagonal().norm();
+    return;
+  }
+  if (drag_.surfaceId < 0) return;
+  if (event->type() == QEvent::MouseButtonRelease && event->button() == Qt::LeftButton) {
+    const studio::SurfaceObject* surface = PluginFunctions::surface(drag_.surfaceId);
+    if (surface && surface->symmetry.plane) {
+      const zome::SymmetryPlane& p = *surface->symmetry.plane;
+      emit log(LOGINFO, QString("zomesymmetry: plane of surface %1 through (%2, %3, %4), normal (%5, %6, %7)")
+                            .arg(drag_.surfaceId).arg(p.point.x()).arg(p.point.y()).arg(p.point.z())
+                            .arg(p.normal.x()).arg(p.normal.y()).arg(p.normal.z()));
+    }
+    drag_ = Drag{};
+    return;
+  }
+  if (event->type() != QEvent::MouseMove) return;
+  const QPoint d = event->pos() - drag_.press;
+  const auto [u, w] = drag_.plane.inPlaneAxes();
+  const zome::SymmetryPlane p = drag_.kind == Drag::Move    ? drag_.plane.translated(-d.y() * kMovePerPixel * drag_.length)
+                                : drag_.kind == Drag::TurnU ? drag_.plane.turned(u, d.x() * kTurnPerPixel)
+                                                            : drag_.plane.turned(w, d.x() * kTurnPerPixel);
+  setPlane(drag_.surfaceId, p.point.x(), p.point.y(), p.point.z(), p.normal.x(), p.normal.y(), p.normal.z());
+}
+
 void SymmetryPlugin::slotPickModeChanged(const std::string& mode) {
-  if (pickButton_) pickButton_->setChecked(mode == kPickMode && PluginFunctions::actionMode() == studio::ActionMode::Picking);
+  const bool picking = PluginFunctions::actionMode() == studio::ActionMode::Picking;
+  if (pickButton_) pickButton_->setChecked(mode == kPickMode && picking);
+  if (moveButton_) moveButton_->setChecked(mode == kMoveMode && picking);
+  if (mode != kMoveMode) drag_ = Drag{};
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -338,9 +395,14 @@ void SymmetryPlugin::buildToolbox() {
   auto* fit = new QPushButton("Fit plane");
   pickButton_ = new QPushButton("Pick 3 points");
   pickButton_->setCheckable(true);
+  moveButton_ = new QPushButton("Move / turn");
+  moveButton_->setCheckable(true);
+  moveButton_->setToolTip("Drag in the viewer: up/down moves the plane along its normal; Shift-drag and "
+                          "Ctrl-drag left/right turn it about its two in-plane axes");
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(fit);
   buttons->addWidget(pickButton_);
+  buttons->addWidget(moveButton_);
   layout->addLayout(buttons);
   enabledBox_ = new QCheckBox("Symmetry mode (grow one half and mirror it)");
   layout->addWidget(enabledBox_);
@@ -371,6 +433,15 @@ void SymmetryPlugin::buildToolbox() {
       PluginFunctions::setActionMode(studio::ActionMode::Picking);
       PluginFunctions::setPickMode(kPickMode);
     } else if (PluginFunctions::pickMode() == kPickMode) {
+      PluginFunctions::setActionMode(studio::ActionMode::Move);
+    }
+  });
+  connect(moveButton_, &QPushButton::toggled, this, [this](bool on) {
+    if (updatingToolbox_) return;
+    if (on) {
+      PluginFunctions::setActionMode(studio::ActionMode::Picking);
+      PluginFunctions::setPickMode(kMoveMode);
+    } else if (PluginFunctions::pickMode() == kMoveMode) {
       PluginFunctions::setActionMode(studio::ActionMode::Move);
     }
   });

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <QObject>
+#include <QPoint>
 #include <QPointer>
 #include <QString>
 #include <QStringList>
@@ -22,6 +23,8 @@
 #include "studio/BasePlugin/PickingInterface.hh"
 #include "studio/BasePlugin/ScriptInterface.hh"
 #include "studio/BasePlugin/ToolboxInterface.hh"
+
+#include "zome/symmetry.hpp"
 
 namespace zome {
 class Surface;
@@ -98,6 +101,7 @@ private:
                   const char* call);
   void drawPlane(int surfaceId);
   void drawChain(int modelId);
+  void dragPlane(QMouseEvent* event);
   void fail(const QString& message);
   // toolbox
   void buildToolbox();
@@ -107,6 +111,13 @@ private:
   std::map<int, std::unique_ptr<SurfaceState>> surfaces_;
   std::vector<Eigen::Vector3d> picked_;  // points of the "symmetry3" pick so far
   int pickedSurface_ = -1;
+  struct Drag {  // the "symmetryMove" drag in progress (surfaceId -1: none)
+    enum Kind { Move, TurnU, TurnW } kind = Move;
+    int surfaceId = -1;
+    QPoint press;
+    zome::SymmetryPlane plane;  // at the press
+    double length = 0;          // the surface's bounding-box diagonal
+  } drag_;
   bool updatingToolbox_ = false;
 
   QPointer<QWidget> toolbox_;
@@ -116,4 +127,5 @@ private:
   QDoubleSpinBox* spin_[6] = {};
   QLabel* residualLabel_ = nullptr;
   QPushButton* pickButton_ = nullptr;
+  QPushButton* moveButton_ = nullptr;
 };

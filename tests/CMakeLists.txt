@@ -100,7 +100,7 @@ if(TARGET zome-studio AND TARGET Plugin-ZomeSymmetry AND TARGET Plugin-ZomeRatio
 endif()
 
 # Plugin-ZomeSymmetry in the real window (under xvfb-run; skips without a display): the aligned
-# Zome plane's overlay and pixels.
+# Zome plane's overlay and pixels, the "symmetryMove" drag mode with QTest mouse events.
 if(TARGET zome_studio_host AND TARGET studio_viewer AND TARGET Plugin-ZomeSymmetry AND TARGET Plugin-ZomeRationalize)
   find_package(Qt5 COMPONENTS Widgets Test REQUIRED)
   add_executable(test_symmetry_gui "${PROJECT_SOURCE_DIR}/Plugin-ZomeSymmetry/tests/symmetry_gui_test.cpp"

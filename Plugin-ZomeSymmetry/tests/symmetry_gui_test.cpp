@@ -1,5 +1,7 @@
-// Plugin-ZomeSymmetry in Zome Studio's window under Xvfb (tests/CMakeLists.txt: studio.symmetry.gui):
-// the aligned Zome plane a symmetric model is grown in (its overlay's content and its pixels).
+// Plugin-ZomeSymmetry in Zome Studio's window under Xvfb (tests/CMakeLists.txt: studio.symmetry.gui),
+// driven like a user: the aligned Zome plane a symmetric model is grown in (its overlay's content
+// and its pixels), and the "symmetryMove" drag mode (QTest mouse events on the viewer) that moves
+// the plane along its normal and turns it about its in-plane axes, each step through setPlane.
 #include <cmath>
 #include <memory>
 
@@ -104,6 +106,19 @@ PlaneJson plane(int surfaceId) {
   return {v(j["point"]), v(j["normal"])};
 }
 
+// A left-button drag in the viewer from `from` by `by` pixels with `mods` held: press, one move
+// (with the left button down, which QTest::mouseMove cannot say), release.
+void drag(QPoint from, QPoint by, Qt::KeyboardModifiers mods) {
+  QTest::mousePress(viewer(), Qt::LeftButton, mods, from);
+  QMouseEvent move(QEvent::MouseMove, from + by, viewer()->mapToGlobal(from + by), Qt::NoButton, Qt::LeftButton, mods);
+  QApplication::sendEvent(viewer(), &move);
+  QTest::mouseRelease(viewer(), Qt::LeftButton, mods, from + by);
+}
+
+double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b)) * 180 / M_PI;
+}
+
 int surfaceId = -1;
 int openHemisphere() {
   if (surfaceId < 0) {
@@ -188,4 +203,70 @@ TEST(SymmetryWindow, TheGrownModelShowsTheAlignedZomePlaneInStrutColours) {
   EXPECT_GE(reach, 20) << "the overlay is more than a dot on screen";
   EXPECT_GE(coloured, 2 * reach) << "several segments show, a few pixels wide";
   EXPECT_EQ(far, 0) << "only around the first node";
+}
+
+TEST(SymmetryWindow, DragInSymmetryMoveModeMovesAndTurnsThePlaneThroughSetPlane) {
+  REQUIRE_DISPLAY();
+  const int s = openHemisphere();
+  ASSERT_GT(s, 0);
+  ASSERT_GE(call<double>("zomesymmetry", "fitPlane", Q_ARG(int, s)), 0);
+  const zome::TriMesh& mesh = PluginFunctions::surface(s)->mesh;
+  Eigen::AlignedBox3d box;
+  for (auto v : mesh.vertices()) box.extend(Eigen::Vector3d(mesh.point(v)[0], mesh.point(v)[1], mesh.point(v)[2]));
+  const double diagonal = box.diagonal().norm();
+
+  // The toolbox's button enters the mode (Picking > symmetryMove); the menu has it too.
+  EXPECT_NE(host().window()->findChild<QAction*>("pickMode:symmetryMove"), nullptr);
+  QPushButton* move = nullptr;
+  for (QPushButton* b : host().window()->findChildren<QPushButton*>())
+    if (b->text() == "Move / turn") move = b;
+  ASSERT_NE(move, nullptr);
+  move->click();
+  EXPECT_EQ(PluginFunctions::actionMode(), studio::ActionMode::Picking);
+  EXPECT_EQ(PluginFunctions::pickMode(), "symmetryMove");
+  EXPECT_TRUE(move->isChecked());
+
+  const QPointF pole = project({0, 0, 1});
+  const QPoint at(int(pole.x()), int(pole.y()));
+  const QPointF cameraBefore = project({0.5, 0.3, 0.2});
+  const PlaneJson p0 = plane(s);
+
+  // A plain drag 50 px up moves Σ by 50/500 of the diagonal along its normal.
+  drag(at, {0, -50}, Qt::NoModifier);
+  const PlaneJson p1 = plane(s);
+  EXPECT_NEAR(p0.normal.dot(p1.point - p0.point), 0.1 * diagonal, 1e-9);
+  EXPECT_NEAR((p1.point - p0.point - 0.1 * diagonal * p0.normal).norm(), 0, 1e-9) << "along the normal only";
+  EXPECT_NEAR((p1.normal - p0.normal).norm(), 0, 1e-12);
+  // Down again: back where it was.
+  drag(at, {0, 50}, Qt::NoModifier);
+  EXPECT_NEAR((plane(s).point - p0.point).norm(), 0, 1e-9);
+
+  // Shift-drag 40 px right turns the normal by 10° about the first in-plane axis, Ctrl-drag 40 px
+  // left by −10° about the second; the point stays.
+  zome::SymmetryPlane sp{p0.point, p0.normal};
+  const Eigen::Vector3d u = sp.inPlaneAxes().first;
+  drag(at, {40, 0}, Qt::ShiftModifier);
+  const PlaneJson p2 = plane(s);
+  EXPECT_NEAR(angleDeg(p2.normal, p0.normal), 10, 1e-6);
+  EXPECT_NEAR(p2.normal.dot(u), 0, 1e-9) << "turned about u";
+  EXPECT_NEAR((p2.point - p0.point).norm(), 0, 1e-12);
+  const auto [u2, w2] = zome::SymmetryPlane{p2.point, p2.normal}.inPlaneAxes();
+  drag(at, {-40, 0}, Qt::ControlModifier);
+  const PlaneJson p3 = plane(s);
+  EXPECT_NEAR(angleDeg(p3.normal, p2.normal), 10, 1e-6);
+  EXPECT_NEAR(p3.normal.dot(w2), 0, 1e-9) << "turned about the turned plane's second axis";
+  EXPECT_NEAR(u2.dot(p2.normal), 0, 1e-12);
+
+  // A drag that would take Σ off the surface (600 px down: 1.2 diagonals) is refused by setPlane:
+  // the plane stays as it was at the press.
+  drag(at, {0, 600}, Qt::NoModifier);
+  const PlaneJson p4 = plane(s);
+  EXPECT_NEAR((p4.point - p3.point).norm(), 0, 1e-12);
+  EXPECT_NEAR((p4.normal - p3.normal).norm(), 0, 1e-12);
+
+  // The camera did not move in the mode; the button leaves it.
+  EXPECT_LT(QLineF(project({0.5, 0.3, 0.2}), cameraBefore).length(), 1e-3);
+  move->click();
+  EXPECT_EQ(PluginFunctions::actionMode(), studio::ActionMode::Move);
+  EXPECT_FALSE(move->isChecked());
 }

@@ -127,6 +127,22 @@ TEST(SymmetryLattice, MirrorPlaneDirectionsAreTheTwelveInPlaneSlotsOfTheAlignedP
   for (int d : dirs) EXPECT_NEAR(n.dot(R * L.direction(d).unit), 0, 1e-12);
 }
 
+TEST(SymmetryPlaneMotion, TranslatesAlongTheNormalAndTurnsAboutAnInPlaneAxis) {
+  const SymmetryPlane p{{1, 2, 3}, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()};
+  const auto [u, w] = p.inPlaneAxes();
+  EXPECT_NEAR(u.norm(), 1, 1e-12);
+  EXPECT_NEAR(u.dot(p.normal), 0, 1e-12);
+  EXPECT_NEAR((u.cross(w) - p.normal).norm(), 0, 1e-12);
+  const SymmetryPlane t = p.translated(0.25);
+  EXPECT_NEAR(p.signedDistance(t.point), 0.25, 1e-12);
+  EXPECT_EQ(t.normal, p.normal);
+  const SymmetryPlane r = p.turned(u, 0.1);
+  EXPECT_EQ(r.point, p.point);
+  EXPECT_NEAR(std::acos(r.normal.dot(p.normal)), 0.1, 1e-9);
+  EXPECT_NEAR(r.normal.dot(u), 0, 1e-12) << "the axis stays in the plane";
+  EXPECT_NEAR((r.turned(u, -0.1).normal - p.normal).norm(), 0, 1e-12);
+}
+
 TEST(SymmetryFitTest, FindsTheMirrorPlaneOfASymmetricSurfaceAndMeasuresAnAsymmetricOne) {
   const TriMesh hemi = readDisk("hemisphere_disk.obj");
   Surface s(hemi);

@@ -13,6 +13,7 @@
 /// docs/symmetry.md describes the rules, the plane fit and the figures.
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -61,6 +62,14 @@ struct SymmetryPlane {
   /// Reflection of a world point across the plane.
   Eigen::Vector3d reflect(const Eigen::Vector3d& x) const { return x - 2.0 * normal.dot(x - point) * normal; }
   double signedDistance(const Eigen::Vector3d& x) const { return normal.dot(x - point); }
+  /// Two unit in-plane axes (u, w) with u × w = normal: u is normal × the world axis least parallel
+  /// to it (the axes a mouse turns the plane about).
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> inPlaneAxes() const;
+  /// The plane moved by `distance` along its normal.
+  SymmetryPlane translated(double distance) const;
+  /// The plane turned by `angle` (radians) about the line through its point along the unit
+  /// in-plane `axis`: the point stays, the normal turns.
+  SymmetryPlane turned(const Eigen::Vector3d& axis, double angle) const;
 };
 
 /// The curve S ∩ Σ as segments (world), one per crossed triangle of `mesh`.

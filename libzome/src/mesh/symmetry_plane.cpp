@@ -34,6 +34,20 @@ double diagonal(const TriMesh& mesh) {
 
 }  // namespace
 
+std::pair<Eigen::Vector3d, Eigen::Vector3d> SymmetryPlane::inPlaneAxes() const {
+  const Eigen::Vector3d n = normal.normalized();
+  Eigen::Index k = 0;
+  n.cwiseAbs().minCoeff(&k);
+  const Eigen::Vector3d u = n.cross(Eigen::Vector3d::Unit(k)).normalized();
+  return {u, n.cross(u)};
+}
+
+SymmetryPlane SymmetryPlane::translated(double distance) const { return {point + distance * normal, normal}; }
+
+SymmetryPlane SymmetryPlane::turned(const Eigen::Vector3d& axis, double angle) const {
+  return {point, (Eigen::AngleAxisd(angle, axis.normalized()) * normal).normalized()};
+}
+
 double PlaneSection::length() const {
   double l = 0;
   for (const auto& s : segments) l += (s.second - s.first).norm();
