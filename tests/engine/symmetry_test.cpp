@@ -103,6 +103,46 @@ TEST(SymmetryLattice, AlignedRotationMapsTheLatticeMirrorOntoThePlane) {
   }
 }
 
+TEST(SymmetryLattice, MirrorPlaneDirectionsAreTheTwelveInPlaneSlotsOfTheAlignedPlane) {
+  // What the studio draws as the aligned Zome plane: 2 blue, 2 yellow and 2 red axes in x = 0.
+  const Lattice& L = Lattice::instance();
+  const std::vector<int>& dirs = mirrorPlaneDirections();
+  ASSERT_EQ(dirs.size(), 12u);
+  int perColour[3] = {0, 0, 0};
+  const std::set<int> set(dirs.begin(), dirs.end());
+  for (int d : dirs) {
+    EXPECT_TRUE(L.direction(d).vector0.x.isZero()) << d;
+    EXPECT_TRUE(set.count(L.direction(d).opposite)) << "both senses of an axis";
+    ++perColour[(int)L.direction(d).color];
+  }
+  EXPECT_EQ(perColour[0], 4);
+  EXPECT_EQ(perColour[1], 4);
+  EXPECT_EQ(perColour[2], 4);
+  int others = 0;
+  for (const Direction& d : L.directions()) others += d.vector0.x.isZero() ? 0 : 1;
+  EXPECT_EQ(others, kNumDirections - 12) << "every in-plane slot is listed";
+  // Through the aligned rotation they lie in Σ.
+  const Eigen::Vector3d n = Eigen::Vector3d(0.2, 0.9, -0.4).normalized();
+  const Eigen::Matrix3d R = mirrorAlignedRotation(n, 0.7);
+  for (int d : dirs) EXPECT_NEAR(n.dot(R * L.direction(d).unit), 0, 1e-12);
+}
+
+TEST(SymmetryPlaneMotion, TranslatesAlongTheNormalAndTurnsAboutAnInPlaneAxis) {
+  const SymmetryPlane p{{1, 2, 3}, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()};
+  const auto [u, w] = p.inPlaneAxes();
+  EXPECT_NEAR(u.norm(), 1, 1e-12);
+  EXPECT_NEAR(u.dot(p.normal), 0, 1e-12);
+  EXPECT_NEAR((u.cross(w) - p.normal).norm(), 0, 1e-12);
+  const SymmetryPlane t = p.translated(0.25);
+  EXPECT_NEAR(p.signedDistance(t.point), 0.25, 1e-12);
+  EXPECT_EQ(t.normal, p.normal);
+  const SymmetryPlane r = p.turned(u, 0.1);
+  EXPECT_EQ(r.point, p.point);
+  EXPECT_NEAR(std::acos(r.normal.dot(p.normal)), 0.1, 1e-9);
+  EXPECT_NEAR(r.normal.dot(u), 0, 1e-12) << "the axis stays in the plane";
+  EXPECT_NEAR((r.turned(u, -0.1).normal - p.normal).norm(), 0, 1e-12);
+}
+
 TEST(SymmetryFitTest, FindsTheMirrorPlaneOfASymmetricSurfaceAndMeasuresAnAsymmetricOne) {
   const TriMesh hemi = readDisk("hemisphere_disk.obj");
   Surface s(hemi);
@@ -245,6 +285,8 @@ TEST(SymmetryErrors, APlaneThatMissesTheSurfaceAndPlaneTypesTwoAndThreeAreRefuse
   opt.symmetry.plane = SymmetryPlane{{100, 0, 0}, {1, 0, 0}};
   const std::string what = thrown<InputError>([&] { rationalize(input, opt); });
   EXPECT_NE(what.find("misses the surface"), std::string::npos) << what;
+  EXPECT_EQ(symmetryPlaneProblem(input, *opt.symmetry.plane), what) << "the rule the studio's setPlane uses";
+  EXPECT_EQ(symmetryPlaneProblem(input, SymmetryPlane{{0, 0, 0}, {1, 0, 0}}), "");
 
   opt.symmetry.plane = SymmetryPlane{{0, 0, 0}, {1, 0, 0}};
   opt.symmetry.planeType = 2;

@@ -13,6 +13,7 @@
 /// docs/symmetry.md describes the rules, the plane fit and the figures.
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -44,6 +45,11 @@ bool reflectionPreservesSlots(const GVec3& normal);
 /// the reflection maps some slot to no slot; types 4-6 have no slot along their normal).
 std::string mirrorPlaneTypeProblem(int planeType);
 
+/// The slot directions lying in the lattice mirror x = 0 (exact test): the in-plane axes of the
+/// type-1 Zome plane the model is aligned to, 2 blue, 2 yellow and 2 red axes in both senses
+/// (12 indices, ascending). world = transform.rotation · vector0 gives them in a model's frame.
+const std::vector<int>& mirrorPlaneDirections();
+
 /// The rotation about the lattice x axis that turns the lattice's in-plane directions of x = 0
 /// by `angle` (radians), followed by the map of the x axis onto `normal`: lattice → world.
 Eigen::Matrix3d mirrorAlignedRotation(const Eigen::Vector3d& normal, double angle);
@@ -56,6 +62,14 @@ struct SymmetryPlane {
   /// Reflection of a world point across the plane.
   Eigen::Vector3d reflect(const Eigen::Vector3d& x) const { return x - 2.0 * normal.dot(x - point) * normal; }
   double signedDistance(const Eigen::Vector3d& x) const { return normal.dot(x - point); }
+  /// Two unit in-plane axes (u, w) with u × w = normal: u is normal × the world axis least parallel
+  /// to it (the axes a mouse turns the plane about).
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> inPlaneAxes() const;
+  /// The plane moved by `distance` along its normal.
+  SymmetryPlane translated(double distance) const;
+  /// The plane turned by `angle` (radians) about the line through its point along the unit
+  /// in-plane `axis`: the point stays, the normal turns.
+  SymmetryPlane turned(const Eigen::Vector3d& axis, double angle) const;
 };
 
 /// The curve S ∩ Σ as segments (world), one per crossed triangle of `mesh`.
@@ -68,6 +82,11 @@ struct PlaneSection {
   double distance(const Eigen::Vector3d& x) const { return (closestPoint(x) - x).norm(); }
 };
 PlaneSection planeSection(const TriMesh& mesh, const SymmetryPlane& plane);
+
+/// Why symmetry mode cannot use `plane` on the surface `mesh`: empty when the plane crosses a
+/// triangle; otherwise the one-line reason prepareSymmetry refuses it with ("the symmetry plane
+/// (…) misses the surface: it crosses no triangle"). A plane outside the bounding box is one.
+std::string symmetryPlaneProblem(const TriMesh& mesh, const SymmetryPlane& plane);
 
 /// How far S is from its mirror image: the RMS of the distances from mirrored sample points of S
 /// (its vertices, at most `maxSamples` of them, evenly picked) to S (closest points by `surface`,
