@@ -590,6 +590,7 @@ bool RationalizePlugin::finish(int modelId) {
   live_ = g;
   liveModel_ = modelId;
   refresh_.start();
+  if (studio::ViewerProxy* v = PluginFunctions::viewer()) v->setLiveAnimation(true);
   updateToolbox();
   const bool ok = runJob("Growing", [g](studio::Job& job) {
     // Job progress: committed fills of the observed try, read by the host's status bar.
@@ -597,6 +598,7 @@ bool RationalizePlugin::finish(int modelId) {
     g->finish();
   });
   refresh_.stop();
+  if (studio::ViewerProxy* v = PluginFunctions::viewer()) v->setLiveAnimation(false);
   live_ = nullptr;
   liveModel_ = -1;
   if (ok && g->finished()) showResult(modelId);

@@ -32,6 +32,8 @@ public:
   /// How often a live animation (a growth being drawn) should refresh, in ms: as often as the
   /// drawing stays cheap, but at least 10 times a second. 50 unless the viewer knows better.
   virtual int liveRefreshIntervalMs() const { return 50; }
+  /// A live animation starts (true) or ends (false): the viewer may draw its frames more cheaply.
+  virtual void setLiveAnimation(bool) {}
 };
 
 }  // namespace studio

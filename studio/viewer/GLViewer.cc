@@ -36,12 +36,6 @@ GLViewer::GLViewer(QWidget* parent) : QOpenGLWidget(parent) {
   camera_.setViewingDirection(QVector3D(0, 0, -1), QVector3D(0, 1, 0));
   frameTimer_.setSingleShot(true);
   connect(&frameTimer_, &QTimer::timeout, this, [this] { update(); });
-  settleTimer_.setSingleShot(true);
-  connect(&settleTimer_, &QTimer::timeout, this, [this] {
-    streaming_ = false;
-    streamRequests_ = 0;
-    if (renderScale_ < 1) update();  // the stream of frames has stopped: one at full resolution
-  });
 }
 
 GLViewer::~GLViewer() {
@@ -157,16 +151,16 @@ bool GLViewer::eventFilter(QObject* watched, QEvent* event) {
 }
 
 void GLViewer::scheduleFrame() {
-  // Frames asked for in quick succession (live growth, a drag) form a stream: they may be drawn
-  // at reduced resolution, and a full-resolution frame follows once the stream stops.
   const qint64 since = lastFrame_.isValid() ? lastFrame_.elapsed() : kMaxFrameGapMs;
-  // (A few quick updates, e.g. two clicks, are not a stream yet.)
-  streamRequests_ = since < kStreamGapMs ? streamRequests_ + 1 : 0;
-  if (streamRequests_ >= kStreamMinRequests) streaming_ = true;
-  settleTimer_.start(kSettleMs);
   const int gap = frameGapMs();
   if (since >= gap) update();
   else if (!frameTimer_.isActive()) frameTimer_.start(int(gap - since));
+}
+
+void GLViewer::setLiveAnimation(bool on) {
+  if (live_ == on) return;
+  live_ = on;
+  if (!on && renderScale_ < 1) update();  // the last live frame was reduced: draw it whole
 }
 
 int GLViewer::frameGapMs() const {
@@ -183,9 +177,9 @@ void GLViewer::paintGL() {
   const auto objects = visibleObjects();
   const qreal dpr = devicePixelRatioF();
   const int w = int(width() * dpr), h = int(height() * dpr);
-  // A stream of frames that are slow at full resolution (software GL: the cost is per pixel) is
-  // drawn at half resolution and scaled up; a still image is always full resolution.
-  renderScale_ = streaming_ && fullFrameMs_ > kSlowFrameMs && w >= 64 && h >= 64 ? 0.5f : 1.0f;
+  // Live animation frames that are slow at full resolution (software GL: the cost is per pixel)
+  // are drawn at reduced resolution and scaled up; any other frame is full resolution.
+  renderScale_ = live_ && fullFrameMs_ > kSlowFrameMs && w >= 64 && h >= 64 ? kLiveScale : 1.0f;
   if (renderScale_ < 1) {
     const QSize low(std::max(1, int(w * renderScale_)), std::max(1, int(h * renderScale_)));
     if (!lowFbo_ || lowFbo_->size() != low)

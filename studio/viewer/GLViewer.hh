@@ -76,9 +76,11 @@ public:
   QString lastError() const { return lastError_; }
   /// GL errors (glGetError) of the last frame, snapshot or pick; 0 = none.
   unsigned lastGlErrors() const { return lastGlErrors_; }
-  /// The resolution factor of the last frame drawn in the widget: 1, or 0.5 within a stream of
-  /// frames (live growth, a drag) that are slow at full resolution.
+  /// The resolution factor of the last frame drawn in the widget: 1, or kLiveScale during a live
+  /// animation whose full frames are slow.
   float renderScale() const { return renderScale_; }
+  /// A live growth is being drawn (on: its frames may be reduced; off: the next frame is whole).
+  void setLiveAnimation(bool on) override;
   /// Bounds of every visible object (what viewAll frames).
   Bounds sceneBounds();
 
@@ -146,17 +148,15 @@ private:
   std::unique_ptr<QOffscreenSurface> offscreenSurface_;
   std::unique_ptr<Renderer> offscreenRenderer_;
 
-  // Frame pacing: a frame at most every frameGapMs(); kStreamMinRequests requests in a row, each
-  // closer than kStreamGapMs to the last frame, form a stream
-  // drawn at renderScale_ when a full frame takes over kSlowFrameMs; kSettleMs after the last
-  // request a full-resolution frame follows.
-  static constexpr int kMaxFrameGapMs = 80, kStreamGapMs = 150, kSettleMs = 250, kStreamMinRequests = 8;
+  // Frame pacing: a frame at most every frameGapMs(). While a live animation runs, frames that
+  // take over kSlowFrameMs at full resolution are drawn at kLiveScale.
+  static constexpr int kMaxFrameGapMs = 80;
   static constexpr double kSlowFrameMs = 10;
-  QTimer frameTimer_, settleTimer_;
+  static constexpr float kLiveScale = 0.35f;
+  QTimer frameTimer_;
   QElapsedTimer lastFrame_;
   double lastFrameMs_ = 0, fullFrameMs_ = 0;
-  bool streaming_ = false;
-  int streamRequests_ = 0;  // requests in a row, each within kStreamGapMs of the last frame
+  bool live_ = false;
   float renderScale_ = 1;
   std::unique_ptr<QOpenGLFramebufferObject> lowFbo_;
   // Frame statistics (printed at exit when ZOME_STUDIO_FRAME_STATS is set; bench/studio_vs_cli.sh).

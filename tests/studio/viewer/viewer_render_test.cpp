@@ -343,6 +343,42 @@ TEST_F(ViewerTest, ShownWidgetPaintsAndReportsFrameTime) {
   EXPECT_GT(count(grabbed, viewer->style()).blue, 50);
 }
 
+TEST_F(ViewerTest, LiveAnimationFramesAreReducedOnlyWhenSlowAndOnlyWhileLive) {
+  addSurface("hemisphere_disk.obj");
+  addModel(std::string(ZOME_TEST_DATA) + "/export/grid3x2.zome.json");
+  viewer->resize(1000, 800);  // software GL: a full frame of this size takes well over 10 ms
+  std::vector<double> ms;
+  QObject::connect(viewer.get(), &studio::GLViewer::frameRendered, [&](double t) { ms.push_back(t); });
+  viewer->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(viewer.get()));
+  auto frame = [&] {
+    const size_t n = ms.size();
+    viewer->updateView();
+    for (int i = 0; i < 100 && ms.size() == n; ++i) QTest::qWait(10);
+    return ms.size() > n;
+  };
+  ASSERT_TRUE(frame());
+  ASSERT_TRUE(frame());  // the second: shaders compiled
+  EXPECT_EQ(viewer->renderScale(), 1.0f) << "not live: whole frames";
+  const double full = ms.back();
+  EXPECT_GE(viewer->liveRefreshIntervalMs(), 50);
+  EXPECT_LE(viewer->liveRefreshIntervalMs(), 100) << "at least 10 refreshes a second";
+  viewer->setLiveAnimation(true);
+  ASSERT_TRUE(frame());
+  if (full > 10) {
+    EXPECT_LT(viewer->renderScale(), 1.0f) << "a slow live frame (" << full << " ms whole) is reduced";
+    EXPECT_EQ(viewer->liveRefreshIntervalMs(), 66);
+    const QImage live = viewer->grabFramebuffer();
+    EXPECT_GT(count(live, viewer->style()).blue, 50) << "the model is still there, scaled up";
+  } else {
+    EXPECT_EQ(viewer->renderScale(), 1.0f) << "a fast frame stays whole";
+  }
+  EXPECT_EQ(viewer->lastGlErrors(), 0u);
+  viewer->setLiveAnimation(false);
+  for (int i = 0; i < 100 && viewer->renderScale() < 1.0f; ++i) QTest::qWait(10);
+  EXPECT_EQ(viewer->renderScale(), 1.0f) << "the end of the animation draws a whole frame";
+}
+
 TEST_F(ViewerTest, ViewPresetsLookAlongTheAxes) {
   addSurface("hemisphere_disk.obj");
   viewer->setView(studio::GLViewer::ViewPreset::Top);
