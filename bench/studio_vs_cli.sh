@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Studio vs CLI: the time to grow the same model by `zome rationalize` and in Zome Studio's window
 # (the growth driven by the Rationalize plugin with the live view drawing: the viewer is the
-# window's, refreshed at 20 Hz), for bundled surfaces at ~500 and ~1500 faces. Runs alternate
+# window's, refreshed at 15-20 Hz), for bundled surfaces at ~500 and ~1500 faces. Runs alternate
 # CLI / studio so a change of the machine's load hits both; prints each pair's medians over RUNS
 # runs, their ratio and whether the two models are the same file (cmp).
 # Wall = the whole process (start-up, loading, preparation, growth, writing the model); grow =
@@ -10,7 +10,9 @@
 #   (default build/release, 3 runs, nefertiti_disk.off and hemisphere_disk.obj at 500 and 1500).
 # ZOME_BENCH_STUDIO=batch runs the studio as `zome-studio -b` instead (no window: the growth, the
 # engine's events and the snapshot copies without the drawing).
-# Needs xvfb-run (the window is shown on a virtual display; Mesa llvmpipe draws it).
+# Needs xvfb-run (the window is shown on a virtual display; Mesa llvmpipe draws it; its size:
+# ZOME_BENCH_SCREEN, default 1600x1200). Each studio run's line on stderr has the viewer's frame
+# statistics (frames, reduced ones, ms drawing, window repaints: ZOME_STUDIO_FRAME_STATS).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # One virtual display for every run (so the studio's wall time has no X server start-up in it).
@@ -58,12 +60,12 @@ JS
     cliWall+=("$(awk -v a="$t0" -v b="$t1" 'BEGIN {print b - a}')")
     cliGrow+=("$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["growSeconds"])' "$tmp/cli.json")")
     t0=$(now)
-    "$studio" "${batchFlag[@]}" -c "$tmp/grow.ofs" >"$tmp/studio.out" 2>&1
+    ZOME_STUDIO_FRAME_STATS=1 "$studio" "${batchFlag[@]}" -c "$tmp/grow.ofs" >"$tmp/studio.out" 2>&1
     t1=$(now)
     studioWall+=("$(awk -v a="$t0" -v b="$t1" 'BEGIN {print b - a}')")
     studioGrow+=("$(grep -o 'grow-seconds [0-9.e+-]*' "$tmp/studio.out" | awk '{print $2}')")
     cmp -s "$tmp/cli.zome.json" "$tmp/studio.zome.json" || same=no
-    echo "  $c run $i: CLI ${cliWall[-1]} s (grow ${cliGrow[-1]}), studio ${studioWall[-1]} s (grow ${studioGrow[-1]})" >&2
+    echo "  $c run $i: CLI ${cliWall[-1]} s (grow ${cliGrow[-1]}), studio ${studioWall[-1]} s (grow ${studioGrow[-1]}); $(grep -o 'viewer: .*' "$tmp/studio.out" || echo 'no viewer')" >&2
   done
   got=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["faces"])' "$tmp/cli.json")
   cw=$(median "${cliWall[@]}") sw=$(median "${studioWall[@]}") cg=$(median "${cliGrow[@]}") sg=$(median "${studioGrow[@]}")
