@@ -164,6 +164,9 @@ void GLViewer::setLiveAnimation(bool on) {
 }
 
 int GLViewer::frameGapMs() const {
+  // A live animation is paced by its own refresh (liveRefreshIntervalMs): a frame deferred past
+  // it would recompose the window a second time, apart from the toolbox's refresh.
+  if (live_) return 0;
   // Drawing may take about a quarter of the time between frames (it shares the cores with the
   // growth), but frames never come less often than every kMaxFrameGapMs (the live view refreshes
   // at least 12 times a second). A fast GPU (a few ms per frame) is not throttled at all.
@@ -180,6 +183,7 @@ void GLViewer::paintGL() {
   // Live animation frames that are slow at full resolution (software GL: the cost is per pixel)
   // are drawn at reduced resolution and scaled up; any other frame is full resolution.
   renderScale_ = live_ && fullFrameMs_ > kSlowFrameMs && w >= 64 && h >= 64 ? kLiveScale : 1.0f;
+  widgetRenderer_->setCoarse(renderScale_ < 1);  // the same frames: their vertices cost too
   if (renderScale_ < 1) {
     const QSize low(std::max(1, int(w * renderScale_)), std::max(1, int(h * renderScale_)));
     if (!lowFbo_ || lowFbo_->size() != low)

@@ -375,8 +375,8 @@ void Renderer::drawOpaque(const std::vector<const draw::ObjectData*>& objects, b
     GpuObject& g = upload(*d);
     // Level of detail: a model whose nearest ball is only a few pixels wide on screen gets the
     // coarse ball and six-sided struts (many tiny triangles are what a software rasteriser pays for).
-    bool coarse = false;
-    if (!d->model.balls.empty() && !d->bounds.empty()) {
+    bool coarse = alwaysCoarse_ && !pickPass;
+    if (!coarse && !d->model.balls.empty() && !d->bounds.empty()) {
       const float unit = QVector3D(d->model.balls[0].matrix[0], d->model.balls[0].matrix[1],
                                    d->model.balls[0].matrix[2]).length();  // world length of a lattice unit
       const float nearest = std::max((d->bounds.centre() - eye_).length() - d->bounds.radius(), 1e-6f);

@@ -54,6 +54,9 @@ public:
   void forgetOthers(const std::vector<const draw::ObjectData*>& objects);
   /// GL errors seen since the last call (0 = none); clears the record.
   unsigned takeGlErrors();
+  /// Draw every ball and strut coarse from now on (true), or by their size on screen (false):
+  /// a live animation on software GL, whose frames are bound by the vertices of the balls.
+  void setCoarse(bool always) { alwaysCoarse_ = always; }
 
 private:
   struct Gpu;
@@ -76,6 +79,7 @@ private:
   float view_[16], proj_[16];
   QVector3D eye_;
   float pixelsPerRadian_ = 1.f;
+  bool alwaysCoarse_ = false;
 };
 
 }  // namespace studio
