@@ -25,6 +25,10 @@ struct PolygonSoup {
   std::vector<std::vector<int>> faces;
 };
 
+/// A triangle mesh as a polygon soup (format "mesh"): point i is vertex i, one triangle per face,
+/// in order; what the inspection and the repairs read when the surface is already a mesh.
+PolygonSoup polygonSoup(const TriMesh& mesh);
+
 /// Parses a surface file; the format comes from the extension (case-insensitive).
 /// STL files, which store every triangle's corners separately, are welded on exactly equal points.
 /// @throws InputError "<file>: <problem>" if the file cannot be read, has an unknown extension, is

@@ -44,7 +44,4 @@ struct PreparedInput {
 /// @throws as prepareSurface.
 PreparedInput prepareInput(const PolygonSoup& soup, const PrepareOptions& repair = {});
 
-/// A triangle mesh as a polygon soup: point i is vertex i, one triangle per face, in order.
-PolygonSoup polygonSoup(const TriMesh& mesh);
-
 }  // namespace zome

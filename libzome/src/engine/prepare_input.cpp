@@ -56,21 +56,4 @@ void PreparedInput::addToReport(nlohmann::json& report) const {
   }
 }
 
-PolygonSoup polygonSoup(const TriMesh& mesh) {
-  PolygonSoup soup;
-  soup.format = "mesh";
-  soup.points.reserve(mesh.n_vertices());
-  for (auto v : mesh.vertices()) {
-    const auto p = mesh.point(v);
-    soup.points.emplace_back(p[0], p[1], p[2]);
-  }
-  soup.faces.reserve(mesh.n_faces());
-  for (auto f : mesh.faces()) {
-    std::vector<int> face;
-    for (auto v : mesh.fv_range(f)) face.push_back(v.idx());
-    soup.faces.push_back(std::move(face));
-  }
-  return soup;
-}
-
 }  // namespace zome

@@ -140,19 +140,7 @@ std::vector<BoundaryLoop> boundaryLoops(const TriMesh& mesh) {
 }
 
 std::string diskProblemOf(const TriMesh& mesh) {
-  PolygonSoup soup;
-  soup.points.reserve(mesh.n_vertices());
-  for (auto v : mesh.vertices()) {
-    const auto p = mesh.point(v);
-    soup.points.emplace_back(p[0], p[1], p[2]);
-  }
-  soup.faces.reserve(mesh.n_faces());
-  for (auto f : mesh.faces()) {
-    std::vector<int> face;
-    for (auto v : mesh.fv_range(f)) face.push_back(v.idx());
-    soup.faces.push_back(face);
-  }
-  return inspectPolygons(soup).diskProblem();
+  return inspectPolygons(polygonSoup(mesh)).diskProblem();
 }
 
 }  // namespace zome::detail
