@@ -20,6 +20,18 @@ function(zome_stage_tests stage)
   gtest_discover_tests(test_${stage} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${stage})
 endfunction()
 
+# A test binary that draws (GL) or shows a window: CTest runs it under `xvfb-run -a` on a virtual
+# screen of `screen` (WxH) when xvfb-run is installed, else as it is (its display tests then skip).
+find_program(ZOME_XVFB_RUN xvfb-run)
+function(zome_display_test name target screen)
+  if(ZOME_XVFB_RUN)
+    add_test(NAME ${name} COMMAND "${ZOME_XVFB_RUN}" -a -s "-screen 0 ${screen}x24" $<TARGET_FILE:${target}>)
+  else()
+    add_test(NAME ${name} COMMAND ${target})
+  endif()
+  set_tests_properties(${name} PROPERTIES LABELS studio TIMEOUT 300)
+endfunction()
+
 zome_stage_tests(core)
 zome_stage_tests(mesh)
 zome_stage_tests(io)
@@ -68,10 +80,9 @@ if(TARGET zome-studio AND TARGET Plugin-ZomeRationalize)
   set_tests_properties(studio.rationalize.repaired PROPERTIES
                        LABELS studio ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
   # The pick needs a real viewer: under Xvfb, when it is installed.
-  find_program(XVFB_RUN xvfb-run)
-  if(XVFB_RUN)
+  if(ZOME_XVFB_RUN)
     add_test(NAME studio.rationalize.pick
-             COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:zome-studio> -b
+             COMMAND "${ZOME_XVFB_RUN}" -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:zome-studio> -b
                      "${CMAKE_CURRENT_BINARY_DIR}/rationalize_pick.ofs")
     set_tests_properties(studio.rationalize.pick PROPERTIES LABELS studio TIMEOUT 300)
   endif()
@@ -119,14 +130,7 @@ if(TARGET zome_studio_host AND TARGET studio_viewer AND TARGET Plugin-ZomeSymmet
     ZOME_MESHES="${ZOME_MESHES}"
     ZOME_STUDIO_PLUGINS="${ZOME_STUDIO_PLUGIN_DIR}")
   add_dependencies(test_symmetry_gui Plugin-ZomeExport Plugin-ZomeRationalize Plugin-ZomeSymmetry)
-  find_program(ZOME_SYMMETRY_XVFB_RUN xvfb-run)
-  if(ZOME_SYMMETRY_XVFB_RUN)
-    add_test(NAME studio.symmetry.gui
-             COMMAND "${ZOME_SYMMETRY_XVFB_RUN}" -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:test_symmetry_gui>)
-  else()
-    add_test(NAME studio.symmetry.gui COMMAND test_symmetry_gui)
-  endif()
-  set_tests_properties(studio.symmetry.gui PROPERTIES LABELS studio TIMEOUT 300)
+  zome_display_test(studio.symmetry.gui test_symmetry_gui 1600x1200)
 endif()
 
 # A short deterministic fuzzing run (fuzz/run_fuzz.sh: 12000 inputs per libFuzzer target from a

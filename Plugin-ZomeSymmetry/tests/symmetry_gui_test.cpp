@@ -26,61 +26,11 @@
 #include "zome/io/palette.hpp"
 #include "zome/lattice.hpp"
 #include "zome/symmetry.hpp"
-
-extern bool guiHaveDisplay;
+#include "tests/studio/gui/window_fixture.hpp"
 
 namespace {
 
-#define REQUIRE_DISPLAY() \
-  if (!guiHaveDisplay) GTEST_SKIP() << "no X display (run under xvfb-run -a)"
-
-// One host for the process (plugin instances are process-wide); it goes before the QApplication.
-std::unique_ptr<studio::Host> h;
-struct HostEnvironment : ::testing::Environment {
-  void TearDown() override { h.reset(); }
-};
-const ::testing::Environment* const kHostEnvironment = ::testing::AddGlobalTestEnvironment(new HostEnvironment);
-
-studio::Host& host() {
-  if (!h) {
-    h = std::make_unique<studio::Host>(/*batch=*/false);
-    h->window()->resize(1280, 800);
-    h->window()->show();
-    EXPECT_TRUE(QTest::qWaitForWindowExposed(h->window()));
-    h->window()->activateWindow();
-    EXPECT_TRUE(QTest::qWaitForWindowActive(h->window()));
-  }
-  return *h;
-}
-
-QObject* plugin(const char* rpcName) {
-  const studio::PluginInfo* p = host().plugins().find(rpcName);
-  return p ? p->plugin : nullptr;
-}
-
-template <class R, class... A>
-R call(const char* rpcName, const char* slot, A... args) {
-  R r{};
-  EXPECT_TRUE(QMetaObject::invokeMethod(plugin(rpcName), slot, Qt::DirectConnection,
-                                        QReturnArgument<R>(QMetaType::typeName(qMetaTypeId<R>()), r), args...))
-      << slot;
-  return r;
-}
-
-studio::GLViewer* viewer() { return qobject_cast<studio::GLViewer*>(host().viewerWidget()); }
-
-QPointF project(const Eigen::Vector3d& p) {
-  studio::GLViewer* v = viewer();
-  const studio::Camera& c = v->camera();
-  const QVector4D clip = c.projectionMatrix(float(v->width()) / float(v->height())) * c.viewMatrix() *
-                         QVector4D(float(p.x()), float(p.y()), float(p.z()), 1);
-  return {(clip.x() / clip.w() + 1) * 0.5 * v->width(), (1 - clip.y() / clip.w()) * 0.5 * v->height()};
-}
-
-QImage frame() {
-  QTest::qWait(60);  // the store's change signals reach the viewer, which repaints
-  return viewer()->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
-}
+using namespace window_test;
 
 // A Zome colour shaded or not: compare directions in RGB (greys never match).
 bool nearColor(QRgb p, zome::io::Rgb c, double maxDegrees = 12) {
@@ -226,9 +176,9 @@ TEST(SymmetryWindow, DragInSymmetryMoveModeMovesAndTurnsThePlaneThroughSetPlane)
   EXPECT_EQ(PluginFunctions::pickMode(), "symmetryMove");
   EXPECT_TRUE(move->isChecked());
 
-  const QPointF pole = project({0, 0, 1});
+  const QPointF pole = project(Eigen::Vector3d(0, 0, 1));
   const QPoint at(int(pole.x()), int(pole.y()));
-  const QPointF cameraBefore = project({0.5, 0.3, 0.2});
+  const QPointF cameraBefore = project(Eigen::Vector3d(0.5, 0.3, 0.2));
   const PlaneJson p0 = plane(s);
 
   // A plain drag 50 px up moves Σ by 50/500 of the diagonal along its normal.
@@ -265,7 +215,7 @@ TEST(SymmetryWindow, DragInSymmetryMoveModeMovesAndTurnsThePlaneThroughSetPlane)
   EXPECT_NEAR((p4.normal - p3.normal).norm(), 0, 1e-12);
 
   // The camera did not move in the mode; the button leaves it.
-  EXPECT_LT(QLineF(project({0.5, 0.3, 0.2}), cameraBefore).length(), 1e-3);
+  EXPECT_LT(QLineF(project(Eigen::Vector3d(0.5, 0.3, 0.2)), cameraBefore).length(), 1e-3);
   move->click();
   EXPECT_EQ(PluginFunctions::actionMode(), studio::ActionMode::Move);
   EXPECT_FALSE(move->isChecked());

@@ -13,10 +13,4 @@ target_compile_definitions(test_studio_gui PRIVATE
   ZOME_CLI="$<TARGET_FILE:zome>"
   ZOME_STUDIO_PLUGINS="${ZOME_STUDIO_PLUGIN_DIR}")
 add_dependencies(test_studio_gui zome Plugin-ZomeExport Plugin-ZomeRationalize Plugin-ZomeSymmetry)
-find_program(ZOME_GUI_XVFB_RUN xvfb-run)
-if(ZOME_GUI_XVFB_RUN)
-  add_test(NAME studio_gui COMMAND "${ZOME_GUI_XVFB_RUN}" -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:test_studio_gui>)
-else()
-  add_test(NAME studio_gui COMMAND test_studio_gui)
-endif()
-set_tests_properties(studio_gui PROPERTIES LABELS studio TIMEOUT 300)
+zome_display_test(studio_gui test_studio_gui 1600x1200)

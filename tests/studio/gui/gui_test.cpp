@@ -31,51 +31,13 @@
 #include "studio/common/SurfaceObject.hh"
 #include "studio/common/ZomeModelObject.hh"
 #include "studio/viewer/GLViewer.hh"
+#include "window_fixture.hpp"
 #include "zome/io/bom.hpp"
 #include "zome/io/palette.hpp"
 
-extern bool guiHaveDisplay;
-
 namespace {
 
-#define REQUIRE_DISPLAY() \
-  if (!guiHaveDisplay) GTEST_SKIP() << "no X display (run under xvfb-run -a)"
-
-// One host for the whole process: plugin instances are process-wide (QPluginLoader). It goes
-// before the QApplication does (a gtest environment's TearDown).
-std::unique_ptr<studio::Host> h;
-struct HostEnvironment : ::testing::Environment {
-  void TearDown() override { h.reset(); }
-};
-const ::testing::Environment* const kHostEnvironment = ::testing::AddGlobalTestEnvironment(new HostEnvironment);
-
-studio::Host& host() {
-  if (!h) {
-    h = std::make_unique<studio::Host>(/*batch=*/false);
-    h->window()->resize(1280, 800);
-    h->window()->show();
-    EXPECT_TRUE(QTest::qWaitForWindowExposed(h->window()));
-    h->window()->activateWindow();
-    EXPECT_TRUE(QTest::qWaitForWindowActive(h->window()));
-  }
-  return *h;
-}
-
-QObject* plugin(const char* rpcName) {
-  const studio::PluginInfo* p = host().plugins().find(rpcName);
-  return p ? p->plugin : nullptr;
-}
-
-template <class R, class... A>
-R call(const char* rpcName, const char* slot, A... args) {
-  R r{};
-  EXPECT_TRUE(QMetaObject::invokeMethod(plugin(rpcName), slot, Qt::DirectConnection,
-                                        QReturnArgument<R>(QMetaType::typeName(qMetaTypeId<R>()), r), args...))
-      << slot;
-  return r;
-}
-
-studio::GLViewer* viewer() { return qobject_cast<studio::GLViewer*>(host().viewerWidget()); }
+using namespace window_test;
 
 QWidget* rationalizeTabs() { return host().window()->findChild<QTabWidget*>("rationalizeTabs"); }
 
@@ -83,15 +45,6 @@ QPushButton* button(const QString& text) {
   for (QPushButton* b : rationalizeTabs()->findChildren<QPushButton*>())
     if (b->text() == text) return b;
   return nullptr;
-}
-
-// Where the viewer's camera puts a world point, in widget pixels (origin top left): the camera's
-// own matrices, so the expectation does not go through the ID pass that picking renders.
-QPointF project(const QVector3D& p) {
-  studio::GLViewer* v = viewer();
-  const studio::Camera& c = v->camera();
-  const QVector4D clip = c.projectionMatrix(float(v->width()) / float(v->height())) * c.viewMatrix() * QVector4D(p, 1);
-  return {(clip.x() / clip.w() + 1) * 0.5 * v->width(), (1 - clip.y() / clip.w()) * 0.5 * v->height()};
 }
 
 QVector3D point(const zome::TriMesh& m, zome::TriMesh::VertexHandle v) {
@@ -114,11 +67,6 @@ int vertexNear(const zome::TriMesh& m, QPointF target) {
     if (apart && d < bestDistance) best = v.idx(), bestDistance = d;
   }
   return best;
-}
-
-QImage frame() {
-  QTest::qWait(60);  // the store's change signals reach the viewer, which repaints
-  return viewer()->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
 }
 
 bool seedRed(QRgb p) { return qRed(p) > 180 && qGreen(p) < 110 && qBlue(p) < 110; }

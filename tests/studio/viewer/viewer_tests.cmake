@@ -14,13 +14,7 @@ target_compile_definitions(test_studio_viewer PRIVATE
   ZOME_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
   ZOME_VIEWER_TEST_DATA="${_dir}/data")
 target_include_directories(test_studio_viewer PRIVATE "${_dir}")
-find_program(ZOME_XVFB_RUN xvfb-run)
-if(ZOME_XVFB_RUN)
-  add_test(NAME studio_viewer COMMAND "${ZOME_XVFB_RUN}" -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_viewer>)
-else()
-  add_test(NAME studio_viewer COMMAND test_studio_viewer)
-endif()
-set_tests_properties(studio_viewer PROPERTIES LABELS studio TIMEOUT 300)
+zome_display_test(studio_viewer test_studio_viewer 1280x1024)  # tests/CMakeLists.txt
 if(ZOME_SANITIZE)
   # Qt, X and Mesa keep allocations until exit: the studio's suppressions (libraries only).
   set_tests_properties(studio_viewer PROPERTIES ENVIRONMENT
