@@ -427,24 +427,20 @@ void SymmetryPlugin::buildToolbox() {
     if (!updatingToolbox_) updateToolbox();
   });
   connect(fit, &QPushButton::clicked, this, [this] { fitPlane(toolboxSurface()); });
-  connect(pickButton_, &QPushButton::toggled, this, [this](bool on) {
-    if (updatingToolbox_) return;
-    if (on) {
-      PluginFunctions::setActionMode(studio::ActionMode::Picking);
-      PluginFunctions::setPickMode(kPickMode);
-    } else if (PluginFunctions::pickMode() == kPickMode) {
-      PluginFunctions::setActionMode(studio::ActionMode::Move);
-    }
-  });
-  connect(moveButton_, &QPushButton::toggled, this, [this](bool on) {
-    if (updatingToolbox_) return;
-    if (on) {
-      PluginFunctions::setActionMode(studio::ActionMode::Picking);
-      PluginFunctions::setPickMode(kMoveMode);
-    } else if (PluginFunctions::pickMode() == kMoveMode) {
-      PluginFunctions::setActionMode(studio::ActionMode::Move);
-    }
-  });
+  // A checkable button that enters its pick mode, and leaves it (back to Move) when unchecked.
+  auto pickModeButton = [this](QPushButton* button, const char* mode) {
+    connect(button, &QPushButton::toggled, this, [this, mode](bool on) {
+      if (updatingToolbox_) return;
+      if (on) {
+        PluginFunctions::setActionMode(studio::ActionMode::Picking);
+        PluginFunctions::setPickMode(mode);
+      } else if (PluginFunctions::pickMode() == mode) {
+        PluginFunctions::setActionMode(studio::ActionMode::Move);
+      }
+    });
+  };
+  pickModeButton(pickButton_, kPickMode);
+  pickModeButton(moveButton_, kMoveMode);
   connect(enabledBox_, &QCheckBox::toggled, this, [this](bool on) {
     if (!updatingToolbox_) setEnabled(toolboxSurface(), on);
   });
