@@ -39,7 +39,7 @@ GLViewer::GLViewer(QWidget* parent) : QOpenGLWidget(parent) {
 }
 
 GLViewer::~GLViewer() {
-  if (qEnvironmentVariableIsSet("ZOME_STUDIO_FRAME_STATS"))
+  if (frameStats_)
     std::fprintf(stderr, "viewer: %ld frames (%ld at reduced resolution), %.0f ms drawing; window: %ld repaints\n",
                  frames_, lowFrames_, frameMsTotal_, windowRepaints_);
   destroyWidgetRenderer();
@@ -183,12 +183,12 @@ void GLViewer::paintGL() {
   // Live animation frames that are slow at full resolution (software GL: the cost is per pixel)
   // are drawn at reduced resolution and scaled up; any other frame is full resolution.
   renderScale_ = live_ && fullFrameMs_ > kSlowFrameMs && w >= 64 && h >= 64 ? kLiveScale : 1.0f;
-  widgetRenderer_->setCoarse(renderScale_ < 1);  // the same frames: their vertices cost too
   if (renderScale_ < 1) {
     const QSize low(std::max(1, int(w * renderScale_)), std::max(1, int(h * renderScale_)));
     if (!lowFbo_ || lowFbo_->size() != low)
       lowFbo_ = std::make_unique<QOpenGLFramebufferObject>(low, QOpenGLFramebufferObject::Depth);
-    widgetRenderer_->render(objects, camera_, low.width(), low.height(), lowFbo_->handle(), style_);
+    // Coarse too: the same frames' vertices cost as much as their pixels.
+    widgetRenderer_->render(objects, camera_, low.width(), low.height(), lowFbo_->handle(), style_, /*coarse=*/true);
     auto* gl = context()->extraFunctions();
     gl->glBindFramebuffer(GL_READ_FRAMEBUFFER, lowFbo_->handle());
     gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
@@ -206,7 +206,7 @@ void GLViewer::paintGL() {
   ++frames_;
   if (renderScale_ < 1) ++lowFrames_;
   frameMsTotal_ += lastFrameMs_;
-  if (!watchedWindow_ && window() != this) {
+  if (frameStats_ && !watchedWindow_ && window() != this) {  // counting the window's repaints costs a filter
     watchedWindow_ = true;
     window()->installEventFilter(this);
   }

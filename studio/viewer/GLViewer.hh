@@ -163,6 +163,7 @@ private:
   long frames_ = 0, lowFrames_ = 0, windowRepaints_ = 0;
   double frameMsTotal_ = 0;
   bool watchedWindow_ = false;
+  const bool frameStats_ = qEnvironmentVariableIsSet("ZOME_STUDIO_FRAME_STATS");
 
   QPoint lastMouse_;
   enum class Drag { None, Orbit, Pan, Zoom } drag_ = Drag::None;

@@ -415,8 +415,9 @@ void Renderer::drawOpaque(const std::vector<const draw::ObjectData*>& objects, b
 }
 
 void Renderer::render(const std::vector<const draw::ObjectData*>& objects, const Camera& camera, int w, int h,
-                      unsigned fbo, const Style& style) {
+                      unsigned fbo, const Style& style, bool coarse) {
   if (!initialized_) return;
+  alwaysCoarse_ = coarse;
   checkErrors();  // errors of whoever used the context before are not ours
   errors_ = 0;
   std::memcpy(view_, camera.viewMatrix().constData(), sizeof view_);

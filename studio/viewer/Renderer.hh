@@ -44,8 +44,10 @@ public:
   static std::string glDescription();
 
   /// Draws `objects` into framebuffer `fbo` (0 or the widget's default FBO) of size w × h pixels.
+  /// `coarse`: every ball and strut coarse (a live animation on software GL, whose frames are bound
+  /// by the balls' vertices); otherwise by their size on screen.
   void render(const std::vector<const draw::ObjectData*>& objects, const Camera& camera, int w, int h,
-              unsigned fbo, const Style& style);
+              unsigned fbo, const Style& style, bool coarse = false);
   /// ID pass at pixel (x, y) (origin top left) of a w × h viewport; the nearest hit within
   /// `radius` pixels wins (thin struts are easier to hit).
   Hit pick(const std::vector<const draw::ObjectData*>& objects, const Camera& camera, int w, int h, int x, int y,
@@ -54,9 +56,6 @@ public:
   void forgetOthers(const std::vector<const draw::ObjectData*>& objects);
   /// GL errors seen since the last call (0 = none); clears the record.
   unsigned takeGlErrors();
-  /// Draw every ball and strut coarse from now on (true), or by their size on screen (false):
-  /// a live animation on software GL, whose frames are bound by the vertices of the balls.
-  void setCoarse(bool always) { alwaysCoarse_ = always; }
 
 private:
   struct Gpu;
@@ -79,7 +78,7 @@ private:
   float view_[16], proj_[16];
   QVector3D eye_;
   float pixelsPerRadian_ = 1.f;
-  bool alwaysCoarse_ = false;
+  bool alwaysCoarse_ = false;  // of the frame being drawn (render's `coarse`)
 };
 
 }  // namespace studio

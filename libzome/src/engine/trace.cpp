@@ -292,9 +292,11 @@ void TraceRecorder::fillCommitted(const FillEvent& e) {
   }
   ensureOpen(e.step);
   // A panel whose centre lies in the gap an earlier repair opened is part of that repair's refill.
-  for (Repair& r : repairs_)
-    for (const auto& corners : e.corners)
-      if ((latticeCentroid(corners) - r.gapCentre).norm() <= r.gapRadius) r.refilledPanels.push_back(panelJson(corners));
+  for (const auto& corners : e.corners) {
+    const Eigen::Vector3d centre = latticeCentroid(corners);
+    for (Repair& r : repairs_)
+      if ((centre - r.gapCentre).norm() <= r.gapRadius) r.refilledPanels.push_back(panelJson(corners));
+  }
   open_["found"] = true;
   open_["winner"]["panels"] = panels(e.corners);
   open_["winner"]["panelIds"] = e.panels;
