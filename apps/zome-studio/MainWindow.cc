@@ -222,18 +222,31 @@ void MainWindow::appendLog(Logtype type, QString source, QString message) {
 }
 
 void MainWindow::refreshObjects() {
+  // Called on every change of every object (a live growth changes its model 15-20 times a second):
+  // items are updated in place, and only what they show, since any repaint of a widget recomposes
+  // the whole window (the GL viewer is part of it) on a software rasteriser.
   refreshing_ = true;
-  const int current = objectList_->currentItem() ? objectList_->currentItem()->data(Qt::UserRole).toInt() : -1;
-  objectList_->clear();
-  for (int id : store_.ids()) {
-    BaseObject* o = store_.get(id);
-    auto* item = new QListWidgetItem(QString("%1  %2 (%3)").arg(id).arg(o->name, o->dataType(DATA_SURFACE) ? "surface" : "model"));
-    item->setData(Qt::UserRole, id);
-    item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
-    item->setCheckState(o->visible ? Qt::Checked : Qt::Unchecked);
-    item->setToolTip(o->fileName);
-    objectList_->addItem(item);
-    if (id == current) objectList_->setCurrentItem(item);
+  const std::vector<int> ids = store_.ids();
+  if (objectList_->count() != int(ids.size())) {
+    const int current = objectList_->currentItem() ? objectList_->currentItem()->data(Qt::UserRole).toInt() : -1;
+    objectList_->clear();
+    for (int id : ids) {
+      auto* item = new QListWidgetItem;
+      item->setData(Qt::UserRole, id);
+      item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+      objectList_->addItem(item);
+      if (id == current) objectList_->setCurrentItem(item);
+    }
+  }
+  for (int row = 0; row < int(ids.size()); ++row) {
+    QListWidgetItem* item = objectList_->item(row);
+    const BaseObject* o = store_.get(ids[size_t(row)]);
+    const QString text = QString("%1  %2 (%3)").arg(o->id()).arg(o->name, o->dataType(DATA_SURFACE) ? "surface" : "model");
+    const Qt::CheckState check = o->visible ? Qt::Checked : Qt::Unchecked;
+    if (item->data(Qt::UserRole).toInt() != o->id()) item->setData(Qt::UserRole, o->id());
+    if (item->text() != text) item->setText(text);
+    if (item->checkState() != check) item->setCheckState(check);
+    if (item->toolTip() != o->fileName) item->setToolTip(o->fileName);
   }
   refreshing_ = false;
 }

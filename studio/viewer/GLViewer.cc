@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QOffscreenSurface>
@@ -11,6 +12,8 @@
 #include <QOpenGLFramebufferObject>
 #include <QOpenGLExtraFunctions>
 #include <QOpenGLFunctions>
+#include <QOpenGLWindow>
+#include <QVBoxLayout>
 #include <QWheelEvent>
 
 #include "studio/common/ObjectStore.hh"
@@ -28,15 +31,49 @@ QSurfaceFormat viewerSurfaceFormat() {
   return f;
 }
 
-GLViewer::GLViewer(QWidget* parent) : QOpenGLWidget(parent) {
-  setFormat(viewerSurfaceFormat());
+/// The native window the view draws in: GL calls go to the viewer, input events are the viewer's.
+class GLViewer::ViewWindow : public QOpenGLWindow {
+public:
+  explicit ViewWindow(GLViewer* viewer) : QOpenGLWindow(QOpenGLWindow::NoPartialUpdate), viewer_(viewer) {
+    setFormat(viewerSurfaceFormat());
+  }
+
+protected:
+  void initializeGL() override { viewer_->initializeGL(); }
+  void paintGL() override { viewer_->paintGL(); }
+  void mousePressEvent(QMouseEvent* e) override { viewer_->mousePressEvent(e); }
+  void mouseMoveEvent(QMouseEvent* e) override { viewer_->mouseMoveEvent(e); }
+  void mouseReleaseEvent(QMouseEvent* e) override { viewer_->mouseReleaseEvent(e); }
+  void mouseDoubleClickEvent(QMouseEvent* e) override { viewer_->mouseDoubleClickEvent(e); }
+  void wheelEvent(QWheelEvent* e) override { viewer_->wheelEvent(e); }
+  // Keys go to the widget (and from there up its parents), as a widget's would.
+  void keyPressEvent(QKeyEvent* e) override { QCoreApplication::sendEvent(viewer_, e); }
+  void keyReleaseEvent(QKeyEvent* e) override { QCoreApplication::sendEvent(viewer_, e); }
+
+private:
+  GLViewer* viewer_;
+};
+
+GLViewer::GLViewer(QWidget* parent) : QWidget(parent) {
+  window_ = new ViewWindow(this);
+  container_ = QWidget::createWindowContainer(window_, this);
+  container_->setFocusPolicy(Qt::StrongFocus);
+  container_->setMinimumSize(64, 48);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(container_);
+  setFocusProxy(container_);
   setMouseTracking(false);
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(64, 48);
   camera_.setViewingDirection(QVector3D(0, 0, -1), QVector3D(0, 1, 0));
   frameTimer_.setSingleShot(true);
-  connect(&frameTimer_, &QTimer::timeout, this, [this] { update(); });
+  connect(&frameTimer_, &QTimer::timeout, this, [this] { window_->update(); });
 }
+
+bool GLViewer::isValid() const { return window_->isValid(); }
+
+QWindow* GLViewer::viewWindow() const { return window_; }
 
 GLViewer::~GLViewer() {
   if (frameStats_)
@@ -52,10 +89,10 @@ GLViewer::~GLViewer() {
 
 void GLViewer::destroyWidgetRenderer() {
   if (!widgetRenderer_) return;
-  makeCurrent();
+  window_->makeCurrent();
   widgetRenderer_.reset();
   lowFbo_.reset();
-  doneCurrent();
+  window_->doneCurrent();
 }
 
 void GLViewer::setObjectStore(ObjectStore* store) {
@@ -142,25 +179,25 @@ void GLViewer::initializeGL() {
   glInfo_ = QString::fromStdString(Renderer::glDescription());
   // The widget's context dies with its window (reparenting, closing): free our GL objects first.
   // (A new context each time: the connection dies with it.)
-  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] { destroyWidgetRenderer(); });
+  connect(window_->context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] { destroyWidgetRenderer(); });
 }
 
 bool GLViewer::eventFilter(QObject* watched, QEvent* event) {
   if (event->type() == QEvent::UpdateRequest) ++windowRepaints_;  // one recomposition of the window
-  return QOpenGLWidget::eventFilter(watched, event);
+  return QWidget::eventFilter(watched, event);
 }
 
 void GLViewer::scheduleFrame() {
   const qint64 since = lastFrame_.isValid() ? lastFrame_.elapsed() : kMaxFrameGapMs;
   const int gap = frameGapMs();
-  if (since >= gap) update();
+  if (since >= gap) window_->update();
   else if (!frameTimer_.isActive()) frameTimer_.start(int(gap - since));
 }
 
 void GLViewer::setLiveAnimation(bool on) {
   if (live_ == on) return;
   live_ = on;
-  if (!on && renderScale_ < 1) update();  // the last live frame was reduced: draw it whole
+  if (!on && renderScale_ < 1) window_->update();  // the last live frame was reduced: draw it whole
 }
 
 int GLViewer::frameGapMs() const {
@@ -173,13 +210,8 @@ int GLViewer::frameGapMs() const {
   return std::min(kMaxFrameGapMs, int(std::ceil(4.0 * lastFrameMs_)));
 }
 
-void GLViewer::paintGL() {
-  if (!widgetRenderer_) return;
-  QElapsedTimer timer;
-  timer.start();
+void GLViewer::drawFrame(unsigned fbo, int w, int h) {
   const auto objects = visibleObjects();
-  const qreal dpr = devicePixelRatioF();
-  const int w = int(width() * dpr), h = int(height() * dpr);
   // Live animation frames that are slow at full resolution (software GL: the cost is per pixel)
   // are drawn at reduced resolution and scaled up; any other frame is full resolution.
   renderScale_ = live_ && fullFrameMs_ > kSlowFrameMs && w >= 64 && h >= 64 ? kLiveScale : 1.0f;
@@ -189,16 +221,24 @@ void GLViewer::paintGL() {
       lowFbo_ = std::make_unique<QOpenGLFramebufferObject>(low, QOpenGLFramebufferObject::Depth);
     // Coarse too: the same frames' vertices cost as much as their pixels.
     widgetRenderer_->render(objects, camera_, low.width(), low.height(), lowFbo_->handle(), style_, /*coarse=*/true);
-    auto* gl = context()->extraFunctions();
+    auto* gl = window_->context()->extraFunctions();
     gl->glBindFramebuffer(GL_READ_FRAMEBUFFER, lowFbo_->handle());
-    gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
+    gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
     gl->glBlitFramebuffer(0, 0, low.width(), low.height(), 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_LINEAR);
-    gl->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
+    gl->glBindFramebuffer(GL_FRAMEBUFFER, fbo);
   } else {
-    widgetRenderer_->render(objects, camera_, w, h, defaultFramebufferObject(), style_);
+    widgetRenderer_->render(objects, camera_, w, h, fbo, style_);
   }
   widgetRenderer_->forgetOthers(objects);
-  context()->functions()->glFinish();  // the frame time covers the GL work, not just its submission
+}
+
+void GLViewer::paintGL() {
+  if (!widgetRenderer_) return;
+  QElapsedTimer timer;
+  timer.start();
+  const qreal dpr = window_->devicePixelRatio();
+  drawFrame(window_->defaultFramebufferObject(), int(window_->width() * dpr), int(window_->height() * dpr));
+  window_->context()->functions()->glFinish();  // the frame time covers the GL work, not just its submission
   lastGlErrors_ = widgetRenderer_->takeGlErrors();
   lastFrameMs_ = timer.nsecsElapsed() / 1e6;
   if (renderScale_ == 1) fullFrameMs_ = lastFrameMs_;
@@ -213,10 +253,30 @@ void GLViewer::paintGL() {
   emit frameRendered(lastFrameMs_);
 }
 
+QImage GLViewer::grabFramebuffer() {
+  if (!isValid() || !widgetRenderer_) return QImage();
+  window_->makeCurrent();
+  const qreal dpr = window_->devicePixelRatio();
+  const int w = int(window_->width() * dpr), h = int(window_->height() * dpr);
+  QImage image;
+  {
+    QOpenGLFramebufferObject fbo(w, h, QOpenGLFramebufferObject::CombinedDepthStencil);
+    if (fbo.isValid()) {
+      const float scale = renderScale_;
+      drawFrame(fbo.handle(), w, h);
+      renderScale_ = scale;  // a grab is not a frame of the view's
+      image = fbo.toImage().convertToFormat(QImage::Format_RGB32);
+    }
+    lastGlErrors_ = widgetRenderer_->takeGlErrors();
+  }
+  window_->doneCurrent();
+  return image;
+}
+
 Renderer* GLViewer::makeAnyContextCurrent(bool* widgetContext) {
   *widgetContext = false;
   if (isValid() && widgetRenderer_) {
-    makeCurrent();
+    window_->makeCurrent();
     *widgetContext = true;
     return widgetRenderer_.get();
   }
@@ -251,7 +311,7 @@ Renderer* GLViewer::makeAnyContextCurrent(bool* widgetContext) {
 }
 
 void GLViewer::releaseContext(bool widgetContext) {
-  if (widgetContext) doneCurrent();
+  if (widgetContext) window_->doneCurrent();
   else if (offscreenContext_) offscreenContext_->doneCurrent();
 }
 
@@ -291,7 +351,7 @@ PickResult GLViewer::pick(const QPoint& point, PickKind surfaceKind, DataType ty
   bool widgetContext = false;
   Renderer* renderer = makeAnyContextCurrent(&widgetContext);
   if (!renderer) return result;
-  const qreal dpr = widgetContext ? devicePixelRatioF() : 1.0;
+  const qreal dpr = widgetContext ? window_->devicePixelRatio() : 1.0;
   auto objects = visibleObjects();
   if (types != DATA_ALL)
     objects.erase(std::remove_if(objects.begin(), objects.end(),
@@ -393,7 +453,9 @@ void GLViewer::setActionMode(ActionMode mode) {
   if (mode == actionMode_) return;
   actionMode_ = mode;
   drag_ = Drag::None;
-  setCursor(mode == ActionMode::Picking ? Qt::CrossCursor : Qt::ArrowCursor);
+  const Qt::CursorShape cursor = mode == ActionMode::Picking ? Qt::CrossCursor : Qt::ArrowCursor;
+  setCursor(cursor);
+  window_->setCursor(cursor);
   emit actionModeChanged(mode);
 }
 

@@ -5,6 +5,13 @@
 /// struts), orbits/pans/zooms, picks with an ID pass, and renders snapshots into an offscreen
 /// framebuffer even while the widget is hidden (batch scripts).
 ///
+/// The GL view is a native child window (a QOpenGLWindow in a window container), not a
+/// QOpenGLWidget: a QOpenGLWidget makes Qt recompose the WHOLE top-level window through OpenGL at
+/// every repaint of any widget in it, which on a software rasteriser cost a live growth more CPU
+/// than drawing its frames (docs/studio.md, "Measured: studio vs CLI"). Mouse events of the
+/// native window are handled as the widget's own, so synthetic events sent to the widget and real
+/// ones take the same path.
+///
 /// Mouse (Move mode): left drag orbits, middle or shift+left drag pans, wheel or right drag zooms.
 /// Picking mode: every mouse event goes to the plugins (signal mouseEvent) and the left button
 /// leaves the camera alone; middle still pans and the wheel still zooms.
@@ -15,11 +22,11 @@
 
 #include <QElapsedTimer>
 #include <QImage>
-#include <QOpenGLWidget>
 #include <QPoint>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <QVector3D>
+#include <QWidget>
 
 #include "Camera.hh"
 #include "DrawData.hh"
@@ -31,12 +38,13 @@
 class QOffscreenSurface;
 class QOpenGLFramebufferObject;
 class QOpenGLContext;
+class QWindow;
 
 namespace studio {
 
 class ObjectStore;
 
-class GLViewer : public QOpenGLWidget, public ViewerProxy {
+class GLViewer : public QWidget, public ViewerProxy {
   Q_OBJECT
 public:
   /// The six standard views (OpenFlipper's Plugin-ViewControl: front, back, left, right, top, bottom).
@@ -83,6 +91,13 @@ public:
   void setLiveAnimation(bool on) override;
   /// Bounds of every visible object (what viewAll frames).
   Bounds sceneBounds();
+  /// The view's own GL context exists (it was shown once and is alive).
+  bool isValid() const;
+  /// What the view shows: its current frame (reduced during a slow live animation, as drawn)
+  /// rendered again into an image of the view's size. Null before the view has a context.
+  QImage grabFramebuffer();
+  /// The native window the GL view draws in (real mouse and key events arrive there).
+  QWindow* viewWindow() const;
 
 public slots:
   void updateView() override;
@@ -107,8 +122,6 @@ signals:
   void pickModeChanged(const std::string& mode);
 
 protected:
-  void initializeGL() override;
-  void paintGL() override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
@@ -117,6 +130,12 @@ protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
+  class ViewWindow;
+  friend class ViewWindow;
+  void initializeGL();
+  void paintGL();
+  /// Draws the frame the view shows into framebuffer `fbo` of w × h pixels (the view's context current).
+  void drawFrame(unsigned fbo, int w, int h);
   /// Makes a context current (the widget's when it exists, else a private offscreen one) and
   /// returns its renderer; nullptr (lastError_ set) when no GL 3.3 context can be had.
   Renderer* makeAnyContextCurrent(bool* widgetContext);
@@ -129,6 +148,8 @@ private:
   void scheduleFrame();
   int frameGapMs() const;
 
+  ViewWindow* window_ = nullptr;  // owned by its container, a child widget
+  QWidget* container_ = nullptr;
   ObjectStore* store_ = nullptr;
   std::map<int, std::unique_ptr<draw::ObjectData>> data_;
   std::set<int> dirty_;

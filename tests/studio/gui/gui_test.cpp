@@ -281,7 +281,7 @@ TEST(StudioWindow, ClickPicksTheVertexUnderThePixelThenShortcutsGrowPauseStepRes
       if (toolbox->itemText(i) == "Rationalize") toolbox->setCurrentIndex(i);
     qobject_cast<QTabWidget*>(rationalizeTabs())->setCurrentIndex(0);
     QTest::qWait(200);
-    EXPECT_TRUE(window.grab().save(ZOME_SOURCE_DIR "/docs/images/studio_window.png"));
+    EXPECT_TRUE(windowImage(window).save(ZOME_SOURCE_DIR "/docs/images/studio_window.png"));
   }
 
   // The window's paused, stepped and resumed model equals the CLI's for the same seed and faces.

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include <QImage>
+#include <QPainter>
 #include <QMetaObject>
 #include <QPointF>
 #include <QTest>
@@ -80,6 +81,15 @@ inline QPointF project(const Eigen::Vector3d& p) { return project(QVector3D(floa
 inline QImage frame() {
   QTest::qWait(60);
   return viewer()->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+}
+
+/// The whole window as a person sees it: the widgets, with the viewer's frame where it is (the
+/// viewer is a native GL window, which QWidget::grab does not see).
+inline QImage windowImage(QWidget& window) {
+  QImage image = window.grab().toImage().convertToFormat(QImage::Format_RGB32);
+  QPainter painter(&image);
+  painter.drawImage(viewer()->mapTo(&window, QPoint(0, 0)), viewer()->grabFramebuffer());
+  return image;
 }
 
 }  // namespace window_test

@@ -329,7 +329,7 @@ TEST_F(ViewerTest, ShownWidgetPaintsAndReportsFrameTime) {
   QSignalSpy frames(viewer.get(), &studio::GLViewer::frameRendered);
   viewer->show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(viewer.get()));
-  viewer->update();
+  viewer->updateView();
   for (int i = 0; i < 50 && frames.isEmpty(); ++i) QTest::qWait(20);
   ASSERT_FALSE(frames.isEmpty()) << viewer->lastError().toStdString();
   EXPECT_GT(frames.first().at(0).toDouble(), 0.0);
@@ -434,7 +434,7 @@ TEST_F(ViewerTest, ReparentingRecreatesTheContextAndKeepsDrawing) {
   window.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
   frames = 0;
-  viewer->update();
+  viewer->updateView();
   for (int i = 0; i < 50 && frames == 0; ++i) QTest::qWait(20);
   EXPECT_GT(frames, 0);
   EXPECT_EQ(viewer->lastGlErrors(), 0u);
