@@ -81,6 +81,7 @@ struct RationalizePlugin::Run {
   std::unique_ptr<zome::ObserverFan> fan;                    // ... try 0's beside the bridge
   std::unique_ptr<zome::Growth> growth;
   long shownVersion = -1;  // the snapshot version the model object shows
+  double progress = 0;     // that snapshot's progress estimate (GrowthSnapshot::progress)
   // What the Debugger and Inspector tabs have of this run's trace (of try fedTry).
   int fedTry = -1;
   long fedFills = 0;
@@ -667,6 +668,9 @@ void RationalizePlugin::refreshLive() {
   }
   showSnapshot(*r);
   feedDebugger(liveModel_);
+  // The status bar's bar: the engine's estimate (panel area over surface area), in per mille; a
+  // bar with a range repaints only when its value changes, a busy one 60 times a second.
+  if (job_) job_->setProgress(int(std::lround(999 * r->progress)), 1000);
 }
 
 void RationalizePlugin::showSnapshot(Run& r) {
@@ -678,6 +682,7 @@ void RationalizePlugin::showSnapshot(Run& r) {
   const zome::GrowthSnapshot snap = r.growth->snapshot();
   if (snap.version == r.shownVersion) return;
   r.shownVersion = snap.version;
+  r.progress = snap.progress;
   object->model = snap.model;
   // The front (yellow) and the segment being filled (orange, its first strut thick: the active strut).
   const zome::Transform& t = snap.model.transform;

@@ -12,7 +12,7 @@
 # engine's events and the snapshot copies without the drawing).
 # Needs xvfb-run (the window is shown on a virtual display; Mesa llvmpipe draws it; its size:
 # ZOME_BENCH_SCREEN, default 1600x1200). Each studio run's line on stderr has the viewer's frame
-# statistics (frames, reduced ones, ms drawing, window repaints: ZOME_STUDIO_FRAME_STATS).
+# statistics (frames, coarse ones, ms drawing, window repaints: ZOME_STUDIO_FRAME_STATS).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # One virtual display for every run (so the studio's wall time has no X server start-up in it).

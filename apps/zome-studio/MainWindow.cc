@@ -292,10 +292,9 @@ void MainWindow::jobStarted(QString jobId, QString description, int min, int max
     statusBar()->addPermanentWidget(job.box);
   }
   job.bar->setRange(min, max);
-  // A job of unknown length shows no bar: a busy bar animates, and with an OpenGL viewer in the
-  // window every animation frame recomposes the whole window (tens of ms each on software GL,
-  // taken from the job itself).
-  job.bar->setVisible(min != max);
+  // A job of unknown length shows a busy bar. (Its animation repaints only the bar: the GL view is
+  // a native window of its own, so a widget's repaint does not recompose it; docs/studio.md.)
+  job.bar->setVisible(true);
 }
 
 void MainWindow::jobState(QString jobId, int value) {

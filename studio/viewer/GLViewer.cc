@@ -77,8 +77,8 @@ QWindow* GLViewer::viewWindow() const { return window_; }
 
 GLViewer::~GLViewer() {
   if (frameStats_)
-    std::fprintf(stderr, "viewer: %ld frames (%ld at reduced resolution), %.0f ms drawing; window: %ld repaints\n",
-                 frames_, lowFrames_, frameMsTotal_, windowRepaints_);
+    std::fprintf(stderr, "viewer: %ld frames (%ld coarse), %.0f ms drawing; window: %ld repaints\n",
+                 frames_, coarseFrames_, frameMsTotal_, windowRepaints_);
   destroyWidgetRenderer();
   if (offscreenContext_) {
     offscreenContext_->makeCurrent(offscreenSurface_.get());
@@ -91,7 +91,6 @@ void GLViewer::destroyWidgetRenderer() {
   if (!widgetRenderer_) return;
   window_->makeCurrent();
   widgetRenderer_.reset();
-  lowFbo_.reset();
   window_->doneCurrent();
 }
 
@@ -197,7 +196,7 @@ void GLViewer::scheduleFrame() {
 void GLViewer::setLiveAnimation(bool on) {
   if (live_ == on) return;
   live_ = on;
-  if (!on && renderScale_ < 1) window_->update();  // the last live frame was reduced: draw it whole
+  if (!on && coarseFrame_) window_->update();  // the last live frame was coarse: draw it whole
 }
 
 int GLViewer::frameGapMs() const {
@@ -212,23 +211,11 @@ int GLViewer::frameGapMs() const {
 
 void GLViewer::drawFrame(unsigned fbo, int w, int h) {
   const auto objects = visibleObjects();
-  // Live animation frames that are slow at full resolution (software GL: the cost is per pixel)
-  // are drawn at reduced resolution and scaled up; any other frame is full resolution.
-  renderScale_ = live_ && fullFrameMs_ > kSlowFrameMs && w >= 64 && h >= 64 ? kLiveScale : 1.0f;
-  if (renderScale_ < 1) {
-    const QSize low(std::max(1, int(w * renderScale_)), std::max(1, int(h * renderScale_)));
-    if (!lowFbo_ || lowFbo_->size() != low)
-      lowFbo_ = std::make_unique<QOpenGLFramebufferObject>(low, QOpenGLFramebufferObject::Depth);
-    // Coarse too: the same frames' vertices cost as much as their pixels.
-    widgetRenderer_->render(objects, camera_, low.width(), low.height(), lowFbo_->handle(), style_, /*coarse=*/true);
-    auto* gl = window_->context()->extraFunctions();
-    gl->glBindFramebuffer(GL_READ_FRAMEBUFFER, lowFbo_->handle());
-    gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
-    gl->glBlitFramebuffer(0, 0, low.width(), low.height(), 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_LINEAR);
-    gl->glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-  } else {
-    widgetRenderer_->render(objects, camera_, w, h, fbo, style_);
-  }
+  // Live animation frames that are slow whole (software GL) draw every ball and strut coarse:
+  // their vertices are most of such a frame's cost. (Drawing at a fraction of the resolution and
+  // scaling up cost as much, the scaling pass alone 4-8 ms, and looked blocky.)
+  coarseFrame_ = live_ && fullFrameMs_ > kSlowFrameMs;
+  widgetRenderer_->render(objects, camera_, w, h, fbo, style_, coarseFrame_);
   widgetRenderer_->forgetOthers(objects);
 }
 
@@ -241,10 +228,10 @@ void GLViewer::paintGL() {
   window_->context()->functions()->glFinish();  // the frame time covers the GL work, not just its submission
   lastGlErrors_ = widgetRenderer_->takeGlErrors();
   lastFrameMs_ = timer.nsecsElapsed() / 1e6;
-  if (renderScale_ == 1) fullFrameMs_ = lastFrameMs_;
+  if (!coarseFrame_) fullFrameMs_ = lastFrameMs_;
   lastFrame_.start();
   ++frames_;
-  if (renderScale_ < 1) ++lowFrames_;
+  if (coarseFrame_) ++coarseFrames_;
   frameMsTotal_ += lastFrameMs_;
   if (frameStats_ && !watchedWindow_ && window() != this) {  // counting the window's repaints costs a filter
     watchedWindow_ = true;
@@ -262,9 +249,9 @@ QImage GLViewer::grabFramebuffer() {
   {
     QOpenGLFramebufferObject fbo(w, h, QOpenGLFramebufferObject::CombinedDepthStencil);
     if (fbo.isValid()) {
-      const float scale = renderScale_;
+      const bool coarse = coarseFrame_;
       drawFrame(fbo.handle(), w, h);
-      renderScale_ = scale;  // a grab is not a frame of the view's
+      coarseFrame_ = coarse;  // a grab is not a frame of the view's
       image = fbo.toImage().convertToFormat(QImage::Format_RGB32);
     }
     lastGlErrors_ = widgetRenderer_->takeGlErrors();

@@ -72,7 +72,7 @@ public:
   /// The scene rendered offscreen at width × height pixels (0 = the widget's size), 4× multisampled.
   QImage snapshot(int width = 0, int height = 0) override;
   /// 50 ms (20 Hz) while a full frame is cheap; 66 ms (15 Hz: 10 Hz held with a margin under load)
-  /// when it is slow (software GL), since every refresh also recomposes the whole window.
+  /// when it is slow (software GL), where every refresh's frame takes CPU from the growth.
   int liveRefreshIntervalMs() const override { return fullFrameMs_ > kSlowFrameMs ? 66 : 50; }
 
   Camera& camera() { return camera_; }
@@ -84,9 +84,9 @@ public:
   QString lastError() const { return lastError_; }
   /// GL errors (glGetError) of the last frame, snapshot or pick; 0 = none.
   unsigned lastGlErrors() const { return lastGlErrors_; }
-  /// The resolution factor of the last frame drawn in the widget: 1, or kLiveScale during a live
-  /// animation whose full frames are slow.
-  float renderScale() const { return renderScale_; }
+  /// The last frame drawn in the view was a live animation's coarse one (slow GL: balls and
+  /// struts coarse); otherwise it was whole.
+  bool lastFrameCoarse() const { return coarseFrame_; }
   /// A live growth is being drawn (on: its frames may be reduced; off: the next frame is whole).
   void setLiveAnimation(bool on) override;
   /// Bounds of every visible object (what viewAll frames).
@@ -170,18 +170,16 @@ private:
   std::unique_ptr<Renderer> offscreenRenderer_;
 
   // Frame pacing: a frame at most every frameGapMs(). While a live animation runs, frames that
-  // take over kSlowFrameMs at full resolution are drawn at kLiveScale.
+  // take over kSlowFrameMs whole are drawn coarse.
   static constexpr int kMaxFrameGapMs = 80;
   static constexpr double kSlowFrameMs = 10;
-  static constexpr float kLiveScale = 0.35f;
   QTimer frameTimer_;
   QElapsedTimer lastFrame_;
   double lastFrameMs_ = 0, fullFrameMs_ = 0;
   bool live_ = false;
-  float renderScale_ = 1;
-  std::unique_ptr<QOpenGLFramebufferObject> lowFbo_;
+  bool coarseFrame_ = false;
   // Frame statistics (printed at exit when ZOME_STUDIO_FRAME_STATS is set; bench/studio_vs_cli.sh).
-  long frames_ = 0, lowFrames_ = 0, windowRepaints_ = 0;
+  long frames_ = 0, coarseFrames_ = 0, windowRepaints_ = 0;
   double frameMsTotal_ = 0;
   bool watchedWindow_ = false;
   const bool frameStats_ = qEnvironmentVariableIsSet("ZOME_STUDIO_FRAME_STATS");

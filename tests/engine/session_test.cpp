@@ -1,6 +1,7 @@
 // Session and Growth (session.hpp): the surface is prepared once and reused across seeds; a model
 // grown in one go, step by step, or by the CLI is the same; the snapshot another thread reads
 // while the model grows is always a valid model; the start event comes first.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -168,6 +169,35 @@ TEST(Session, StartEventComesFirst) {
   EXPECT_EQ(r.chosenTry, g->chosenTry());
   EXPECT_TRUE(r.model.transform.rotation.isApprox(tryRotation(g->chosenTry()), 1e-12));
   EXPECT_EQ(r.report["tries"].size(), 2u);
+}
+
+TEST(Session, SnapshotProgressGrowsWithThePanelAreaAndIsOneWhenDone) {
+  const TriMesh input = readDisk("hemisphere_disk.obj");
+  const RationalizeOptions o = small(100, 1);
+  Session s(input, o);
+  auto g = s.start(o);
+  g->snapshotInterval = 0;
+  std::vector<double> seen;
+  while (g->step()) {
+    const GrowthSnapshot snap = g->snapshot();
+    if (snap.done) break;
+    // The model's panel area (a fan per planar convex panel) over the input's.
+    double area = 0;
+    for (const auto& p : snap.model.panels)
+      for (size_t i = 1; i + 1 < p.size(); ++i)
+        area += 0.5 * (snap.model.worldPosition(p[i]) - snap.model.worldPosition(p[0]))
+                          .cross(snap.model.worldPosition(p[i + 1]) - snap.model.worldPosition(p[0]))
+                          .norm();
+    EXPECT_NEAR(snap.progress, std::min(1.0, area / s.area()), 1e-9);
+    seen.push_back(snap.progress);
+  }
+  ASSERT_GE(seen.size(), 5u);
+  EXPECT_GT(seen.front(), 0.0);
+  EXPECT_LT(seen.front(), 0.2) << "the first panels cover a small part of the surface";
+  EXPECT_GT(seen.back(), 0.8) << "the last steps' model covers most of it";
+  EXPECT_LE(*std::max_element(seen.begin(), seen.end()), 1.0);
+  g->finish();
+  EXPECT_EQ(g->snapshot().progress, 1.0);
 }
 
 TEST(Session, SnapshotFromAnotherThreadIsAlwaysAValidModel) {

@@ -107,6 +107,9 @@ struct GrowthSnapshot {
   std::vector<GVec3> front;  ///< the front loop's nodes in front order (lattice; model.transform maps them)
   long version = 0;     ///< increases with every refresh
   bool done = false;    ///< the observed try has nothing left to grow
+  /// How far the observed try has got, for a progress bar: the model's panel area over the input's
+  /// area (a model covers its surface with one sheet, so this ends near 1; never above 1).
+  double progress = 0;
 };
 
 class Growth {

@@ -343,7 +343,7 @@ TEST_F(ViewerTest, ShownWidgetPaintsAndReportsFrameTime) {
   EXPECT_GT(count(grabbed, viewer->style()).blue, 50);
 }
 
-TEST_F(ViewerTest, LiveAnimationFramesAreReducedOnlyWhenSlowAndOnlyWhileLive) {
+TEST_F(ViewerTest, LiveAnimationFramesAreCoarseOnlyWhenSlowAndOnlyWhileLive) {
   addSurface("hemisphere_disk.obj");
   addModel(std::string(ZOME_TEST_DATA) + "/export/grid3x2.zome.json");
   viewer->resize(1000, 800);  // software GL: a full frame of this size takes well over 10 ms
@@ -359,24 +359,30 @@ TEST_F(ViewerTest, LiveAnimationFramesAreReducedOnlyWhenSlowAndOnlyWhileLive) {
   };
   ASSERT_TRUE(frame());
   ASSERT_TRUE(frame());  // the second: shaders compiled
-  EXPECT_EQ(viewer->renderScale(), 1.0f) << "not live: whole frames";
+  EXPECT_FALSE(viewer->lastFrameCoarse()) << "not live: whole frames";
+  const QImage whole = viewer->grabFramebuffer();
   const double full = ms.back();
+  std::printf("whole frame at 1000 x 800: %.1f ms\n", full);
   EXPECT_GE(viewer->liveRefreshIntervalMs(), 50);
   EXPECT_LE(viewer->liveRefreshIntervalMs(), 100) << "at least 10 refreshes a second";
   viewer->setLiveAnimation(true);
   ASSERT_TRUE(frame());
   if (full > 10) {
-    EXPECT_LT(viewer->renderScale(), 1.0f) << "a slow live frame (" << full << " ms whole) is reduced";
+    EXPECT_TRUE(viewer->lastFrameCoarse()) << "a slow live frame (" << full << " ms whole) is coarse";
     EXPECT_EQ(viewer->liveRefreshIntervalMs(), 66);
     const QImage live = viewer->grabFramebuffer();
-    EXPECT_GT(count(live, viewer->style()).blue, 50) << "the model is still there, scaled up";
+    EXPECT_EQ(live.size(), whole.size()) << "at the view's full resolution";
+    const Counts a = count(whole, viewer->style()), b = count(live, viewer->style());
+    EXPECT_GT(b.blue, 50) << "the model is still there";
+    EXPECT_GT(b.blue, a.blue / 2) << "its struts show about as much as in a whole frame";
+    EXPECT_NEAR(b.surface, a.surface, a.surface / 20 + 50) << "the surface is drawn the same";
   } else {
-    EXPECT_EQ(viewer->renderScale(), 1.0f) << "a fast frame stays whole";
+    EXPECT_FALSE(viewer->lastFrameCoarse()) << "a fast frame stays whole";
   }
   EXPECT_EQ(viewer->lastGlErrors(), 0u);
   viewer->setLiveAnimation(false);
-  for (int i = 0; i < 100 && viewer->renderScale() < 1.0f; ++i) QTest::qWait(10);
-  EXPECT_EQ(viewer->renderScale(), 1.0f) << "the end of the animation draws a whole frame";
+  for (int i = 0; i < 100 && viewer->lastFrameCoarse(); ++i) QTest::qWait(10);
+  EXPECT_FALSE(viewer->lastFrameCoarse()) << "the end of the animation draws a whole frame";
 }
 
 TEST_F(ViewerTest, ViewPresetsLookAlongTheAxes) {
