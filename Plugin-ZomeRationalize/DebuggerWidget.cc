@@ -53,6 +53,7 @@ DebuggerWidget::DebuggerWidget(QWidget* parent) : QWidget(parent) {
   segment_->setHeaderLabels({tr("node"), tr("id"), tr("angle"), tr("G"), tr("position")});
 
   tree_ = new QTreeWidget(this);
+  tree_->setObjectName("debuggerSearchTree");  // names for scripts' and tests' findChild
   tree_->setHeaderLabels({tr("candidate"), tr("depth"), tr("placement"), tr("cost"), tr("fill cost"), tr("reason"),
                           tr("collided with")});
   tree_->setUniformRowHeights(true);  // thousands of rows
@@ -63,6 +64,7 @@ DebuggerWidget::DebuggerWidget(QWidget* parent) : QWidget(parent) {
       {tr("fill"), tr("candidates"), tr("raw cost"), tr("min angle"), tr("max angle"), tr("penalty"), tr("cost"), tr("new best")});
 
   history_ = new QListWidget(this);
+  history_->setObjectName("debuggerHistory");
   rewind_ = new QPushButton(tr("Rewind to here"), this);
   rewind_->setEnabled(false);
 
@@ -207,6 +209,26 @@ QTreeWidgetItem* DebuggerWidget::candidateItem(long id) const {
     if (i >= 0 && i < (int)candidates_.size() && candidates_[i]["id"].get<long>() == id) return *it;
   }
   return nullptr;
+}
+
+bool DebuggerWidget::selectFill(long k) {
+  for (int row = 0; row < history_->count(); ++row)
+    if (history_->item(row)->data(kIndexRole).toLongLong() == k) {
+      history_->setCurrentRow(row);
+      history_->scrollToItem(history_->item(row));
+      return true;
+    }
+  return false;
+}
+
+bool DebuggerWidget::selectCandidate(long id) {
+  QTreeWidgetItem* it = candidateItem(id);
+  if (!it) return false;
+  for (QTreeWidgetItem* p = it->parent(); p; p = p->parent()) p->setExpanded(true);
+  tree_->clearSelection();  // selecting the selected row again still shows it
+  tree_->setCurrentItem(it);
+  tree_->scrollToItem(it);
+  return true;
 }
 
 void DebuggerWidget::addToHistory(const json& fill) {

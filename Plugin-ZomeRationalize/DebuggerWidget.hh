@@ -36,6 +36,11 @@ public:
   QLabel* summaryLabel() const { return summary_; }
   /// The tree row of candidate `id` in the current fill (nullptr if none).
   QTreeWidgetItem* candidateItem(long id) const;
+  /// Selects the history row of fill k as a click would (fillSelected follows); false if none.
+  bool selectFill(long k);
+  /// Selects the tree row of candidate `id` of the shown fill as a click would (its parents
+  /// expanded, candidateSelected follows); false if none.
+  bool selectCandidate(long id);
 
 signals:
   /// A candidate row was selected: its JSON (as in the trace), for the ghost panel and the

@@ -261,6 +261,8 @@ void RationalizePlugin::pluginsInitialized() {
            {"repairs, refused or holes"});
   describe("inspectRepair(int)", "Select repair k in the Inspector (ghosts its removed panels, highlights the refilled ones); returns its trace record",
            {"k"}, {"row of the repairs group"});
+  describe("inspectCandidate(int,int)", "Select fill k in the Debugger's history, then candidate id in its search tree (ghosts the candidate and what it hit); returns the candidate's trace record",
+           {"k", "id"}, {"fill (grow step) index", "candidate id in that fill's record"});
   describe("saveTabImage(QString,QString,int,int)", "Save a picture of a Rationalize tab (Grow, Debugger, Inspector) as PNG",
            {"tab", "path", "width", "height"}, {"tab name", "output .png", "pixels", "pixels"});
   describe("debugModel()", "The model the Debugger and Inspector tabs show (-1 before a traced growth)");
@@ -966,6 +968,18 @@ QString RationalizePlugin::inspectRepair(int k) {
   inspector_->view()->setCurrentItem(inspector_->repairsGroup()->child(k));
   disconnect(c);
   if (tabs_) tabs_->setCurrentWidget(inspector_);
+  return selected;
+}
+
+QString RationalizePlugin::inspectCandidate(int k, int id) {
+  if (!debugger_ || !debugger_->selectFill(k))
+    return fail(QString("inspectCandidate: no fill %1 in the Debugger's history").arg(k)), QString();
+  QString selected;
+  auto c = connect(debugger_, &DebuggerWidget::candidateSelected, this, [&selected](const QString& j) { selected = j; });
+  const bool found = debugger_->selectCandidate(id);
+  disconnect(c);
+  if (!found) return fail(QString("inspectCandidate: fill %1 has no candidate %2").arg(k).arg(id)), QString();
+  if (tabs_) tabs_->setCurrentWidget(debugger_);
   return selected;
 }
 

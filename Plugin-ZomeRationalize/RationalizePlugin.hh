@@ -136,6 +136,10 @@ public slots:
   /// What selecting row k of the Inspector's repairs does (the removed panels ghosted, the place
   /// marked on the model); returns that repair's trace record (JSON text), "" if there is no row k.
   QString inspectRepair(int k);
+  /// What clicking fill k in the Debugger's history and then candidate `id` in its search tree
+  /// does (the fill's panels highlighted, the candidate ghosted with what it collided with);
+  /// returns the candidate's trace record (JSON text), "" if there is no such fill or candidate.
+  QString inspectCandidate(int k, int id);
   /// A picture of one tab of the Rationalize toolbox ("Grow", "Debugger", "Inspector"), width × height
   /// pixels, the Inspector's groups expanded, as PNG (docs screenshots from batch scripts).
   bool saveTabImage(QString tab, QString path, int width, int height);

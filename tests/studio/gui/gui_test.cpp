@@ -4,6 +4,7 @@
 // the seed marker in the frame, then Grow / Pause / Step / Resume by their keyboard shortcuts while
 // another toolbox page is showing, the model in the pixels, and the window's model equal to the CLI's.
 #include <cmath>
+#include <map>
 #include <memory>
 
 #include <QAction>
@@ -11,6 +12,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
+#include <QListWidget>
 #include <QMenu>
 #include <QMenuBar>
 #include <QProcess>
@@ -21,7 +23,10 @@
 #include <QTest>
 #include <QTimer>
 #include <QToolBox>
+#include <QTreeWidget>
+#include <QTreeWidgetItemIterator>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "Host.hh"
 #include "MainWindow.hh"
@@ -170,7 +175,10 @@ TEST(StudioWindow, ClickPicksTheVertexUnderThePixelThenShortcutsGrowPauseStepRes
     ASSERT_GE(v, 0);
     const QPointF p = project(point(mesh, mesh.vertex_handle(v)));
     ASSERT_LT(QLineF(p, target).length(), 40) << "a vertex near the target pixel";
-    QTest::mouseClick(viewer(), Qt::LeftButton, Qt::NoModifier, QPoint(int(p.x()), int(p.y())));
+    // The first click is sent to the viewer widget, the second to the native window the GL view
+    // draws in (where a person's click arrives).
+    if (seed < 0) QTest::mouseClick(viewer(), Qt::LeftButton, Qt::NoModifier, QPoint(int(p.x()), int(p.y())));
+    else QTest::mouseClick(viewer()->viewWindow(), Qt::LeftButton, Qt::NoModifier, QPoint(int(p.x()), int(p.y())));
     EXPECT_EQ(call<int>("zomerationalize", "seedVertex", Q_ARG(int, s)), v) << "clicked at " << p.x() << "," << p.y();
     seed = v;
     seedPixel = p;
@@ -323,6 +331,9 @@ TEST(StudioWindow, ViewMenuTurnsTheCameraAndTogglesTheWireframe) {
   EXPECT_LT((viewer()->camera().viewDirection() - QVector3D(0, 1, 0)).length(), 1e-5f) << "Ctrl+6: bottom";
   QTest::keyClick(&window, Qt::Key_3, Qt::ControlModifier);  // left
   EXPECT_LT((viewer()->camera().viewDirection() - QVector3D(1, 0, 0)).length(), 1e-5f) << "Ctrl+3: left";
+  // The shortcuts also work while the GL view's own native window has the keyboard.
+  QTest::keyClick(viewer()->viewWindow(), Qt::Key_5, Qt::ControlModifier);  // top
+  EXPECT_LT((viewer()->camera().viewDirection() - QVector3D(0, -1, 0)).length(), 1e-5f) << "Ctrl+5 in the view: top";
   QTest::keyClick(&window, Qt::Key_1, Qt::ControlModifier);  // front: along -z onto the pole
   EXPECT_LT((viewer()->camera().viewDirection() - QVector3D(0, 0, -1)).length(), 1e-5f) << "Ctrl+1: front";
 
@@ -345,6 +356,128 @@ TEST(StudioWindow, ViewMenuTurnsTheCameraAndTogglesTheWireframe) {
   EXPECT_GT(darkened, 1000);
   EXPECT_EQ(darkenedBack, 0);
 
+  store.remove(s);
+  for (int id : hidden) {
+    store.get(id)->visible = true;
+    store.notifyChanged(id);
+  }
+}
+
+// The Debugger tab inside the window, clicked like a user: its history has one row per fill of the
+// trace, the search tree of a clicked fill has one row per candidate, filtered group and cut group
+// of that fill's record, each candidate's row says what the record says, and a click on a
+// candidate that overlapped a panel ghosts it (and the panel it hit) in the view.
+TEST(StudioWindow, DebuggerRowsAreTheTraceAndAClickedCandidateIsGhostedInTheView) {
+  REQUIRE_DISPLAY();
+  studio::MainWindow& window = *host().window();
+  studio::ObjectStore& store = host().store();
+  std::vector<int> hidden;  // what earlier tests left, out of the frame
+  for (int id : store.ids())
+    if (store.get(id)->visible) {
+      store.get(id)->visible = false;
+      store.notifyChanged(id);
+      hidden.push_back(id);
+    }
+  const int s = window.openFile(ZOME_MESHES "/hemisphere_disk.obj");
+  ASSERT_GT(s, 0);
+  const double tries = call<double>("zomerationalize", "parameter", Q_ARG(QString, "tries"));
+  ASSERT_TRUE(call<bool>("zomerationalize", "setFaces", Q_ARG(int, 60)));
+  ASSERT_TRUE(call<bool>("zomerationalize", "setParameter", Q_ARG(QString, "tries"), Q_ARG(double, 1)));
+  ASSERT_TRUE(call<bool>("zomerationalize", "setTrace", Q_ARG(bool, true)));
+  const int m = call<int>("zomerationalize", "grow", Q_ARG(int, s));
+  call<bool>("zomerationalize", "setTrace", Q_ARG(bool, false));
+  call<bool>("zomerationalize", "setParameter", Q_ARG(QString, "tries"), Q_ARG(double, tries));
+  ASSERT_GT(m, s);
+  ASSERT_EQ(call<int>("zomerationalize", "debugModel"), m);
+
+  // The Rationalize page, its Debugger tab.
+  auto* toolbox = window.findChild<QToolBox*>();
+  for (int i = 0; i < toolbox->count(); ++i)
+    if (toolbox->itemText(i) == "Rationalize") toolbox->setCurrentIndex(i);
+  auto* tabs = qobject_cast<QTabWidget*>(rationalizeTabs());
+  for (int i = 0; i < tabs->count(); ++i)
+    if (tabs->tabText(i) == "Debugger") tabs->setCurrentIndex(i);
+  auto* history = window.findChild<QListWidget*>("debuggerHistory");
+  auto* tree = window.findChild<QTreeWidget*>("debuggerSearchTree");
+  ASSERT_TRUE(history && tree);
+  QTest::qWait(50);
+  ASSERT_TRUE(history->isVisible() && tree->isVisible());
+
+  // The trace's fills, and the first one with a candidate pruned as an overlap with a panel.
+  std::vector<nlohmann::json> fills;
+  for (int k = 0;; ++k) {
+    const QString text = call<QString>("zomerationalize", "fillTrace", Q_ARG(int, m), Q_ARG(int, k));
+    if (text.isEmpty()) break;
+    fills.push_back(nlohmann::json::parse(text.toStdString()));
+  }
+  ASSERT_GE(fills.size(), 5u);
+  EXPECT_EQ(history->count(), int(fills.size())) << "one history row per fill";
+  int k = -1;
+  nlohmann::json picked;
+  for (size_t i = 0; i < fills.size() && k < 0; ++i)
+    for (const nlohmann::json& c : fills[i]["candidates"])
+      if (c["reason"] == "overlap" && c["collidedWith"].is_object() && c["collidedWith"].value("kind", "") == "panel") {
+        k = int(i);
+        picked = c;
+        break;
+      }
+  ASSERT_GE(k, 0) << "some fill's search met a panel it would overlap";
+
+  // Click fill k's history row: the tree shows that fill.
+  QListWidgetItem* row = history->item(k);
+  history->scrollToItem(row);
+  QTest::mouseClick(history->viewport(), Qt::LeftButton, Qt::NoModifier, history->visualItemRect(row).center());
+  ASSERT_EQ(history->currentRow(), k);
+  const nlohmann::json& fill = fills[size_t(k)];
+  size_t groups = fill.value("filtered", nlohmann::json::array()).size();
+  for (auto c = fill["cuts"].begin(); c != fill["cuts"].end(); ++c) groups += c.value().get<long>() > 0;
+  int rows = 0;
+  std::map<long, QTreeWidgetItem*> byId;
+  for (QTreeWidgetItemIterator it(tree); *it; ++it, ++rows) {
+    bool isNumber = false;
+    const long id = (*it)->text(0).toLong(&isNumber);
+    if (isNumber) byId[id] = *it;
+  }
+  EXPECT_EQ(rows, int(fill["candidates"].size() + groups)) << "a row per candidate and per counted group";
+  ASSERT_EQ(byId.size(), fill["candidates"].size());
+  for (const nlohmann::json& c : fill["candidates"]) {
+    QTreeWidgetItem* item = byId[c["id"].get<long>()];
+    ASSERT_NE(item, nullptr);
+    EXPECT_EQ(item->text(1).toInt(), c["depth"].get<int>());
+    EXPECT_EQ(item->text(5).toStdString(), c["reason"].get<std::string>());
+    const long parent = c["parent"].get<long>();
+    if (parent >= 0 && byId.count(parent)) EXPECT_EQ(item->parent(), byId[parent]) << "under its parent";
+  }
+
+  // Click the picked candidate's row: its ghost and the panel it hit, in the view.
+  viewer()->setView(studio::GLViewer::ViewPreset::Front);  // the first fills lie around the pole
+  QTreeWidgetItem* item = byId[picked["id"].get<long>()];
+  for (QTreeWidgetItem* p = item->parent(); p; p = p->parent()) p->setExpanded(true);
+  tree->scrollToItem(item);
+  QTest::mouseClick(tree->viewport(), Qt::LeftButton, Qt::NoModifier, tree->visualItemRect(item).center());
+  EXPECT_TRUE(item->isSelected());
+  EXPECT_FALSE(item->text(6).isEmpty()) << "the row names what it collided with";
+  auto* model = PluginFunctions::zomeModel(m);
+  ASSERT_NE(model, nullptr);
+  auto ghost = model->overlays.find("rationalize/ghost");
+  ASSERT_NE(ghost, model->overlays.end());
+  ASSERT_GE(ghost->second.polygons.size(), 2u) << "the candidate and the panel it hit";
+  EXPECT_EQ(ghost->second.polygons[0].corners.size(), picked["corners"].size());
+  const QImage shown = frame();
+  ghost->second.visible = false;
+  store.notifyChanged(m);
+  const QImage without = frame();
+  int changed = 0;
+  for (int y = 0; y < shown.height(); ++y)
+    for (int x = 0; x < shown.width(); ++x) {
+      const QRgb a = shown.pixel(x, y), b = without.pixel(x, y);
+      changed += std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) + std::abs(qBlue(a) - qBlue(b)) > 60;
+    }
+  EXPECT_GT(changed, 300) << "the ghost shows in the frame";
+  std::printf("[gui] debugger: %zu fills; fill %d: %d rows, candidate %ld (overlap) ghosted over %d pixels\n",
+              fills.size(), k, rows, picked["id"].get<long>(), changed);
+
+  store.remove(m);
   store.remove(s);
   for (int id : hidden) {
     store.get(id)->visible = true;
