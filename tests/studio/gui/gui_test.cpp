@@ -474,6 +474,11 @@ TEST(StudioWindow, DebuggerRowsAreTheTraceAndAClickedCandidateIsGhostedInTheView
       changed += std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) + std::abs(qBlue(a) - qBlue(b)) > 60;
     }
   EXPECT_GT(changed, 300) << "the ghost shows in the frame";
+  // The script slot does what the clicks did, and refuses what is not there.
+  const QString again = call<QString>("zomerationalize", "inspectCandidate", Q_ARG(int, k), Q_ARG(int, picked["id"].get<int>()));
+  EXPECT_EQ(nlohmann::json::parse(again.toStdString()), picked);
+  EXPECT_TRUE(call<QString>("zomerationalize", "inspectCandidate", Q_ARG(int, 100000), Q_ARG(int, 0)).isEmpty());
+  EXPECT_TRUE(call<QString>("zomerationalize", "inspectCandidate", Q_ARG(int, k), Q_ARG(int, -5)).isEmpty());
   std::printf("[gui] debugger: %zu fills; fill %d: %d rows, candidate %ld (overlap) ghosted over %d pixels\n",
               fills.size(), k, rows, picked["id"].get<long>(), changed);
 
