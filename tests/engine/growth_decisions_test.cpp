@@ -163,3 +163,100 @@ TEST(GrowthDecisions, OneTryGivesTheSameFileOnOneAndTwoThreads) {
   EXPECT_GT(text[0].size(), 1000u);
   EXPECT_TRUE(text[0] == text[1]) << "the model depends on the number of threads";
 }
+
+namespace {
+
+// Every segment the grower chose on a real run, with the finished nodes known at that moment.
+struct SegmentLog : Observer {
+  struct Chosen {
+    SegmentEvent e;
+    std::vector<bool> endFinished;  // per node of e.nodes: finished when it was chosen
+  };
+  std::vector<Chosen> segments;
+  std::vector<bool> finished;
+  bool isFinished(int v) const { return v >= 0 && size_t(v) < finished.size() && finished[size_t(v)]; }
+  void segmentChosen(const SegmentEvent& e) override {
+    Chosen c{e, {}};
+    for (int v : e.nodes) c.endFinished.push_back(isFinished(v));
+    segments.push_back(std::move(c));
+  }
+  void nodeFinished(const FinishedEvent& e) override {
+    if (size_t(e.node) >= finished.size()) finished.resize(size_t(e.node) + 1, false);
+    finished[size_t(e.node)] = true;
+  }
+  void repaired(const RepairEvent& e) override {
+    for (int v : e.reopened)
+      if (size_t(v) < finished.size()) finished[size_t(v)] = false;
+  }
+};
+
+}  // namespace
+
+// §3.2's segment rules, checked on every segment of a real growth from the event's own node list
+// and front angles (not by calling the rule's code): rule 1 (convex node, convex neighbours) gives
+// (prev, v, next); rule 2 (a convex node beside a concave one) gives a concave segment that has
+// the popped node at an end and its concave neighbour inside; rule 3 (a concave node) a concave
+// segment with the popped node inside. A concave segment's inner nodes are concave, their angles
+// sum below 360°, and it is maximal: each end is convex, finished, or would bring the sum to 360°.
+TEST(GrowthDecisions, SegmentRulesHoldOnEveryFrontOfARealGrowth) {
+  ReadOptions ro;
+  ro.requireDisk = true;
+  const TriMesh input = readSurface(mesh("nefertiti_disk.off"), ro);
+  RationalizeOptions opt;
+  opt.faces = 150;
+  opt.tries = 1;
+  SegmentLog log;
+  rationalize(input, opt, &log);
+  ASSERT_GT(log.segments.size(), 50u);
+  int convex = 0, beside = 0, concave = 0, multiInner = 0, boundedBy360 = 0;
+  for (const SegmentLog::Chosen& c : log.segments) {
+    const SegmentEvent& e = c.e;
+    const size_t n = e.nodes.size();
+    ASSERT_GE(n, 3u);
+    ASSERT_EQ(e.angles.size(), n);
+    const auto pos = std::find(e.nodes.begin(), e.nodes.end(), e.poppedNode) - e.nodes.begin();
+    ASSERT_LT(size_t(pos), n) << "step " << e.step << ": the popped node is in its segment";
+    if (e.rule == SegmentRule::Convex) {
+      ++convex;
+      EXPECT_EQ(e.kind, SegmentKind::Convex);
+      ASSERT_EQ(n, 3u);
+      EXPECT_EQ(pos, 1);
+      EXPECT_GE(e.angles[1], 180.0);
+      for (size_t i : {size_t(0), size_t(2)})
+        EXPECT_TRUE(e.angles[i] >= 180.0 || c.endFinished[i]) << "step " << e.step << ": a neighbour is concave";
+      continue;
+    }
+    EXPECT_EQ(e.kind, SegmentKind::Concave) << "step " << e.step;
+    double sum = 0;
+    for (size_t i = 1; i + 1 < n; ++i) {
+      EXPECT_LT(e.angles[i], 180.0) << "step " << e.step << ": inner node " << i << " is concave";
+      sum += e.angles[i];
+    }
+    EXPECT_LT(sum, 360.0) << "step " << e.step;
+    if (e.rule == SegmentRule::ConvexBesideConcave) {
+      ++beside;
+      EXPECT_GE(e.angles[size_t(pos)], 180.0) << "step " << e.step << ": rule 2 pops a convex node";
+      EXPECT_TRUE(pos == 0 || size_t(pos) == n - 1) << "step " << e.step << ": at an end of the concave segment";
+      EXPECT_LT(e.angles[pos == 0 ? 1 : n - 2], 180.0) << "step " << e.step << ": beside a concave node";
+    } else {
+      ++concave;
+      EXPECT_EQ(e.rule, SegmentRule::Concave);
+      EXPECT_TRUE(pos > 0 && size_t(pos) < n - 1) << "step " << e.step << ": rule 3's node is inside";
+    }
+    if (n - 2 >= 2) ++multiInner;
+    for (size_t end : {size_t(0), n - 1}) {
+      const bool stops = e.angles[end] >= 180.0 || c.endFinished[end] || sum + e.angles[end] >= 360.0 ||
+                         e.nodes[0] == e.nodes[n - 1];  // the segment went round the whole front
+      EXPECT_TRUE(stops) << "step " << e.step << ": the segment could have grown over end " << end;
+      if (e.angles[end] < 180.0 && !c.endFinished[end] && sum + e.angles[end] >= 360.0) ++boundedBy360;
+    }
+  }
+  std::printf("segments: %d convex, %d convex beside concave, %d concave; %d with several inner nodes, "
+              "%d ends stopped by the 360 degree bound\n",
+              convex, beside, concave, multiInner, boundedBy360);
+  EXPECT_GT(convex, 0);
+  EXPECT_GT(beside, 0) << "rule 2 fired";
+  EXPECT_GT(concave, 0) << "rule 3 fired";
+  EXPECT_GT(multiInner, 0) << "a notched front gave a multi-node concave segment";
+  EXPECT_GT(boundedBy360, 0) << "the 360 degree bound stopped a segment";
+}
