@@ -198,7 +198,7 @@ TEST(StudioWindow, ClickPicksTheVertexUnderThePixelThenShortcutsGrowPauseStepRes
   auto* toolbox = window.findChild<QToolBox*>();
   for (int i = 0; i < toolbox->count(); ++i)
     if (toolbox->itemText(i) == "Zome symmetry") toolbox->setCurrentIndex(i);
-  ASSERT_TRUE(call<bool>("zomerationalize", "setFaces", Q_ARG(int, 60)));
+  ASSERT_TRUE(call<bool>("zomerationalize", "setFaces", Q_ARG(int, 120)));
 
   // Ctrl+G grows (the call returns when the growth is done); a 10 ms poll inside its event loop
   // presses Ctrl+P once the growth shows its first panel, checks the pause holds, presses Ctrl+. until a
@@ -261,9 +261,10 @@ TEST(StudioWindow, ClickPicksTheVertexUnderThePixelThenShortcutsGrowPauseStepRes
   std::printf("[gui] seed %d at (%.1f, %.1f); paused at %d panels, %d Step presses -> %d panels; after Ctrl+R "
               "%d frames in %.0f ms\n",
               seed, seedPixel.x(), seedPixel.y(), heldPanels, stepsPressed, steppedPanels, framesAfterResume, resumedMs);
-  if (resumedMs > 500) {
-    EXPECT_GE(framesAfterResume * 1000.0 / resumedMs, 10.0) << "the live view refreshes >= 10 Hz";
-  }
+  // 120 faces: the resumed growth lasts long enough (about half a second here) to measure its
+  // refresh rate over several frames.
+  EXPECT_GT(resumedMs, 300) << "too short a growth to measure the refresh rate";
+  if (resumedMs > 0) EXPECT_GE(framesAfterResume * 1000.0 / resumedMs, 10.0) << "the live view refreshes >= 10 Hz";
 
   // The model in the pixels: strut colours and white balls over the surface, none before.
   const QImage grown = frame();
@@ -296,7 +297,7 @@ TEST(StudioWindow, ClickPicksTheVertexUnderThePixelThenShortcutsGrowPauseStepRes
   QTemporaryDir dir;
   const QString cliModel = dir.filePath("cli.zome.json");
   QProcess cli;
-  cli.start(ZOME_CLI, {"rationalize", ZOME_MESHES "/hemisphere_disk.obj", "--faces", "60", "--seed-vertex",
+  cli.start(ZOME_CLI, {"rationalize", ZOME_MESHES "/hemisphere_disk.obj", "--faces", "120", "--seed-vertex",
                        QString::number(seed), "-o", cliModel, "--quiet"});
   ASSERT_TRUE(cli.waitForFinished(120000));
   ASSERT_EQ(cli.exitCode(), 0) << cli.readAllStandardError().toStdString();
