@@ -52,7 +52,32 @@ TEST_P(DiskSurfaces, GrowsAValidModelCoveringTheSurface) {
   for (const auto& t : r.report["tries"])
     if (t.contains("score")) {
       EXPECT_LE(t["score"].get<double>(), r.report["tries"][chosen]["score"].get<double>());
+      // The score is tryScore of the try's figures (holes over its nodes: the chosen try's nodes
+      // are the model's).
+      ASSERT_TRUE(t.contains("holes"));
+      if (&t == &r.report["tries"][chosen]) {
+        ErrorMetrics m;
+        m.coverage = t["coverage"].get<double>();
+        m.meanDistance = t["meanDistance"].get<double>();
+        EXPECT_NEAR(t["score"].get<double>(), tryScore(m, t["holes"].get<double>() / r.model.nodes.size()), 1e-12);
+        EXPECT_EQ(t["holes"].get<int>(), r.stats.finishedInterior);
+      }
     }
+}
+
+TEST(TryScore, HolesCostLessThanCoverageButBreakATie) {
+  ErrorMetrics a, b;
+  a.coverage = b.coverage = 0.999;
+  a.meanDistance = b.meanDistance = 0.1;
+  // Of two tries that cover as well, the one without holes wins ...
+  EXPECT_GT(tryScore(a, 0.0), tryScore(b, 0.1));
+  // ... a slightly closer one with a tenth of its nodes in holes does not ...
+  b.meanDistance = 0.098;
+  EXPECT_GT(tryScore(a, 0.0), tryScore(b, 0.1));
+  // ... but one percent more coverage outweighs holes at a fifth of the nodes.
+  b.coverage = a.coverage + 0.0101;
+  EXPECT_GT(tryScore(b, 0.2), tryScore(a, 0.0));
+  EXPECT_DOUBLE_EQ(tryScore(a), a.coverage - 0.25 * a.meanDistance);
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedMeshes, DiskSurfaces,

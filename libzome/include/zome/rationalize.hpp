@@ -98,7 +98,8 @@ RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& op
 
 /// Rotation of try k (applied before GrowOptions::rotation): identity for k = 0.
 Eigen::Matrix3d tryRotation(int k);
-/// How a try is ranked: coverage − 0.25 · mean distance (in b0).
-double tryScore(const ErrorMetrics& metrics);
+/// How a try is ranked: coverage − 0.25 · mean distance (in b0) − 0.05 · the share of its nodes
+/// finished in the interior (holes: GrowStats::finishedInterior over the model's nodes).
+double tryScore(const ErrorMetrics& metrics, double interiorShare = 0);
 
 }  // namespace zome

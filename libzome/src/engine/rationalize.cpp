@@ -49,9 +49,11 @@ Eigen::Matrix3d tryRotation(int k) {
   return Eigen::AngleAxisd(0.7 * k, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
 }
 
-double tryScore(const ErrorMetrics& m) {
-  // One percent of coverage is worth 0.04 b0 of mean distance.
-  return m.coverage - 0.25 * m.meanDistance;
+double tryScore(const ErrorMetrics& m, double interiorShare) {
+  // One percent of coverage is worth 0.04 b0 of mean distance, or holes at a fifth of the nodes
+  // (holes cost less than coverage: most are small; but of two tries that cover as well, the one
+  // without them wins: docs/engine.md, "One try or two").
+  return m.coverage - 0.25 * m.meanDistance - 0.05 * interiorShare;
 }
 
 RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& options, Observer* observer) {

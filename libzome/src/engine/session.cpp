@@ -636,10 +636,12 @@ const RationalizeResult& Growth::finish() {
   }
   // A try that failed (e.g. no panel fits at the start in its orientation) is skipped; only when
   // every try failed is the first error reported.
+  auto score = [&](const Impl::Try& t) {
+    return tryScore(t.metrics, t.stats.finishedInterior / std::max(1.0, double(t.model.nodes.size())));
+  };
   int chosen = -1;
   for (int k = 0; k < n; ++k)
-    if (!m.tries[k].error && (chosen < 0 || tryScore(m.tries[k].metrics) > tryScore(m.tries[chosen].metrics)))
-      chosen = k;
+    if (!m.tries[k].error && (chosen < 0 || score(m.tries[k]) > score(m.tries[chosen]))) chosen = k;
   if (chosen < 0) {
     m.finished = true;
     std::rethrow_exception(m.tries[0].error);
@@ -675,7 +677,8 @@ const RationalizeResult& Growth::finish() {
       triesJson.push_back({{"faces", m.tries[k].model.panels.size()},
                            {"coverage", m.tries[k].metrics.coverage},
                            {"meanDistance", m.tries[k].metrics.meanDistance},
-                           {"score", tryScore(m.tries[k].metrics)}});
+                           {"holes", m.tries[k].stats.finishedInterior},
+                           {"score", score(m.tries[k])}});
     }
 
   const ModelStatistics st = computeStatistics(result.model);
