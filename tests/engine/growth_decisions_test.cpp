@@ -23,6 +23,19 @@ namespace {
 
 std::string mesh(const std::string& name) { return std::string(ZOME_MESHES) + "/" + name; }
 
+TriMesh disk(const std::string& name) {
+  ReadOptions ro;
+  ro.requireDisk = true;
+  return readSurface(mesh(name), ro);
+}
+
+RationalizeOptions oneTry(long faces) {
+  RationalizeOptions opt;
+  opt.faces = faces;
+  opt.tries = 1;
+  return opt;
+}
+
 struct DecisionLog : Observer {
   std::vector<DeadlockEvent> deadlocks;
   std::vector<RepairEvent> repairs;
@@ -102,12 +115,8 @@ TEST(GrowthDecisions, ADeadlockIsRepairedThroughTheGrowerAndEscalatesOnlyWhereIt
 TEST(GrowthDecisions, NoBoundaryFinishAwayFromTheRim) {
   // With the ordinary boundary rule on a real surface, a fill that fails is finished as the
   // model's end only within kInteriorRimDistance · b0 of ∂S; the rest are deadlocks.
-  ReadOptions ro;
-  ro.requireDisk = true;
-  const TriMesh input = readSurface(mesh("hemisphere_disk.obj"), ro);
-  RationalizeOptions opt;
-  opt.faces = 150;
-  opt.tries = 1;
+  const TriMesh input = disk("hemisphere_disk.obj");
+  const RationalizeOptions opt = oneTry(150);
   DecisionLog log;
   const RationalizeResult r = rationalize(input, opt, &log);
   ASSERT_GT(r.model.panels.size(), 50u);
@@ -199,14 +208,8 @@ struct SegmentLog : Observer {
 // segment with the popped node inside. A concave segment's inner nodes are concave, their angles
 // sum below 360°, and it is maximal: each end is convex, finished, or would bring the sum to 360°.
 TEST(GrowthDecisions, SegmentRulesHoldOnEveryFrontOfARealGrowth) {
-  ReadOptions ro;
-  ro.requireDisk = true;
-  const TriMesh input = readSurface(mesh("nefertiti_disk.off"), ro);
-  RationalizeOptions opt;
-  opt.faces = 150;
-  opt.tries = 1;
   SegmentLog log;
-  rationalize(input, opt, &log);
+  rationalize(disk("nefertiti_disk.off"), oneTry(150), &log);
   ASSERT_GT(log.segments.size(), 50u);
   int convex = 0, beside = 0, concave = 0, multiInner = 0, boundedBy360 = 0;
   for (const SegmentLog::Chosen& c : log.segments) {

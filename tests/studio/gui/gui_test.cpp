@@ -52,6 +52,27 @@ QPushButton* button(const QString& text) {
   return nullptr;
 }
 
+// Hides the store's visible objects (what earlier tests left) for the life of a test.
+struct HiddenObjects {
+  explicit HiddenObjects(studio::ObjectStore& s) : store(s) {
+    for (int id : store.ids())
+      if (store.get(id)->visible) {
+        store.get(id)->visible = false;
+        store.notifyChanged(id);
+        ids.push_back(id);
+      }
+  }
+  ~HiddenObjects() {
+    for (int id : ids)
+      if (store.get(id)) {
+        store.get(id)->visible = true;
+        store.notifyChanged(id);
+      }
+  }
+  studio::ObjectStore& store;
+  std::vector<int> ids;
+};
+
 QVector3D point(const zome::TriMesh& m, zome::TriMesh::VertexHandle v) {
   const auto p = m.point(v);
   return {float(p[0]), float(p[1]), float(p[2])};
@@ -314,13 +335,7 @@ TEST(StudioWindow, ViewMenuTurnsTheCameraAndTogglesTheWireframe) {
   REQUIRE_DISPLAY();
   studio::MainWindow& window = *host().window();
   studio::ObjectStore& store = host().store();
-  std::vector<int> hidden;  // what earlier tests left, out of the frame
-  for (int id : store.ids())
-    if (store.get(id)->visible) {
-      store.get(id)->visible = false;
-      store.notifyChanged(id);
-      hidden.push_back(id);
-    }
+  const HiddenObjects hidden(store);  // what earlier tests left, out of the frame
   const int s = window.openFile(ZOME_MESHES "/hemisphere_disk.obj");
   ASSERT_GT(s, 0);
 
@@ -358,10 +373,6 @@ TEST(StudioWindow, ViewMenuTurnsTheCameraAndTogglesTheWireframe) {
   EXPECT_EQ(darkenedBack, 0);
 
   store.remove(s);
-  for (int id : hidden) {
-    store.get(id)->visible = true;
-    store.notifyChanged(id);
-  }
 }
 
 // The Debugger tab inside the window, clicked like a user: its history has one row per fill of the
@@ -372,13 +383,7 @@ TEST(StudioWindow, DebuggerRowsAreTheTraceAndAClickedCandidateIsGhostedInTheView
   REQUIRE_DISPLAY();
   studio::MainWindow& window = *host().window();
   studio::ObjectStore& store = host().store();
-  std::vector<int> hidden;  // what earlier tests left, out of the frame
-  for (int id : store.ids())
-    if (store.get(id)->visible) {
-      store.get(id)->visible = false;
-      store.notifyChanged(id);
-      hidden.push_back(id);
-    }
+  const HiddenObjects hidden(store);  // what earlier tests left, out of the frame
   const int s = window.openFile(ZOME_MESHES "/hemisphere_disk.obj");
   ASSERT_GT(s, 0);
   const double tries = call<double>("zomerationalize", "parameter", Q_ARG(QString, "tries"));
@@ -485,8 +490,4 @@ TEST(StudioWindow, DebuggerRowsAreTheTraceAndAClickedCandidateIsGhostedInTheView
 
   store.remove(m);
   store.remove(s);
-  for (int id : hidden) {
-    store.get(id)->visible = true;
-    store.notifyChanged(id);
-  }
 }
