@@ -10,6 +10,7 @@
 #include "zome/error.hpp"
 #include "zome/grower.hpp"
 #include "zome/optfill.hpp"
+#include "zome/surface_cache.hpp"
 #include "zome/parameters.hpp"
 #include "zome/panels.hpp"
 #include "zome/repair.hpp"

@@ -12,6 +12,7 @@
 #include "zome/io/model_json.hpp"
 #include "zome/mesh_io.hpp"
 #include "zome/optfill.hpp"
+#include "zome/surface_cache.hpp"
 #include "zome/rationalize.hpp"
 #include "zome/session.hpp"
 #include "zome/surface.hpp"

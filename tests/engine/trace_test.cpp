@@ -16,6 +16,7 @@
 #include "zome/io/model_json.hpp"
 #include "zome/mesh_io.hpp"
 #include "zome/optfill.hpp"
+#include "zome/surface_cache.hpp"
 #include "zome/rationalize.hpp"
 #include "zome/trace.hpp"
 

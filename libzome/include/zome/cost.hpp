@@ -28,7 +28,7 @@ struct CostOptions {
 };
 
 /// The §3.3 energy of one panel, accumulated sample by sample: the one definition that
-/// panelCost() and the engine's cached costs (SurfaceCache, optfill.hpp) both use.
+/// panelCost() and the engine's cached costs (SurfaceCache, surface_cache.hpp) both use.
 class PanelEnergy {
 public:
   /// @param normal the panel's unit normal (CCW winding); b0World the normalisation c; alpha as CostOptions.
@@ -68,6 +68,8 @@ double panelCost(const SurfaceQuery& surface, const std::vector<Eigen::Vector3d>
 /// Unit normal of the CCW corner loop (Newell's method: exact for planar polygons, symmetric in the
 /// corners). @throws InputError for a degenerate loop (zero area or non-finite corners).
 Eigen::Vector3d panelNormal(const std::vector<Eigen::Vector3d>& corners);
+/// The same for the `count` corners at `corners`, without a vector (the engine's cached costs).
+Eigen::Vector3d panelNormal(const Eigen::Vector3d* corners, int count);
 
 /// The regular sample points of a panel (the same ones panelCost uses), k = samplesPerEdge:
 /// a triangle gives the barycentric grid (i/k, j/k, 1 − i/k − j/k), i + j <= k, i.e. (k+1)(k+2)/2

@@ -12,7 +12,9 @@
 /// The result is deterministic: the same surface and options give the same model, whatever the
 /// number of threads.
 #include <atomic>
+#include <functional>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "zome/events.hpp"
@@ -81,6 +83,16 @@ public:
 private:
   friend class SymmetricGrowth;  // symmetry mode (src/engine/symmetric_growth.cpp)
   void placeInitialPanel();
+  /// (strut id, placement index) of the placements anchored at the start point (the lattice
+  /// origin) that pass a tilt bound given as its cosine.
+  using InitialCandidates = std::function<std::vector<std::pair<int, int>>(double cosTilt)>;
+  /// The score of a candidate (strut id, placement index, panel cost); the least is placed.
+  using InitialScore = std::function<double(int strut, int placement, double cost)>;
+  /// The initial panel, in the plain and in symmetry mode: under a tilt bound of 30°, else of
+  /// maxTiltDeg, of the candidates whose corners other than the start pass the boundary rule away
+  /// from the rim (nodeVerdict, rimAllowed false) and whose samples pass it (panelAdmissible),
+  /// the one with the least score is committed (ties: the first listed). False if there is none.
+  bool placeInitialFrom(const InitialCandidates& candidates, const InitialScore& score);
   void push(int v);
   int pop();
   void emitProgress(bool force);

@@ -4,17 +4,20 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 #ifdef _OPENMP
 #include <omp.h>
 #endif
 
 #include "zome/angles.hpp"
+#include "zome/boundary_rule.hpp"
 #include "zome/checkpoint.hpp"
 #include "zome/error.hpp"
 #include "zome/optfill.hpp"
 #include "zome/panels.hpp"
 #include "zome/repair.hpp"
+#include "zome/surface_cache.hpp"
 #include "zome/symmetry.hpp"
 #include "symmetric_growth.hpp"
 
@@ -89,10 +92,10 @@ std::vector<int> Grower::segmentFor(int v, SegmentKind* kind, SegmentRule* rule)
   auto isFinished = [&](int x) {
     return (x < (int)finished_.size() && finished_[x]) || (options_.symmetric && onMirror(Z_.position(x)));
   };
-  auto concave = [&](int x) { return !isFinished(x) && angle(x) < 180.0; };
+  auto concave = [&](int x) { return !isFinished(x) && angle(x) < kHalfTurnDeg; };
   int centre = v;
   const double av = angle(v);
-  if (av >= 180.0) {
+  if (av >= kHalfTurnDeg) {
     const int p = Z_.frontPrev(v), n = Z_.frontNext(v);
     const bool cp = concave(p), cn = fs > 3 && concave(n);
     if (!cp && !cn) {
@@ -105,7 +108,7 @@ std::vector<int> Grower::segmentFor(int v, SegmentKind* kind, SegmentRule* rule)
     else centre = cp ? p : n;
   }
   if (kind) *kind = SegmentKind::Concave;
-  if (rule && av < 180.0) *rule = SegmentRule::Concave;
+  if (rule && av < kHalfTurnDeg) *rule = SegmentRule::Concave;
   // Concave segment around `centre`: grow both ways over concave nodes while Σ A < 360°.
   std::vector<int> inner{centre};
   double sum = angle(centre);
@@ -113,14 +116,14 @@ std::vector<int> Grower::segmentFor(int v, SegmentKind* kind, SegmentRule* rule)
   bool grew = true;
   while (grew && (int)inner.size() + 2 < fs) {
     grew = false;
-    if (concave(left) && sum + angle(left) < 360.0 && left != right) {
+    if (concave(left) && sum + angle(left) < kFullTurnDeg && left != right) {
       sum += angle(left);
       inner.insert(inner.begin(), left);
       left = Z_.frontPrev(left);
       grew = true;
     }
     if ((int)inner.size() + 2 >= fs) break;
-    if (concave(right) && sum + angle(right) < 360.0 && left != right) {
+    if (concave(right) && sum + angle(right) < kFullTurnDeg && left != right) {
       sum += angle(right);
       inner.push_back(right);
       right = Z_.frontNext(right);
@@ -135,34 +138,48 @@ std::vector<int> Grower::segmentFor(int v, SegmentKind* kind, SegmentRule* rule)
 
 void Grower::placeInitialPanel() {
   if (options_.symmetric) return SymmetricGrowth::placeInitialPanel(*this);
-  const Lattice& L = Lattice::instance();
   const PanelTable& T = PanelTable::instance();
-  const GVec3 origin{};
-  const SurfacePoint& sp0 = cache_->at(origin);
-  // Candidates: every placement of every strut with its start node at the start point. A panel is
-  // tried only if it is nearly tangent (the best fit always is), and satisfies the boundary rule.
-  for (double tilt : {30.0, options_.maxTiltDeg}) {
-    const double cosTilt = std::cos(tilt * kDegToRad);
-    std::vector<SurfaceCache::CostRequest> req;
-    std::vector<GVec3> pts;
+  const SurfacePoint& sp0 = cache_->at(GVec3{});
+  // Candidates: every placement of every strut with its start node at the start point that is
+  // nearly tangent (the best fit always is); the cheapest that satisfies the boundary rule.
+  auto candidates = [&](double cosTilt) {
+    std::vector<std::pair<int, int>> out;
     for (int s = 0; s < kNumStruts; ++s) {
       const auto& places = T.placements(Strut::fromId(s));
       for (int i = 0; i < (int)places.size(); ++i) {
         const Eigen::Vector3d n = transform_.applyDirection(places[i].normal.toDouble()).normalized();
         if (n.dot(sp0.normal) < cosTilt) continue;
-        req.push_back({origin, s, i});
-        for (int j = 1; j < places[i].corners; ++j) pts.push_back(places[i].offset[j]);
+        out.emplace_back(s, i);
       }
     }
+    return out;
+  };
+  if (placeInitialFrom(candidates, [](int, int, double cost) { return cost; })) return;
+  throw InputError("no Zome panel fits the surface at the start point (" + std::to_string(options_.start.x()) + ", " +
+                   std::to_string(options_.start.y()) + ", " + std::to_string(options_.start.z()) +
+                   "); the scale may be too large for the surface, or the start lies on its rim");
+}
+
+bool Grower::placeInitialFrom(const InitialCandidates& candidates, const InitialScore& score) {
+  const PanelTable& T = PanelTable::instance();
+  const GVec3 origin{};
+  for (double tilt : {30.0, options_.maxTiltDeg}) {
+    std::vector<SurfaceCache::CostRequest> req;
+    std::vector<GVec3> pts;
+    for (const auto& c : candidates(std::cos(tilt * kDegToRad))) {
+      req.push_back({origin, c.first, c.second});
+      const Placement& pl = T.placements(Strut::fromId(c.first))[c.second];
+      for (int j = 1; j < pl.corners; ++j) pts.push_back(pl.offset[j]);
+    }
     cache_->prefetch(pts);
+    // The boundary rule on every corner but the start, away from the rim (the growth starts
+    // inside S), then on the panel's samples.
     std::vector<SurfaceCache::CostRequest> ok;
     for (const auto& r : req) {
       const Placement& pl = T.placements(Strut::fromId(r.strut))[r.placement];
       bool admissible = true;
-      for (int j = 1; j < pl.corners && admissible; ++j) {
-        const SurfacePoint& sp = cache_->at(pl.offset[j]);
-        admissible = nodeVerdict(sp, options_, /*rimAllowed=*/false) == PruneReason::None;
-      }
+      for (int j = 1; j < pl.corners && admissible; ++j)
+        admissible = nodeVerdict(cache_->at(pl.offset[j]), options_, /*rimAllowed=*/false) == PruneReason::None;
       if (admissible) ok.push_back(r);
     }
     cache_->prefetchCosts(ok);
@@ -170,8 +187,8 @@ void Grower::placeInitialPanel() {
     const SurfaceCache::CostRequest* pick = nullptr;
     for (const auto& r : ok) {
       const PanelFit f = cache_->fit(origin, r.strut, r.placement);
-      const double c = f.cost;
-      if (!panelAdmissible(f, options_)) continue;  // the boundary rule on the panel's samples
+      if (!panelAdmissible(f, options_)) continue;
+      const double c = score(r.strut, r.placement, f.cost);
       if (c < best) {  // strict: ties keep the first (strut id, placement index) order
         best = c;
         pick = &r;
@@ -196,12 +213,9 @@ void Grower::placeInitialPanel() {
       e.initial = true;
       observer_->fillCommitted(e);
     }
-    (void)L;
-    return;
+    return true;
   }
-  throw InputError("no Zome panel fits the surface at the start point (" + std::to_string(options_.start.x()) + ", " +
-                   std::to_string(options_.start.y()) + ", " + std::to_string(options_.start.z()) +
-                   "); the scale may be too large for the surface, or the start lies on its rim");
+  return false;
 }
 
 void Grower::finishNodes(const std::vector<int>& nodes, bool boundary) {

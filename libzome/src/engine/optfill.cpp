@@ -2,432 +2,33 @@
 
 #include <algorithm>
 #include <cmath>
-#include <condition_variable>
-#include <exception>
-#include <functional>
 #include <memory>
-#include <mutex>
-#include <thread>
+#include <unordered_map>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
+#include <Eigen/Geometry>
 
+#include "zome/angles.hpp"
+#include "zome/boundary_rule.hpp"
 #include "zome/error.hpp"
+#include "zome/front.hpp"
 #include "zome/geometry.hpp"
+#include "zome/grow_options.hpp"
 #include "zome/intersect.hpp"
 #include "zome/panels.hpp"
+#include "zome/surface_cache.hpp"
 #include "zome/symmetry.hpp"
+#include "wave_pool.hpp"
 
 namespace zome {
-
-namespace {
-// Workers for the search's parallel parts (the first level's subtrees, batches of projections):
-// std::threads that sleep on a condition variable between jobs. OpenMP's workers spin between
-// parallel regions, which on a loaded machine cost more CPU than the search did (measured: 12 s
-// instead of 4 s of CPU time for one model, docs/engine.md).
-class WavePool {
-public:
-  static WavePool& instance() {
-    static WavePool pool;
-    return pool;
-  }
-  // Runs task(0) … task(n − 1) on the caller and up to `threads` − 1 workers; returns when all
-  // are done. A second caller while the pool is busy runs its tasks itself (results do not
-  // depend on who runs a task). The first exception thrown by a task is rethrown here.
-  void run(int n, int threads, const std::function<void(int)>& task) {
-    std::unique_lock<std::mutex> busy(busy_, std::try_to_lock);
-    if (!busy.owns_lock() || threads <= 1 || n <= 1) {
-      for (int i = 0; i < n; ++i) task(i);
-      return;
-    }
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      while ((int)workers_.size() < threads - 1) workers_.emplace_back([this] { work(); });
-      task_ = &task;
-      count_ = n;
-      next_ = 0;
-      pending_ = n;
-      error_ = nullptr;
-      helpers_ = threads - 1;
-      ++generation_;
-    }
-    wake_.notify_all();
-    drain();
-    std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [this] { return pending_ == 0 && active_ == 0; });
-    task_ = nullptr;
-    if (error_) std::rethrow_exception(error_);
-  }
-  ~WavePool() {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      quit_ = true;
-    }
-    wake_.notify_all();
-    for (std::thread& t : workers_) t.join();
-  }
-
-private:
-  void drain() {
-    while (true) {
-      int i;
-      const std::function<void(int)>* task;
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (!task_ || next_ >= count_) return;
-        i = next_++;
-        task = task_;
-      }
-      try {
-        (*task)(i);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (!error_) error_ = std::current_exception();
-      }
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (--pending_ == 0) done_.notify_all();
-    }
-  }
-  void work() {
-    long seen = 0;
-    while (true) {
-      {
-        std::unique_lock<std::mutex> lock(mutex_);
-        wake_.wait(lock, [&] { return quit_ || (generation_ != seen && helpers_ > 0); });
-        if (quit_) return;
-        seen = generation_;
-        --helpers_;
-        ++active_;
-      }
-      drain();
-      std::lock_guard<std::mutex> lock(mutex_);
-      --active_;
-      done_.notify_all();
-    }
-  }
-  std::mutex busy_, mutex_;
-  std::condition_variable wake_, done_;
-  std::vector<std::thread> workers_;
-  const std::function<void(int)>* task_ = nullptr;
-  int count_ = 0, next_ = 0, pending_ = 0, active_ = 0, helpers_ = 0;
-  long generation_ = 0;
-  bool quit_ = false;
-  std::exception_ptr error_;
-};
-
-
-// The thread count the caller asked for (GrowOptions::threads sets OpenMP's), 1 inside OpenMP.
-int searchThreads() {
-#ifdef _OPENMP
-  return omp_in_parallel() ? 1 : omp_get_max_threads();
-#else
-  return 1;
-#endif
-}
-
-// f(i) for i in [0, n), on the pool when n is large enough to pay for waking it.
-void parallelFor(long n, bool allowed, const std::function<void(long)>& f) {
-  const int threads = allowed && n >= 48 ? searchThreads() : 1;
-  if (threads <= 1) {
-    for (long i = 0; i < n; ++i) f(i);
-    return;
-  }
-  const int chunks = (int)std::min<long>(n, 8L * threads);
-  WavePool::instance().run(chunks, threads, [&](int c) {
-    for (long i = n * c / chunks; i < n * (c + 1) / chunks; ++i) f(i);
-  });
-}
-
-}  // namespace
-
-// ---------------------------------------------------------------------------------------------
-// SurfaceCache
-
-SurfaceCache::SurfaceCache(const SurfaceQuery& surface, const Transform& transform, double b0World,
-                           const CostOptions& cost)
-    : surface_(surface), transform_(transform), b0World_(b0World), costOptions_(cost) {
-  costOptions_.validate();
-  // Sample weights of panelSamples() (cost.hpp), scaled by K = k² to integers: a triangle's
-  // (i/k, j/k, 1 − i/k − j/k) becomes k·(i, j, k − i − j), a quad's bilinear ((1−s)(1−t), s(1−t),
-  // st, (1−s)t) with s = i/k, t = j/k becomes ((k−i)(k−j), i(k−j), ij, (k−i)j).
-  const int k = costOptions_.samplesPerEdge;
-  sampleScale_ = k * k;
-  // The corners themselves (one weight K) are lattice nodes: they are looked up with at() instead.
-  auto add = [&](std::vector<std::array<int, 4>>& to, const std::array<int, 4>& w) {
-    if (std::max({w[0], w[1], w[2], w[3]}) < sampleScale_) to.push_back(w);
-  };
-  for (int i = 0; i <= k; ++i)
-    for (int j = 0; i + j <= k; ++j) add(triWeights_, {k * i, k * j, k * (k - i - j), 0});
-  for (int i = 0; i <= k; ++i)
-    for (int j = 0; j <= k; ++j) add(quadWeights_, {(k - i) * (k - j), i * (k - j), i * j, (k - i) * j});
-}
-
-PruneReason nodeVerdict(const SurfacePoint& sp, const GrowOptions& o, bool rimAllowed) {
-  if (sp.onBoundary)
-    return rimAllowed && sp.distance <= o.rimOverhang * o.b0World ? PruneReason::None : PruneReason::Boundary;
-  return sp.distance <= o.maxNodeDistance * o.b0World ? PruneReason::None : PruneReason::Distance;
-}
-
-bool panelAdmissible(const PanelFit& fit, const GrowOptions& o) {
-  return fit.maxDistance <= o.maxPanelDistance * o.b0World;
-}
-
-// Locks for the concurrent phase: no-ops while one thread uses the cache.
-namespace {
-struct ReadLock {
-  ReadLock(std::shared_mutex& m, bool on) : m_(on ? &m : nullptr) {
-    if (m_) m_->lock_shared();
-  }
-  ~ReadLock() {
-    if (m_) m_->unlock_shared();
-  }
-  std::shared_mutex* m_;
-};
-struct WriteLock {
-  WriteLock(std::shared_mutex& m, bool on) : m_(on ? &m : nullptr) {
-    if (m_) m_->lock();
-  }
-  ~WriteLock() {
-    if (m_) m_->unlock();
-  }
-  std::shared_mutex* m_;
-};
-}  // namespace
-
-const SurfacePoint& SurfaceCache::at(const GVec3& p) {
-  {
-    ReadLock lock(mutex_, concurrent_);
-    auto it = points_.find(p);
-    if (it != points_.end()) return it->second;
-  }
-  const SurfacePoint sp = surface_.project(world(p));
-  WriteLock lock(mutex_, concurrent_);
-  auto r = points_.emplace(p, sp);
-  if (r.second) ++projections_;
-  return r.first->second;
-}
-
-void SurfaceCache::prefetch(const std::vector<GVec3>& points) {
-  std::vector<GVec3> missing;
-  {
-    ReadLock lock(mutex_, concurrent_);
-    for (const GVec3& p : points)
-      if (!points_.count(p)) missing.push_back(p);
-  }
-  std::sort(missing.begin(), missing.end());
-  missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
-  if (missing.empty()) return;
-  std::vector<SurfacePoint> out(missing.size());
-  const long n = (long)missing.size();
-  parallelFor(n, !concurrent_, [&](long i) { out[i] = surface_.project(world(missing[i])); });
-  WriteLock lock(mutex_, concurrent_);
-  for (long i = 0; i < n; ++i)
-    if (points_.emplace(missing[i], out[i]).second) ++projections_;
-}
-
-void SurfaceCache::sampleKeys(const GVec3& anchor, int strut, int placement, std::vector<GVec3>& keys) const {
-  const Placement& pl = PanelTable::instance().placements(Strut::fromId(strut))[placement];
-  const auto& weights = pl.corners == 3 ? triWeights_ : quadWeights_;
-  keys.clear();
-  for (const auto& w : weights) {
-    GVec3 k;
-    for (int i = 0; i < pl.corners; ++i)
-      if (w[i] != 0) k += Golden(w[i], 0) * (anchor + pl.offset[i]);
-    keys.push_back(k);
-  }
-}
-
-void SurfaceCache::projectSamples(const std::vector<GVec3>& keys) {
-  std::vector<GVec3> missing;
-  {
-    ReadLock lock(mutex_, concurrent_);
-    for (const GVec3& k : keys)
-      if (!samples_.count(k)) missing.push_back(k);
-  }
-  if (missing.empty()) return;
-  std::sort(missing.begin(), missing.end());
-  missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
-  std::vector<SurfacePoint> out(missing.size());
-  const long n = (long)missing.size();
-  const double inv = 1.0 / sampleScale_;
-  parallelFor(n, !concurrent_, [&](long i) {
-    out[i] = surface_.project(transform_.apply(Eigen::Vector3d(missing[i].toDouble() * inv)));
-  });
-  WriteLock lock(mutex_, concurrent_);
-  for (long i = 0; i < n; ++i)
-    if (samples_.emplace(missing[i], out[i]).second) ++projections_;
-}
-
-PanelFit SurfaceCache::fitFromSamples(const GVec3& anchor, int strut, int placement, const std::vector<GVec3>& keys) {
-  // The energy of panelCost() (cost.hpp, PanelEnergy) on the same samples, with cached projections.
-  const Placement& pl = PanelTable::instance().placements(Strut::fromId(strut))[placement];
-  std::array<Eigen::Vector3d, 4> c;
-  for (int i = 0; i < pl.corners; ++i) c[i] = world(anchor + pl.offset[i]);
-  Eigen::Vector3d n = Eigen::Vector3d::Zero();
-  for (int i = 0; i < pl.corners; ++i) n += c[i].cross(c[(i + 1) % pl.corners]);
-  const double len = n.norm();
-  if (!(len > 0) || !std::isfinite(len)) throw InputError("panel is degenerate (zero area or non-finite corners)");
-  n /= len;
-  const double inv = 1.0 / sampleScale_;
-  PanelEnergy energy(n, b0World_, costOptions_.alpha);
-  for (int i = 0; i < pl.corners; ++i) {
-    const SurfacePoint& p = at(anchor + pl.offset[i]);
-    energy.add(c[i], p.point, p.normal);
-  }
-  ReadLock lock(mutex_, concurrent_);
-  for (const GVec3& k : keys) {
-    const SurfacePoint& p = samples_.at(k);
-    energy.add(transform_.apply(Eigen::Vector3d(k.toDouble() * inv)), p.point, p.normal);
-  }
-  return {energy.value(), energy.maxDistance()};
-}
-
-PanelFit SurfaceCache::fit(const GVec3& anchor, int strut, int placement) {
-  const Key key{anchor, strut * 4096 + placement};
-  {
-    ReadLock lock(mutex_, concurrent_);
-    auto it = costs_.find(key);
-    if (it != costs_.end()) return it->second;
-  }
-  std::vector<GVec3> keys;
-  sampleKeys(anchor, strut, placement, keys);
-  projectSamples(keys);
-  const PanelFit f = fitFromSamples(anchor, strut, placement, keys);
-  WriteLock lock(mutex_, concurrent_);
-  if (costs_.emplace(key, f).second) ++costEvaluations_;
-  return f;
-}
-
-void SurfaceCache::prefetchCosts(const std::vector<CostRequest>& requests) {
-  std::vector<CostRequest> missing;
-  {
-    ReadLock lock(mutex_, concurrent_);
-    for (const CostRequest& r : requests)
-      if (!costs_.count(Key{r.anchor, r.strut * 4096 + r.placement})) missing.push_back(r);
-  }
-  if (missing.empty()) return;
-  // Keys first (sequential), then the missing projections in parallel, then the costs in order.
-  std::vector<std::vector<GVec3>> keys(missing.size());
-  std::vector<GVec3> all, corners;
-  for (size_t i = 0; i < missing.size(); ++i) {
-    sampleKeys(missing[i].anchor, missing[i].strut, missing[i].placement, keys[i]);
-    all.insert(all.end(), keys[i].begin(), keys[i].end());
-    const Placement& pl = PanelTable::instance().placements(Strut::fromId(missing[i].strut))[missing[i].placement];
-    for (int j = 0; j < pl.corners; ++j) corners.push_back(missing[i].anchor + pl.offset[j]);
-  }
-  prefetch(corners);
-  projectSamples(all);
-  std::vector<PanelFit> fits(missing.size());
-  for (size_t i = 0; i < missing.size(); ++i)
-    fits[i] = fitFromSamples(missing[i].anchor, missing[i].strut, missing[i].placement, keys[i]);
-  WriteLock lock(mutex_, concurrent_);
-  for (size_t i = 0; i < missing.size(); ++i)
-    if (costs_.emplace(Key{missing[i].anchor, missing[i].strut * 4096 + missing[i].placement}, fits[i]).second)
-      ++costEvaluations_;
-}
-
-int SurfaceCache::filterSlice(const GrowOptions& opt) {
-  // The verdicts depend on the filter parameters too (callers may pass other options): one cache
-  // slice per distinct (maxTiltDeg, maxNodeDistance, rimOverhang, maxPanelDistance).
-  const std::array<double, 4> filter{opt.maxTiltDeg, opt.maxNodeDistance, opt.rimOverhang, opt.maxPanelDistance};
-  {
-    ReadLock lock(mutex_, concurrent_);
-    const auto it = std::find(filters_.begin(), filters_.end(), filter);
-    if (it != filters_.end()) return (int)(it - filters_.begin());
-  }
-  WriteLock lock(mutex_, concurrent_);
-  const auto it = std::find(filters_.begin(), filters_.end(), filter);
-  if (it != filters_.end()) return (int)(it - filters_.begin());
-  filters_.push_back(filter);
-  return (int)filters_.size() - 1;
-}
-
-const SurfaceCache::Admissible& SurfaceCache::admissible(const GVec3& anchor, int strut, const GrowOptions& opt) {
-  const Key key{anchor, filterSlice(opt) * 1024 + strut};
-  {
-    ReadLock lock(mutex_, concurrent_);
-    auto it = admissible_.find(key);
-    if (it != admissible_.end()) return it->second;
-  }
-  const std::vector<Placement>& places = PanelTable::instance().placements(Strut::fromId(strut));
-  std::vector<GVec3> pts;
-  for (const Placement& pl : places)
-    for (int j = 2; j < pl.corners; ++j) pts.push_back(anchor + pl.offset[j]);
-  pts.push_back(anchor);
-  prefetch(pts);
-  const Eigen::Vector3d nu = at(anchor).normal;
-  const double cosTilt = std::cos(opt.maxTiltDeg * M_PI / 180.0);
-  Admissible a;
-  for (int i = 0; i < (int)places.size(); ++i) {
-    const Placement& pl = places[i];
-    PruneReason r = PruneReason::None;
-    for (int j = 2; j < pl.corners && r == PruneReason::None; ++j) {
-      if (halfSpace_ && mirrorSide(anchor + pl.offset[j]) < 0)  // symmetry mode: the other half
-        r = PruneReason::Boundary;
-      else
-        r = nodeVerdict(at(anchor + pl.offset[j]), opt);
-    }
-    if (r == PruneReason::None && transform_.applyDirection(pl.normal.toDouble()).normalized().dot(nu) < cosTilt)
-      r = PruneReason::Orientation;
-    if (r == PruneReason::None) {
-      a.placements.push_back(i);
-      std::array<double, 4> g{0, 0, 0, 0};
-      for (int j = 2; j < pl.corners; ++j) g[j] = at(anchor + pl.offset[j]).field;
-      a.fields.push_back(g);
-    } else {
-      a.excluded.emplace_back(i, r);
-    }
-  }
-  WriteLock lock(mutex_, concurrent_);
-  return admissible_.emplace(key, std::move(a)).first->second;
-}
-
-double SurfaceCache::edgeLowerBound(const GVec3& anchor, int strut, const GrowOptions& opt) {
-  const Key key{anchor, filterSlice(opt) * 1024 + strut};
-  {
-    ReadLock lock(mutex_, concurrent_);
-    auto it = edgeBounds_.find(key);
-    if (it != edgeBounds_.end()) return it->second;
-  }
-  // Every panel containing the edge is one of these placements (PanelTable lists each panel on
-  // each of its edges). Filters that hold whatever anchor the fill uses: the boundary rule on
-  // the corners off the edge (a corner that is a node passed it when it was made; the caller
-  // checks that), and the half space in symmetry mode. No tilt filter: it is measured at the
-  // anchor of the level that places the panel, which need not be this one.
-  const std::vector<Placement>& places = PanelTable::instance().placements(Strut::fromId(strut));
-  std::vector<GVec3> pts;
-  for (const Placement& pl : places)
-    for (int j = 2; j < pl.corners; ++j) pts.push_back(anchor + pl.offset[j]);
-  prefetch(pts);
-  std::vector<CostRequest> req;
-  for (int i = 0; i < (int)places.size(); ++i) {
-    const Placement& pl = places[i];
-    bool ok = true;
-    for (int j = 2; j < pl.corners && ok; ++j)
-      ok = !(halfSpace_ && mirrorSide(anchor + pl.offset[j]) < 0) && nodeVerdict(at(anchor + pl.offset[j]), opt) == PruneReason::None;
-    if (ok) req.push_back({anchor, strut, i});
-  }
-  prefetchCosts(req);
-  double least = std::numeric_limits<double>::infinity();
-  for (const CostRequest& r : req) {
-    const PanelFit f = fit(anchor, strut, r.placement);
-    if (panelAdmissible(f, opt)) least = std::min(least, f.cost);
-  }
-  WriteLock lock(mutex_, concurrent_);
-  return edgeBounds_.emplace(key, least).first->second;
-}
-
-// ---------------------------------------------------------------------------------------------
 
 double frontAngle(const Eigen::Vector3d& prev, const Eigen::Vector3d& v, const Eigen::Vector3d& next,
                   const Eigen::Vector3d& normal) {
   Eigen::Vector3d a = prev - v, b = next - v;
   a -= normal * normal.dot(a);
   b -= normal * normal.dot(b);
-  double deg = std::atan2(normal.dot(a.cross(b)), a.dot(b)) * 180.0 / M_PI;
-  if (deg < 0) deg += 360.0;
-  if (deg >= 360.0) deg -= 360.0;
+  double deg = frontAngleDegrees(std::atan2(normal.dot(a.cross(b)), a.dot(b)));
+  if (deg < 0) deg += kFullTurnDeg;
+  if (deg >= kFullTurnDeg) deg -= kFullTurnDeg;
   return deg;
 }
 
@@ -521,6 +122,9 @@ struct Candidate {
   std::array<GVec3, 4> positions;  // lattice positions of the corners (CCW)
   double cost = 0;                 // Cost(p, S)
   double bound = 0;                // lower bound of the raw cost of every complete fill through it
+  // The last corner before the closure tail: corners 2 … lastNew() become new nodes, and the
+  // struts from corner 1 to corner lastNew() + 1 (mod corners) new struts.
+  int lastNew() const { return corners - 1 - closure; }
 };
 
 Eigen::AlignedBox3d boxOf(const std::vector<GVec3>& pts) {
@@ -706,7 +310,7 @@ public:
     std::vector<std::pair<size_t, long>> wave;  // (candidate index, candidate id)
     size_t ci = 0;
     int waves = 0;
-    const int threads = searchThreads();
+    const int threads = detail::searchThreads();
     const bool parallel = !wantCandidates_ && threads > 1;
     while (ci < lv.kept.size() && !stop_) {
       wave.clear();
@@ -750,7 +354,7 @@ public:
       if (parallel) {
         cache_.setConcurrent(true);
         try {
-          WavePool::instance().run((int)wave.size(), threads, [&](int i) {
+          detail::WavePool::instance().run((int)wave.size(), threads, [&](int i) {
             subtrees[i]->subtree(lv, lv.kept[wave[i].first], k, wave[i].second);
           });
         } catch (...) {
@@ -934,7 +538,7 @@ private:
   void complete() {
     const double total0 = sum_;
     // Front angles of the new front nodes (the chain), each in the tangent plane at its projection.
-    double amin = 360, amax = 0;
+    double amin = kFullTurnDeg, amax = 0;
     const int n = (int)chain_.size();
     for (int i = 0; i < n; ++i) {
       const Eigen::Vector3d& prev = i == 0 ? cx_.beforeWorld : chain_[i - 1].world;
@@ -1012,10 +616,11 @@ private:
              c.positions[m - 1 - b] == chain_[k + b + 1].p)
         ++b;
       c.closure = b;
+      const int last = c.lastNew();
       ++result_.candidates;
       PruneReason r = PruneReason::None;
       Collision hit;
-      for (int j = 2; j <= m - 1 - b && r == PruneReason::None; ++j) {
+      for (int j = 2; j <= last && r == PruneReason::None; ++j) {
         const int existing = Z_.findNode(c.positions[j]);
         if (existing >= 0 || isFillNode(c.positions[j])) {
           r = PruneReason::Topology;
@@ -1025,19 +630,19 @@ private:
       if (cache_.halfSpace()) {
         // Symmetry mode: new nodes lie strictly off the mirror plane, and no new strut joins two
         // symmetry nodes (only the chain ends grow the chain, optFillWithNewStrut).
-        for (int j = 2; j <= m - 1 - b && r == PruneReason::None; ++j)
+        for (int j = 2; j <= last && r == PruneReason::None; ++j)
           if (onMirror(c.positions[j])) r = PruneReason::Boundary;
-        for (int j = 1; j <= m - 1 - b && r == PruneReason::None; ++j)
+        for (int j = 1; j <= last && r == PruneReason::None; ++j)
           if (onMirror(c.positions[j]) && onMirror(c.positions[(j + 1) % m])) r = PruneReason::Boundary;
       }
-      if (r == PruneReason::None && m - 1 - b == 1) {  // a single new strut between two existing nodes
+      if (r == PruneReason::None && last == 1) {  // a single new strut between two existing nodes
         const ChainNode& end = chain_[k + b];
         if (edgeExists(x.p, x.id, end.p, end.id)) {
           r = PruneReason::Topology;
           if (wantCandidates_) hit = strutHit(x.p, x.id, end.p, end.id, -1);
         }
       }
-      for (int j = 2; j <= m - 1 - b && r == PruneReason::None; ++j)
+      for (int j = 2; j <= last && r == PruneReason::None; ++j)
         if (!(adm.fields[t][j] > cx_.minG)) r = PruneReason::Arrival;
       if (r != PruneReason::None) {
         emit(depth, lv.strut, c, NAN, NAN, r, hit.kind == Collision::Kind::None ? nullptr : &hit);
@@ -1119,8 +724,8 @@ private:
   // `hit` (may be nullptr) receives what the candidate collided with.
   PruneReason validate(const Candidate& c, const Placement& pl, int k, const Eigen::Vector3d& anchorNormal,
                        Collision* hit) const {
-    const int m = c.corners, b = c.closure;
-    const auto& q = c.positions;
+    const int m = c.corners, b = c.closure, last = c.lastNew();
+    const auto& pos = c.positions;
     auto idOf = [&](int j) -> int {  // Z id of corner j if it is a chain node, -1 otherwise
       if (j == 0) return chain_[k].id;
       if (j == 1) return chain_[k - 1].id;
@@ -1128,24 +733,24 @@ private:
       return -1;
     };
     auto preExisting = [&](int j) { return j <= 1 || j >= m - b; };
-    // New struts: corner j → j+1 for j = 1 .. m-1-b (indices mod m).
-    for (int j = 1; j <= m - 1 - b; ++j) {
+    // New struts: corner j → j+1 for j = 1 .. last (indices mod m).
+    for (int j = 1; j <= last; ++j) {
       const int j1 = (j + 1) % m;
       const int d = pl.edges[j].direction;
       const int o = Lattice::instance().direction(d).opposite;
-      if (preExisting(j) && slotUsed(q[j], idOf(j), d)) {
-        if (hit) *hit = slotHit(q[j], idOf(j), d);
+      if (preExisting(j) && slotUsed(pos[j], idOf(j), d)) {
+        if (hit) *hit = slotHit(pos[j], idOf(j), d);
         return PruneReason::Slot;
       }
-      if (preExisting(j1) && slotUsed(q[j1], idOf(j1), o)) {
-        if (hit) *hit = slotHit(q[j1], idOf(j1), o);
+      if (preExisting(j1) && slotUsed(pos[j1], idOf(j1), o)) {
+        if (hit) *hit = slotHit(pos[j1], idOf(j1), o);
         return PruneReason::Slot;
       }
     }
     // Struts through nodes and nodes inside struts.
-    for (int j = 1; j <= m - 1 - b; ++j) {
-      const GVec3& a = q[j];
-      const GVec3& e = q[(j + 1) % m];
+    for (int j = 1; j <= last; ++j) {
+      const GVec3& a = pos[j];
+      const GVec3& e = pos[(j + 1) % m];
       const Eigen::Vector3d ad = a.toDouble(), ed = e.toDouble();
       Eigen::AlignedBox3d sb(ad, ad);
       sb.extend(ed);
@@ -1163,13 +768,13 @@ private:
           return PruneReason::Strut;
         }
     }
-    for (int j = 2; j <= m - 1 - b; ++j) {
-      const Eigen::Vector3d qd = q[j].toDouble();
+    for (int j = 2; j <= last; ++j) {
+      const Eigen::Vector3d qd = pos[j].toDouble();
       int strut = -1;
       if (cx_.strutGrid.any(Eigen::AlignedBox3d(qd, qd), [&](int i) {
             strut = i;
             return nearSegment(qd, cx_.nbStrutsD[i].first, cx_.nbStrutsD[i].second) &&
-                   strictlyInsideSegment(q[j], cx_.nbStruts[i].first, cx_.nbStruts[i].second);
+                   strictlyInsideSegment(pos[j], cx_.nbStruts[i].first, cx_.nbStruts[i].second);
           })) {
         if (hit)
           *hit = strutHit(cx_.nbStruts[strut].first, cx_.nbStrutIds[strut][0], cx_.nbStruts[strut].second,
@@ -1177,12 +782,12 @@ private:
         return PruneReason::Strut;
       }
       for (const FillEdge& e : fillEdges_)
-        if (strictlyInsideSegment(q[j], e.a, e.b)) {
+        if (strictlyInsideSegment(pos[j], e.a, e.b)) {
           if (hit) *hit = fillEdgeHit(e);
           return PruneReason::Strut;
         }
     }
-    const std::vector<GVec3> poly(q.begin(), q.begin() + m);
+    const std::vector<GVec3> poly(pos.begin(), pos.begin() + m);
     const int under = overlappedPanel(c, anchorNormal);
     if (under >= 0) {
       if (hit) *hit = panelHit((size_t)under);
@@ -1252,19 +857,19 @@ private:
   // Adds candidate `id` (-1 without traces) to the fill, searches on, and takes it back.
   void apply(const Candidate& c, const Placement& pl, int k, int strut, long id) {
     const int depth = (int)fill_.size();
-    const int m = c.corners, b = c.closure;
+    const int m = c.corners, b = c.closure, last = c.lastNew();
     const std::vector<GVec3> poly(c.positions.begin(), c.positions.begin() + m);
     // Save state.
     const std::vector<ChainNode> savedChain = chain_;
     const size_t freshSize = fresh_.size(), edgeSize = fillEdges_.size();
     // New nodes, struts, chain.
     std::vector<ChainNode> mid;
-    for (int j = 2; j <= m - 1 - b; ++j) {
+    for (int j = 2; j <= last; ++j) {
       fresh_.push_back(c.positions[j]);
       freshOwner_.push_back(id);
       mid.push_back({c.positions[j], -1, false, -1, cache_.world(c.positions[j]), cache_.at(c.positions[j]).normal});
     }
-    for (int j = 1; j <= m - 1 - b; ++j) {
+    for (int j = 1; j <= last; ++j) {
       const int d = pl.edges[j].direction;
       fillEdges_.push_back({c.positions[j], c.positions[(j + 1) % m], d, Lattice::instance().direction(d).opposite, id});
     }

@@ -6,11 +6,12 @@
 #include <cmath>
 #include <limits>
 
-#include "zome/angles.hpp"
+#include "zome/boundary_rule.hpp"
 #include "zome/error.hpp"
 #include "zome/geometry.hpp"
 #include "zome/optfill.hpp"
 #include "zome/panels.hpp"
+#include "zome/surface_cache.hpp"
 #include "zome/symmetry.hpp"
 
 namespace zome {
@@ -37,10 +38,6 @@ double strutFit(SurfaceCache& cache, const GVec3& a, const GVec3& b) {
   const Eigen::Vector3d mid = 0.5 * (cache.world(a) + cache.world(b));
   const double dm = cache.surface().project(mid).distance;
   return (da * da + db * db + dm * dm) / (3.0 * b0 * b0);
-}
-
-bool admissibleNode(const SurfacePoint& sp, const GrowOptions& o) {
-  return sp.onBoundary ? sp.distance <= o.rimOverhang * o.b0World : sp.distance <= o.maxNodeDistance * o.b0World;
 }
 
 Eigen::AlignedBox3d boxOf(const GVec3& a, const GVec3& b) {
@@ -106,10 +103,8 @@ void SymmetricGrowth::placeInitialPanel(Grower& g) {
   // Every in-plane strut from the start with every placement on it whose other corners lie on the
   // x > 0 side: the panel cost plus the strut's fit to S ∩ Σ, the smallest wins (ties: strut id,
   // placement index).
-  for (double tilt : {30.0, o.maxTiltDeg}) {
-    const double cosTilt = std::cos(tilt * kDegToRad);
-    std::vector<SurfaceCache::CostRequest> req;
-    std::vector<GVec3> pts;
+  auto candidates = [&](double cosTilt) {
+    std::vector<std::pair<int, int>> out;
     for (int s : inPlaneStruts()) {
       const auto& places = T.placements(Strut::fromId(s));
       for (int i = 0; i < (int)places.size(); ++i) {
@@ -118,52 +113,15 @@ void SymmetricGrowth::placeInitialPanel(Grower& g) {
         for (int j = 2; j < pl.corners; ++j) side = side && mirrorSide(pl.offset[j]) > 0;
         if (!side) continue;
         if (g.transform_.applyDirection(pl.normal.toDouble()).normalized().dot(n0) < cosTilt) continue;
-        req.push_back({origin, s, i});
-        for (int j = 1; j < pl.corners; ++j) pts.push_back(pl.offset[j]);
+        out.emplace_back(s, i);
       }
     }
-    cache.prefetch(pts);
-    std::vector<SurfaceCache::CostRequest> ok;
-    for (const auto& r : req) {
-      const Placement& pl = T.placements(Strut::fromId(r.strut))[r.placement];
-      bool admissible = true;
-      for (int j = 1; j < pl.corners && admissible; ++j) {
-        const SurfacePoint& sp = cache.at(pl.offset[j]);
-        admissible = nodeVerdict(sp, o, /*rimAllowed=*/false) == PruneReason::None;
-      }
-      if (admissible) ok.push_back(r);
-    }
-    cache.prefetchCosts(ok);
-    double best = std::numeric_limits<double>::infinity();
-    const SurfaceCache::CostRequest* pick = nullptr;
-    for (const auto& r : ok) {
-      if (!panelAdmissible(cache.fit(origin, r.strut, r.placement), o)) continue;  // samples too far from S
-      const double c = cache.cost(origin, r.strut, r.placement) +
-                       (1.0 - o.alpha) * strutFit(cache, origin, L.strutVector(Strut::fromId(r.strut)));
-      if (c < best) {
-        best = c;
-        pick = &r;
-      }
-    }
-    g.stats_.candidates += (long)req.size();
-    if (!pick) continue;
-    const Placement& pl = T.placements(Strut::fromId(pick->strut))[pick->placement];
-    std::vector<GVec3> corners(pl.offset.begin(), pl.offset.begin() + pl.corners);
-    std::vector<int> created;
-    const int id = g.Z_.addPanel(corners, pl.panelClass, &created);
-    ++g.stats_.fills;
-    for (int v : created) g.push(v);
-    if (g.observer_) {
-      FillEvent e;
-      e.step = g.stats_.steps;
-      e.panels = {id};
-      e.corners = {corners};
-      e.newNodes = created;
-      e.cost = best;
-      e.candidates = (long)req.size();
-      e.initial = true;
-      g.observer_->fillCommitted(e);
-    }
+    return out;
+  };
+  auto score = [&](int strut, int, double cost) {
+    return cost + (1.0 - o.alpha) * strutFit(cache, origin, L.strutVector(Strut::fromId(strut)));
+  };
+  if (g.placeInitialFrom(candidates, score)) {
     reportChain(g);
     return;
   }
@@ -198,7 +156,7 @@ void SymmetricGrowth::growChainEnd(Grower& g, int e) {
     const Strut st = Strut::fromId(s);
     const GVec3 t = pe + L.strutVector(st);
     const SurfacePoint& sp = cache.at(t);
-    if (!admissibleNode(sp, o) || !(sp.field > ge)) continue;
+    if (nodeVerdict(sp, o) != PruneReason::None || !(sp.field > ge)) continue;
     if (!strutFits(Z, e, t, st.direction)) continue;
     options.push_back({t, strutFit(cache, pe, t), s});
   }

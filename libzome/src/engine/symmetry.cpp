@@ -106,7 +106,7 @@ std::vector<double> sectionAlignedAngles(const PlaneSection& section, const Eige
   const int steps = 720;  // quarter-degree grid over [0, π): the slot set is symmetric under a half turn
   std::vector<double> misfit(steps, 0.0);
   for (int i = 0; i < steps; ++i) {
-    const double a = M_PI * i / steps;
+    const double a = kPi * i / steps;
     double sum = 0;
     for (const auto& w : dirs) {
       double m = 1;
@@ -123,7 +123,7 @@ std::vector<double> sectionAlignedAngles(const PlaneSection& section, const Eige
   std::vector<double> out;
   for (int i : minima) {
     if ((int)out.size() >= count) break;
-    out.push_back(M_PI * i / steps);
+    out.push_back(kPi * i / steps);
   }
   return out;
 }

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include "zome/angles.hpp"
 #include "zome/error.hpp"
 
 namespace zome {
@@ -40,9 +41,11 @@ void forEachSample(const std::vector<Eigen::Vector3d>& c, int k, F&& f) {
 
 }  // namespace
 
-Eigen::Vector3d panelNormal(const std::vector<Eigen::Vector3d>& c) {
+Eigen::Vector3d panelNormal(const std::vector<Eigen::Vector3d>& c) { return panelNormal(c.data(), (int)c.size()); }
+
+Eigen::Vector3d panelNormal(const Eigen::Vector3d* c, int count) {
   Eigen::Vector3d n = Eigen::Vector3d::Zero();
-  for (size_t i = 0; i < c.size(); ++i) n += c[i].cross(c[(i + 1) % c.size()]);
+  for (int i = 0; i < count; ++i) n += c[i].cross(c[(i + 1) % count]);
   const double len = n.norm();
   if (!(len > 0) || !std::isfinite(len)) throw InputError("panel is degenerate (zero area or non-finite corners)");
   return n / len;
@@ -62,8 +65,8 @@ double PanelEnergy::maxDistance() const { return std::sqrt(max2_); }
 
 double anglePenalty(double angleDeg) {
   if (!std::isfinite(angleDeg)) throw NumericError("angle penalty of a non-finite angle");
-  double a = std::clamp(angleDeg, 0.0, 360.0);
-  if (a > 180.0) a = 360.0 - a;  // f(360 − A) = f(A)
+  double a = std::clamp(angleDeg, 0.0, kFullTurnDeg);
+  if (a > kHalfTurnDeg) a = kFullTurnDeg - a;  // f(360 − A) = f(A)
   if (a >= 90.0) return 1.0;
   // 1 + ((90 − A)/w)²: C¹ at 90°, w chosen so that f(55°) = 1.2 (the paper's example); f(0°) ≈ 2.32.
   constexpr double kWidthDeg = 78.262379212492639;  // 35 / sqrt(0.2)

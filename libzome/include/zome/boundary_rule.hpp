@@ -1,0 +1,29 @@
+#pragma once
+/// @file boundary_rule.hpp
+/// Where the surface ends (docs/engine.md, "Where the surface ends"): which lattice points may
+/// become nodes and which placed panels lie close enough to S. The one statement of the rule:
+/// the fills and their lower bounds (SurfaceCache, optFill), the initial panels and the chain
+/// ends of symmetry mode all call these.
+#include "zome/events.hpp"
+#include "zome/surface_query.hpp"
+
+namespace zome {
+
+struct GrowOptions;
+
+/// The boundary rule for one lattice point that would become a node, given its projection:
+/// PruneReason::None if admissible; Boundary if π lies on ∂S (the point is beside or past the
+/// rim) farther than rimOverhang·b0, or at all when `rimAllowed` is false (the initial panel
+/// starts away from the rim); Distance if π lies inside the rim farther than maxNodeDistance·b0.
+PruneReason nodeVerdict(const SurfacePoint& sp, const GrowOptions& options, bool rimAllowed = true);
+
+/// How a placed panel fits S: its §3.3 cost and the largest distance of its cost samples to S.
+struct PanelFit {
+  double cost = 0;
+  double maxDistance = 0;  ///< world length
+};
+
+/// The boundary rule for a whole panel: every cost sample within maxPanelDistance·b0 of S.
+bool panelAdmissible(const PanelFit& fit, const GrowOptions& options);
+
+}  // namespace zome

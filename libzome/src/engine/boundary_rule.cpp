@@ -1,0 +1,17 @@
+#include "zome/boundary_rule.hpp"
+
+#include "zome/grow_options.hpp"
+
+namespace zome {
+
+PruneReason nodeVerdict(const SurfacePoint& sp, const GrowOptions& o, bool rimAllowed) {
+  if (sp.onBoundary)
+    return rimAllowed && sp.distance <= o.rimOverhang * o.b0World ? PruneReason::None : PruneReason::Boundary;
+  return sp.distance <= o.maxNodeDistance * o.b0World ? PruneReason::None : PruneReason::Distance;
+}
+
+bool panelAdmissible(const PanelFit& fit, const GrowOptions& o) {
+  return fit.maxDistance <= o.maxPanelDistance * o.b0World;
+}
+
+}  // namespace zome

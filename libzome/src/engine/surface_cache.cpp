@@ -1,0 +1,275 @@
+#include "zome/surface_cache.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "zome/angles.hpp"
+#include "zome/grow_options.hpp"
+#include "zome/panels.hpp"
+#include "zome/symmetry.hpp"
+#include "wave_pool.hpp"
+
+namespace zome {
+
+
+SurfaceCache::SurfaceCache(const SurfaceQuery& surface, const Transform& transform, double b0World,
+                           const CostOptions& cost)
+    : surface_(surface), transform_(transform), b0World_(b0World), costOptions_(cost) {
+  costOptions_.validate();
+  // Sample weights of panelSamples() (cost.hpp), scaled by K = k² to integers: a triangle's
+  // (i/k, j/k, 1 − i/k − j/k) becomes k·(i, j, k − i − j), a quad's bilinear ((1−s)(1−t), s(1−t),
+  // st, (1−s)t) with s = i/k, t = j/k becomes ((k−i)(k−j), i(k−j), ij, (k−i)j).
+  const int k = costOptions_.samplesPerEdge;
+  sampleScale_ = k * k;
+  // The corners themselves (one weight K) are lattice nodes: they are looked up with at() instead.
+  auto add = [&](std::vector<std::array<int, 4>>& to, const std::array<int, 4>& w) {
+    if (std::max({w[0], w[1], w[2], w[3]}) < sampleScale_) to.push_back(w);
+  };
+  for (int i = 0; i <= k; ++i)
+    for (int j = 0; i + j <= k; ++j) add(triWeights_, {k * i, k * j, k * (k - i - j), 0});
+  for (int i = 0; i <= k; ++i)
+    for (int j = 0; j <= k; ++j) add(quadWeights_, {(k - i) * (k - j), i * (k - j), i * j, (k - i) * j});
+}
+
+// Locks for the concurrent phase: no-ops while one thread uses the cache.
+namespace {
+struct ReadLock {
+  ReadLock(std::shared_mutex& m, bool on) : m_(on ? &m : nullptr) {
+    if (m_) m_->lock_shared();
+  }
+  ~ReadLock() {
+    if (m_) m_->unlock_shared();
+  }
+  std::shared_mutex* m_;
+};
+struct WriteLock {
+  WriteLock(std::shared_mutex& m, bool on) : m_(on ? &m : nullptr) {
+    if (m_) m_->lock();
+  }
+  ~WriteLock() {
+    if (m_) m_->unlock();
+  }
+  std::shared_mutex* m_;
+};
+}  // namespace
+
+const SurfacePoint& SurfaceCache::at(const GVec3& p) {
+  {
+    ReadLock lock(mutex_, concurrent_);
+    auto it = points_.find(p);
+    if (it != points_.end()) return it->second;
+  }
+  const SurfacePoint sp = surface_.project(world(p));
+  WriteLock lock(mutex_, concurrent_);
+  auto r = points_.emplace(p, sp);
+  if (r.second) ++projections_;
+  return r.first->second;
+}
+
+void SurfaceCache::prefetch(const std::vector<GVec3>& points) {
+  std::vector<GVec3> missing;
+  {
+    ReadLock lock(mutex_, concurrent_);
+    for (const GVec3& p : points)
+      if (!points_.count(p)) missing.push_back(p);
+  }
+  std::sort(missing.begin(), missing.end());
+  missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
+  if (missing.empty()) return;
+  std::vector<SurfacePoint> out(missing.size());
+  const long n = (long)missing.size();
+  detail::parallelFor(n, !concurrent_, [&](long i) { out[i] = surface_.project(world(missing[i])); });
+  WriteLock lock(mutex_, concurrent_);
+  for (long i = 0; i < n; ++i)
+    if (points_.emplace(missing[i], out[i]).second) ++projections_;
+}
+
+void SurfaceCache::sampleKeys(const GVec3& anchor, int strut, int placement, std::vector<GVec3>& keys) const {
+  const Placement& pl = PanelTable::instance().placements(Strut::fromId(strut))[placement];
+  const auto& weights = pl.corners == 3 ? triWeights_ : quadWeights_;
+  keys.clear();
+  for (const auto& w : weights) {
+    GVec3 k;
+    for (int i = 0; i < pl.corners; ++i)
+      if (w[i] != 0) k += Golden(w[i], 0) * (anchor + pl.offset[i]);
+    keys.push_back(k);
+  }
+}
+
+void SurfaceCache::projectSamples(const std::vector<GVec3>& keys) {
+  std::vector<GVec3> missing;
+  {
+    ReadLock lock(mutex_, concurrent_);
+    for (const GVec3& k : keys)
+      if (!samples_.count(k)) missing.push_back(k);
+  }
+  if (missing.empty()) return;
+  std::sort(missing.begin(), missing.end());
+  missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
+  std::vector<SurfacePoint> out(missing.size());
+  const long n = (long)missing.size();
+  const double inv = 1.0 / sampleScale_;
+  detail::parallelFor(n, !concurrent_, [&](long i) {
+    out[i] = surface_.project(transform_.apply(Eigen::Vector3d(missing[i].toDouble() * inv)));
+  });
+  WriteLock lock(mutex_, concurrent_);
+  for (long i = 0; i < n; ++i)
+    if (samples_.emplace(missing[i], out[i]).second) ++projections_;
+}
+
+PanelFit SurfaceCache::fitFromSamples(const GVec3& anchor, int strut, int placement, const std::vector<GVec3>& keys) {
+  // The energy of panelCost() (cost.hpp, PanelEnergy) on the same samples, with cached projections.
+  const Placement& pl = PanelTable::instance().placements(Strut::fromId(strut))[placement];
+  std::array<Eigen::Vector3d, 4> c;
+  for (int i = 0; i < pl.corners; ++i) c[i] = world(anchor + pl.offset[i]);
+  const Eigen::Vector3d n = panelNormal(c.data(), pl.corners);
+  const double inv = 1.0 / sampleScale_;
+  PanelEnergy energy(n, b0World_, costOptions_.alpha);
+  for (int i = 0; i < pl.corners; ++i) {
+    const SurfacePoint& p = at(anchor + pl.offset[i]);
+    energy.add(c[i], p.point, p.normal);
+  }
+  ReadLock lock(mutex_, concurrent_);
+  for (const GVec3& k : keys) {
+    const SurfacePoint& p = samples_.at(k);
+    energy.add(transform_.apply(Eigen::Vector3d(k.toDouble() * inv)), p.point, p.normal);
+  }
+  return {energy.value(), energy.maxDistance()};
+}
+
+PanelFit SurfaceCache::fit(const GVec3& anchor, int strut, int placement) {
+  const Key key{anchor, strut * 4096 + placement};
+  {
+    ReadLock lock(mutex_, concurrent_);
+    auto it = costs_.find(key);
+    if (it != costs_.end()) return it->second;
+  }
+  std::vector<GVec3> keys;
+  sampleKeys(anchor, strut, placement, keys);
+  projectSamples(keys);
+  const PanelFit f = fitFromSamples(anchor, strut, placement, keys);
+  WriteLock lock(mutex_, concurrent_);
+  if (costs_.emplace(key, f).second) ++costEvaluations_;
+  return f;
+}
+
+void SurfaceCache::prefetchCosts(const std::vector<CostRequest>& requests) {
+  std::vector<CostRequest> missing;
+  {
+    ReadLock lock(mutex_, concurrent_);
+    for (const CostRequest& r : requests)
+      if (!costs_.count(Key{r.anchor, r.strut * 4096 + r.placement})) missing.push_back(r);
+  }
+  if (missing.empty()) return;
+  // Keys first (sequential), then the missing projections in parallel, then the costs in order.
+  std::vector<std::vector<GVec3>> keys(missing.size());
+  std::vector<GVec3> all, corners;
+  for (size_t i = 0; i < missing.size(); ++i) {
+    sampleKeys(missing[i].anchor, missing[i].strut, missing[i].placement, keys[i]);
+    all.insert(all.end(), keys[i].begin(), keys[i].end());
+    const Placement& pl = PanelTable::instance().placements(Strut::fromId(missing[i].strut))[missing[i].placement];
+    for (int j = 0; j < pl.corners; ++j) corners.push_back(missing[i].anchor + pl.offset[j]);
+  }
+  prefetch(corners);
+  projectSamples(all);
+  std::vector<PanelFit> fits(missing.size());
+  for (size_t i = 0; i < missing.size(); ++i)
+    fits[i] = fitFromSamples(missing[i].anchor, missing[i].strut, missing[i].placement, keys[i]);
+  WriteLock lock(mutex_, concurrent_);
+  for (size_t i = 0; i < missing.size(); ++i)
+    if (costs_.emplace(Key{missing[i].anchor, missing[i].strut * 4096 + missing[i].placement}, fits[i]).second)
+      ++costEvaluations_;
+}
+
+int SurfaceCache::filterSlice(const GrowOptions& opt) {
+  // The verdicts depend on the filter parameters too (callers may pass other options): one cache
+  // slice per distinct (maxTiltDeg, maxNodeDistance, rimOverhang, maxPanelDistance).
+  const std::array<double, 4> filter{opt.maxTiltDeg, opt.maxNodeDistance, opt.rimOverhang, opt.maxPanelDistance};
+  {
+    ReadLock lock(mutex_, concurrent_);
+    const auto it = std::find(filters_.begin(), filters_.end(), filter);
+    if (it != filters_.end()) return (int)(it - filters_.begin());
+  }
+  WriteLock lock(mutex_, concurrent_);
+  const auto it = std::find(filters_.begin(), filters_.end(), filter);
+  if (it != filters_.end()) return (int)(it - filters_.begin());
+  filters_.push_back(filter);
+  return (int)filters_.size() - 1;
+}
+
+PruneReason SurfaceCache::cornerVerdict(const GVec3& p, const GrowOptions& opt) {
+  if (halfSpace_ && mirrorSide(p) < 0) return PruneReason::Boundary;  // symmetry mode: the other half
+  return nodeVerdict(at(p), opt);
+}
+
+const SurfaceCache::Admissible& SurfaceCache::admissible(const GVec3& anchor, int strut, const GrowOptions& opt) {
+  const Key key{anchor, filterSlice(opt) * 1024 + strut};
+  {
+    ReadLock lock(mutex_, concurrent_);
+    auto it = admissible_.find(key);
+    if (it != admissible_.end()) return it->second;
+  }
+  const std::vector<Placement>& places = PanelTable::instance().placements(Strut::fromId(strut));
+  std::vector<GVec3> pts;
+  for (const Placement& pl : places)
+    for (int j = 2; j < pl.corners; ++j) pts.push_back(anchor + pl.offset[j]);
+  pts.push_back(anchor);
+  prefetch(pts);
+  const Eigen::Vector3d nu = at(anchor).normal;
+  const double cosTilt = std::cos(opt.maxTiltDeg * kDegToRad);
+  Admissible a;
+  for (int i = 0; i < (int)places.size(); ++i) {
+    const Placement& pl = places[i];
+    PruneReason r = PruneReason::None;
+    for (int j = 2; j < pl.corners && r == PruneReason::None; ++j) r = cornerVerdict(anchor + pl.offset[j], opt);
+    if (r == PruneReason::None && transform_.applyDirection(pl.normal.toDouble()).normalized().dot(nu) < cosTilt)
+      r = PruneReason::Orientation;
+    if (r == PruneReason::None) {
+      a.placements.push_back(i);
+      std::array<double, 4> g{0, 0, 0, 0};
+      for (int j = 2; j < pl.corners; ++j) g[j] = at(anchor + pl.offset[j]).field;
+      a.fields.push_back(g);
+    } else {
+      a.excluded.emplace_back(i, r);
+    }
+  }
+  WriteLock lock(mutex_, concurrent_);
+  return admissible_.emplace(key, std::move(a)).first->second;
+}
+
+double SurfaceCache::edgeLowerBound(const GVec3& anchor, int strut, const GrowOptions& opt) {
+  const Key key{anchor, filterSlice(opt) * 1024 + strut};
+  {
+    ReadLock lock(mutex_, concurrent_);
+    auto it = edgeBounds_.find(key);
+    if (it != edgeBounds_.end()) return it->second;
+  }
+  // Every panel containing the edge is one of these placements (PanelTable lists each panel on
+  // each of its edges). Filters that hold whatever anchor the fill uses: the boundary rule on
+  // the corners off the edge (a corner that is a node passed it when it was made; the caller
+  // checks that), and the half space in symmetry mode. No tilt filter: it is measured at the
+  // anchor of the level that places the panel, which need not be this one.
+  const std::vector<Placement>& places = PanelTable::instance().placements(Strut::fromId(strut));
+  std::vector<GVec3> pts;
+  for (const Placement& pl : places)
+    for (int j = 2; j < pl.corners; ++j) pts.push_back(anchor + pl.offset[j]);
+  prefetch(pts);
+  std::vector<CostRequest> req;
+  for (int i = 0; i < (int)places.size(); ++i) {
+    const Placement& pl = places[i];
+    bool ok = true;
+    for (int j = 2; j < pl.corners && ok; ++j) ok = cornerVerdict(anchor + pl.offset[j], opt) == PruneReason::None;
+    if (ok) req.push_back({anchor, strut, i});
+  }
+  prefetchCosts(req);
+  double least = std::numeric_limits<double>::infinity();
+  for (const CostRequest& r : req) {
+    const PanelFit f = fit(anchor, strut, r.placement);
+    if (panelAdmissible(f, opt)) least = std::min(least, f.cost);
+  }
+  WriteLock lock(mutex_, concurrent_);
+  return edgeBounds_.emplace(key, least).first->second;
+}
+
+}  // namespace zome
