@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include "zome/angles.hpp"
 #include "zome/error.hpp"
 #include "zome/io/atomic_file.hpp"
 #include "zome/io/bom.hpp"
@@ -31,7 +32,7 @@ constexpr double kPhi = 1.6180339887498948482;
 // 1/(4 sin²36°). Normalised so that the square (blue) faces sit at 1 lattice unit.
 double faceDistance(Color c) {
   const double R2 = (11.0 + 4.0 * std::sqrt(5.0)) / 4.0;
-  const double s36 = std::sin(3.14159265358979323846 / 5.0);
+  const double s36 = std::sin(kPi / 5.0);
   const double square = std::sqrt(R2 - 0.5);
   switch (c) {
     case Color::Blue: return 1.0;
