@@ -81,6 +81,7 @@ struct RationalizePlugin::Run {
   std::unique_ptr<zome::ObserverFan> fan;                    // ... try 0's beside the bridge
   std::unique_ptr<zome::Growth> growth;
   long shownVersion = -1;  // the snapshot version the model object shows
+  double progress = 0;     // that snapshot's progress estimate (GrowthSnapshot::progress)
   // What the Debugger and Inspector tabs have of this run's trace (of try fedTry).
   int fedTry = -1;
   long fedFills = 0;
@@ -260,6 +261,8 @@ void RationalizePlugin::pluginsInitialized() {
            {"repairs, refused or holes"});
   describe("inspectRepair(int)", "Select repair k in the Inspector (ghosts its removed panels, highlights the refilled ones); returns its trace record",
            {"k"}, {"row of the repairs group"});
+  describe("inspectCandidate(int,int)", "Select fill k in the Debugger's history, then candidate id in its search tree (ghosts the candidate and what it hit); returns the candidate's trace record",
+           {"k", "id"}, {"fill (grow step) index", "candidate id in that fill's record"});
   describe("saveTabImage(QString,QString,int,int)", "Save a picture of a Rationalize tab (Grow, Debugger, Inspector) as PNG",
            {"tab", "path", "width", "height"}, {"tab name", "output .png", "pixels", "pixels"});
   describe("debugModel()", "The model the Debugger and Inspector tabs show (-1 before a traced growth)");
@@ -667,6 +670,9 @@ void RationalizePlugin::refreshLive() {
   }
   showSnapshot(*r);
   feedDebugger(liveModel_);
+  // The status bar's bar: the engine's estimate (panel area over surface area), in per mille; a
+  // bar with a range repaints only when its value changes, a busy one 60 times a second.
+  if (job_) job_->setProgress(int(std::lround(999 * r->progress)), 1000);
 }
 
 void RationalizePlugin::showSnapshot(Run& r) {
@@ -678,6 +684,7 @@ void RationalizePlugin::showSnapshot(Run& r) {
   const zome::GrowthSnapshot snap = r.growth->snapshot();
   if (snap.version == r.shownVersion) return;
   r.shownVersion = snap.version;
+  r.progress = snap.progress;
   object->model = snap.model;
   // The front (yellow) and the segment being filled (orange, its first strut thick: the active strut).
   const zome::Transform& t = snap.model.transform;
@@ -961,6 +968,18 @@ QString RationalizePlugin::inspectRepair(int k) {
   inspector_->view()->setCurrentItem(inspector_->repairsGroup()->child(k));
   disconnect(c);
   if (tabs_) tabs_->setCurrentWidget(inspector_);
+  return selected;
+}
+
+QString RationalizePlugin::inspectCandidate(int k, int id) {
+  if (!debugger_ || !debugger_->selectFill(k))
+    return fail(QString("inspectCandidate: no fill %1 in the Debugger's history").arg(k)), QString();
+  QString selected;
+  auto c = connect(debugger_, &DebuggerWidget::candidateSelected, this, [&selected](const QString& j) { selected = j; });
+  const bool found = debugger_->selectCandidate(id);
+  disconnect(c);
+  if (!found) return fail(QString("inspectCandidate: fill %1 has no candidate %2").arg(k).arg(id)), QString();
+  if (tabs_) tabs_->setCurrentWidget(debugger_);
   return selected;
 }
 
