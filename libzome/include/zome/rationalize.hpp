@@ -12,6 +12,7 @@
 
 #include "zome/checkpoint.hpp"
 #include "zome/events.hpp"
+#include "zome/faces_calibration.hpp"
 #include "zome/grow_options.hpp"
 #include "zome/metrics.hpp"
 #include "zome/model.hpp"
@@ -22,8 +23,8 @@ namespace zome {
 
 struct RationalizeOptions {
   /// Approximate number of panels wanted (> 0), used when `scale` is 0: the world length of b0 is
-  /// √area · (facesScale / faces)^(1 / facesExponent). Default 500 (when neither faces nor scale
-  /// is given).
+  /// the law's √area · (facesScale / faces)^(1 / facesExponent), corrected by a calibration growth
+  /// (facesCalibration). Default 500 (when neither faces nor scale is given).
   double faces = 0;
   /// World length of b0 (> 0). 0 = derive it from `faces`. Setting both is an error.
   double scale = 0;
@@ -40,6 +41,10 @@ struct RationalizeOptions {
   /// counts within −17 % … +28 %, docs/engine.md). Defaults 1.9 and 1.85.
   double facesScale = 1.9;
   double facesExponent = 1.85;
+  /// `faces` only: share of the wanted panels grown first, at the law's b0 under two orientations
+  /// in parallel, to correct b0 for this surface (faces_calibration.hpp; at least 40 panels).
+  /// 0 = the law alone. 0..0.5, default 0.2.
+  double facesCalibration = 0.2;
   /// Start at this vertex of the input (0-based), or ...
   std::optional<long> seedVertex;
   /// ... at the surface point closest to this world point; default: the harmonic centre.
@@ -84,6 +89,8 @@ struct RationalizeResult {
   GrowStats stats;
   ErrorMetrics metrics;
   double b0World = 0;
+  /// `faces` with facesCalibration > 0: how b0 was chosen (also the report's "facesCalibration").
+  std::optional<FacesCalibration> facesCalibration;
   int chosenTry = 0;  ///< the try whose model this is (0 = the observed one)
   /// faces, triangles, quads, quad:tri, struts per colour and length, %red/%blue/%yellow, fixes,
   /// time, parameters, error figures against the original input, stop reason.

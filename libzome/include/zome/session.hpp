@@ -40,7 +40,8 @@ enum class SeedKind { Centre, Vertex, Point };
 class Session {
 public:
   /// Prepares `input` (copied) at the scale `options` asks for (faces | scale | heightMetres |
-  /// widthMetres, facesScale, facesExponent, allowRemesh, and grow.maxPanels for the size check),
+  /// widthMetres, facesScale, facesExponent, facesCalibration, allowRemesh, and grow.maxPanels
+  /// for the size check; with faces also the engine parameters of the calibration growth),
   /// seeded as it says (seedVertex | seedPoint | the harmonic centre).
   /// An input that is not a disk (MeshReport::isDisk) is first repaired as `zome rationalize`
   /// repairs a file (prepareInput, zome/prepare_input.hpp, default repair options): holes filled,
@@ -58,11 +59,15 @@ public:
   const PreparedInput* repairs() const;
   const Surface& surface() const;   ///< the prepared surface, the same object for every seed
   double b0World() const;           ///< world length of b0 at the requested scale
+  /// How `faces` chose b0 (the law and its calibration growth), nullptr for another scale request
+  /// or facesCalibration 0.
+  const FacesCalibration* facesCalibration() const;
   double area() const;              ///< area of the input, world units²
   double prepareSeconds() const;    ///< wall clock spent preparing the surface
   /// The options this session was prepared with (its scale fields are authoritative).
   const RationalizeOptions& options() const;
-  /// True when `o` asks for the same scale and surface preparation as this session.
+  /// True when `o` asks for the same scale and surface preparation as this session (with faces and
+  /// a calibration: also the same engine parameters, which the calibration grew with).
   bool sameScale(const RationalizeOptions& o) const;
 
   /// Seed at vertex `i` of the ORIGINAL input (the index `zome rationalize --seed-vertex` takes),

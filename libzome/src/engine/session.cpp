@@ -16,6 +16,7 @@
 
 #include "zome/checkpoint.hpp"
 #include "zome/error.hpp"
+#include "zome/faces_calibration.hpp"
 #include "zome/grower.hpp"
 #include "zome/inspect.hpp"
 #include "zome/io/atomic_file.hpp"
@@ -45,7 +46,8 @@ Eigen::Vector3d vertexPoint(const TriMesh& m, long i) {
 ZomeModel modelOf(const Grower& g) { return g.options().symmetric ? mirrorHalfModel(g.model()) : g.model(); }
 
 // b0 from the scale request: an explicit scale, a real height/width (the input's world extent
-// along Y/X becomes that long when built), or the measured panel count law for `faces`.
+// along Y/X becomes that long when built), or the measured panel count law for `faces` (which
+// the Session then corrects by a calibration growth, faces_calibration.hpp).
 double resolveB0(const TriMesh& input, double area, const RationalizeOptions& o) {
   if (o.scale > 0) return o.scale;
   if (o.heightMetres > 0 || o.widthMetres > 0) {
@@ -69,6 +71,20 @@ double resolveB0(const TriMesh& input, double area, const RationalizeOptions& o)
   return std::sqrt(area) * std::pow(o.facesScale / faces, 1.0 / o.facesExponent);
 }
 
+// Is b0 chosen by the panel count law (and corrected by a calibration growth)?
+bool scaleFromFaces(const RationalizeOptions& o) { return !(o.scale > 0 || o.heightMetres > 0 || o.widthMetres > 0); }
+bool calibrated(const RationalizeOptions& o) { return scaleFromFaces(o) && o.facesCalibration > 0; }
+
+// The engine parameters a calibration growth depends on (all that change a model, and the rotation).
+nlohmann::json calibrationEngine(const GrowOptions& g) {
+  nlohmann::json j = g.toJson();
+  j.erase("b0World");
+  j.erase("start");
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) j["rotation"].push_back(g.rotation(r, c));
+  return j;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -80,6 +96,7 @@ struct Session::Impl {
   const TriMesh& mesh() const { return repair ? repair->prepared.mesh : input; }
   RationalizeOptions options;  // as prepared (scale fields authoritative); seed fields follow the seed
   double area = 0, b0 = 0, prepareSeconds = 0;
+  std::optional<FacesCalibration> facesCalibration;  // b0 chosen by `faces` with a calibration
   std::unique_ptr<Surface> surface;
   SeedKind seedKind = SeedKind::Centre;
   long seedVertex = -1;
@@ -157,6 +174,10 @@ Session::Session(const TriMesh& input, const RationalizeOptions& options) : impl
                   m.b0, expectedFaces, options.grow.maxPanels);
     throw OptionsError(msg);
   }
+  if (calibrated(options)) {
+    m.facesCalibration = calibrateFaces(mesh, m.area, options, m.b0, options.limits.cancel);
+    m.b0 = m.facesCalibration->b0;
+  }
   SurfaceOptions so;
   so.targetEdgeLength = m.b0 / 4;
   so.allowRemesh = options.allowRemesh;
@@ -182,6 +203,9 @@ const TriMesh& Session::input() const { return impl_->input; }
 const PreparedInput* Session::repairs() const { return impl_->repair ? &*impl_->repair : nullptr; }
 const Surface& Session::surface() const { return *impl_->surface; }
 double Session::b0World() const { return impl_->b0; }
+const FacesCalibration* Session::facesCalibration() const {
+  return impl_->facesCalibration ? &*impl_->facesCalibration : nullptr;
+}
 double Session::area() const { return impl_->area; }
 double Session::prepareSeconds() const { return impl_->prepareSeconds; }
 const RationalizeOptions& Session::options() const { return impl_->options; }
@@ -190,7 +214,9 @@ bool Session::sameScale(const RationalizeOptions& o) const {
   const RationalizeOptions& s = impl_->options;
   return o.faces == s.faces && o.scale == s.scale && o.heightMetres == s.heightMetres &&
          o.widthMetres == s.widthMetres && o.facesScale == s.facesScale && o.facesExponent == s.facesExponent &&
-         o.allowRemesh == s.allowRemesh;
+         o.allowRemesh == s.allowRemesh && o.facesCalibration == s.facesCalibration &&
+         // The calibration grew with the session's engine parameters: other ones may choose another b0.
+         (!calibrated(s) || calibrationEngine(o.grow) == calibrationEngine(s.grow));
 }
 
 void Session::setSeedVertex(long i) {
@@ -430,8 +456,9 @@ private:
 std::unique_ptr<Growth> Session::start(const RationalizeOptions& options, Observer* observer, bool liveSnapshot) {
   options.validate();
   if (!sameScale(options))
-    throw OptionsError("the scale options (faces, scale, height, width, facesScale, facesExponent, allowRemesh) differ "
-                       "from this session's: prepare a new Session for another scale");
+    throw OptionsError("the scale options (faces, scale, height, width, facesScale, facesExponent, facesCalibration, "
+                       "allowRemesh, and with faces the engine parameters) differ from this session's: prepare a new "
+                       "Session for another scale");
   if (!sameSymmetryRequest(options.symmetry, impl_->options.symmetry)) {
     // Another symmetry request moves the start (onto the new plane): like a new seed.
     impl_->requireIdle();
@@ -639,6 +666,7 @@ const RationalizeResult& Growth::finish() {
   result.stats = best.stats;
   result.metrics = best.metrics;
   result.b0World = m.session.b0;
+  result.facesCalibration = m.session.facesCalibration;
   result.chosenTry = chosen;
   // Holes of the input larger than a panel: left open where the model stays valid.
   nlohmann::json holesJson;
@@ -691,6 +719,7 @@ const RationalizeResult& Growth::finish() {
   rep["growSeconds"] = result.stats.seconds;
   rep["stopReason"] = stopReasonName(result.stats.stopReason);
   rep["b0World"] = m.session.b0;
+  if (m.session.facesCalibration) rep["facesCalibration"] = m.session.facesCalibration->toJson(true);
   rep["surfaceArea"] = m.session.area;
   rep["remeshed"] = m.session.surface->wasRemeshed();
   const SurfacePreparation& prep = m.session.surface->preparation();
@@ -713,6 +742,7 @@ const RationalizeResult& Growth::finish() {
   // Provenance in the model file too (no timings there, so that files are reproducible).
   result.model.extra["parameters"] = params;
   result.model.extra["b0World"] = m.session.b0;
+  if (m.session.facesCalibration) result.model.extra["facesCalibration"] = m.session.facesCalibration->toJson(false);
 
   m.finished = true;
   if (m.counted) {

@@ -1,0 +1,141 @@
+// `--faces N` (faces_calibration.hpp): the calibration growth corrects the panel count law for the
+// surface; the model is the one `--scale b0` grows with the b0 reported; the figures do not depend
+// on the thread count; other scale requests are not calibrated.
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "zome/error.hpp"
+#include "zome/faces_calibration.hpp"
+#include "zome/mesh_io.hpp"
+#include "zome/rationalize.hpp"
+#include "zome/session.hpp"
+
+using namespace zome;
+
+namespace {
+
+std::string mesh(const std::string& name) { return std::string(ZOME_MESHES) + "/" + name; }
+
+TriMesh readDisk(const std::string& name) {
+  ReadOptions ro;
+  ro.requireDisk = true;
+  return readSurface(mesh(name), ro);
+}
+
+RationalizeOptions facesRun(double faces) {
+  RationalizeOptions o;
+  o.faces = faces;
+  o.tries = 1;
+  return o;
+}
+
+double facesError(const RationalizeResult& r, double faces) { return (double)r.model.panels.size() / faces - 1; }
+
+// The hemisphere takes larger quads than the law's average surface: the law alone gives far
+// fewer panels than asked for (docs/engine.md, "Panel count").
+constexpr double kFaces = 200;
+
+}  // namespace
+
+TEST(FacesCalibration, LandsWithinTenPercentWhereTheLawAloneMissesByMore) {
+  const TriMesh disk = readDisk("hemisphere_disk.obj");
+  RationalizeOptions lawOnly = facesRun(kFaces);
+  lawOnly.facesCalibration = 0;
+  const RationalizeResult law = rationalize(disk, lawOnly);
+  EXPECT_FALSE(law.facesCalibration.has_value());
+  EXPECT_FALSE(law.report.contains("facesCalibration"));
+  EXPECT_GT(std::abs(facesError(law, kFaces)), 0.10) << law.model.panels.size() << " faces by the law alone";
+
+  const RationalizeResult r = rationalize(disk, facesRun(kFaces));
+  EXPECT_LE(std::abs(facesError(r, kFaces)), 0.10) << r.model.panels.size() << " faces after the calibration";
+  ASSERT_TRUE(r.facesCalibration.has_value());
+  const FacesCalibration& c = *r.facesCalibration;
+  EXPECT_EQ(c.targetFaces, kFaces);
+  EXPECT_EQ(c.lawB0, law.b0World);  // the calibration grows at the law's b0
+  EXPECT_EQ(c.b0, r.b0World);
+  ASSERT_EQ((int)c.growths.size(), kCalibrationOrientations);
+  for (const FacesCalibrationGrowth& g : c.growths) {
+    EXPECT_GE(g.panels, kMinCalibrationPanels);
+    EXPECT_LT(g.panels, (long)kFaces);  // a part of the model, not a second whole growth
+    EXPECT_FALSE(g.wholeSurface);
+    EXPECT_GT(g.panelArea, 0);
+    EXPECT_GT(g.estimatedFaces, 0);
+  }
+  EXPECT_GT(c.estimatedFaces, 0);
+  // The report and the model file say how b0 was chosen (the file without the timing).
+  ASSERT_TRUE(r.report.contains("facesCalibration"));
+  EXPECT_EQ(r.report["facesCalibration"]["b0"].get<double>(), r.b0World);
+  EXPECT_EQ(r.report["facesCalibration"]["growths"].size(), c.growths.size());
+  EXPECT_TRUE(r.report["facesCalibration"].contains("seconds"));
+  ASSERT_TRUE(r.model.extra.contains("facesCalibration"));
+  EXPECT_FALSE(r.model.extra["facesCalibration"].contains("seconds"));
+}
+
+TEST(FacesCalibration, FacesGrowsTheModelOfScaleAtTheReportedB0) {
+  const TriMesh disk = readDisk("nefertiti_disk.off");
+  const RationalizeResult byFaces = rationalize(disk, facesRun(80));
+  ASSERT_TRUE(byFaces.facesCalibration.has_value());
+  RationalizeOptions byScaleOptions;
+  byScaleOptions.scale = byFaces.b0World;
+  byScaleOptions.tries = 1;
+  const RationalizeResult byScale = rationalize(disk, byScaleOptions);
+  EXPECT_FALSE(byScale.facesCalibration.has_value());
+  EXPECT_TRUE(byFaces.model.nodes == byScale.model.nodes);
+  EXPECT_TRUE(byFaces.model.panels == byScale.model.panels);
+  EXPECT_EQ(byFaces.model.transform.scale, byScale.model.transform.scale);
+  EXPECT_EQ(byFaces.model.transform.translation, byScale.model.transform.translation);
+}
+
+TEST(FacesCalibration, TheSameB0WhateverTheThreadCount) {
+  const TriMesh disk = readDisk("suzanne_face_disk.obj");
+  RationalizeOptions one = facesRun(120), two = facesRun(120);
+  one.grow.threads = 1;
+  two.grow.threads = 2;
+  const Session a(disk, one), b(disk, two);
+  ASSERT_NE(a.facesCalibration(), nullptr);
+  ASSERT_NE(b.facesCalibration(), nullptr);
+  EXPECT_EQ(a.b0World(), b.b0World());
+  EXPECT_EQ(a.facesCalibration()->toJson(false).dump(), b.facesCalibration()->toJson(false).dump());
+}
+
+TEST(FacesCalibration, OnlyFacesIsCalibrated) {
+  const TriMesh disk = readDisk("nefertiti_disk.off");
+  RationalizeOptions scale;
+  scale.scale = 0.3;
+  const Session s(disk, scale);
+  EXPECT_EQ(s.facesCalibration(), nullptr);
+  EXPECT_EQ(s.b0World(), 0.3);
+  RationalizeOptions height;
+  height.heightMetres = 1.2;
+  EXPECT_EQ(Session(disk, height).facesCalibration(), nullptr);
+  // facesCalibration 0: the law alone.
+  RationalizeOptions law = facesRun(100);
+  law.facesCalibration = 0;
+  const Session l(disk, law);
+  EXPECT_EQ(l.facesCalibration(), nullptr);
+  EXPECT_NEAR(l.b0World(), std::sqrt(l.area()) * std::pow(law.facesScale / 100, 1 / law.facesExponent), 1e-12);
+  // The option is checked against its range.
+  law.facesCalibration = 0.8;
+  EXPECT_THROW(law.validate(), OptionsError);
+}
+
+TEST(FacesCalibration, EngineParametersArePartOfTheScaleOfAFacesSession) {
+  const TriMesh disk = readDisk("nefertiti_disk.off");
+  RationalizeOptions faces = facesRun(60);
+  Session s(disk, faces);
+  RationalizeOptions other = faces;
+  other.grow.threads = 2;  // never changes a model
+  EXPECT_TRUE(s.sameScale(other));
+  other.grow.alpha = 0.3;  // the calibration grew with alpha 0.5: another b0 may follow
+  EXPECT_FALSE(s.sameScale(other));
+  EXPECT_THROW(s.start(other), OptionsError);
+  // A given scale is not calibrated: the engine parameters may change under it.
+  RationalizeOptions scale;
+  scale.scale = 0.3;
+  const Session t(disk, scale);
+  RationalizeOptions otherScale = scale;
+  otherScale.grow.alpha = 0.3;
+  EXPECT_TRUE(t.sameScale(otherScale));
+}
