@@ -33,14 +33,14 @@ RationalizeOptions facesRun(double faces) {
 
 double facesError(const RationalizeResult& r, double faces) { return (double)r.model.panels.size() / faces - 1; }
 
-// The hemisphere takes larger quads than the law's average surface: the law alone gives far
-// fewer panels than asked for (docs/engine.md, "Panel count").
-constexpr double kFaces = 200;
+// Nefertiti's face takes larger panels than the law's average surface at this scale: the law
+// alone gives 268 panels for 300 (−10.7 %; docs/engine.md, "Panel count"), the calibration 300.
+constexpr double kFaces = 300;
 
 }  // namespace
 
 TEST(FacesCalibration, LandsWithinTenPercentWhereTheLawAloneMissesByMore) {
-  const TriMesh disk = readDisk("hemisphere_disk.obj");
+  const TriMesh disk = readDisk("nefertiti_disk.off");
   RationalizeOptions lawOnly = facesRun(kFaces);
   lawOnly.facesCalibration = 0;
   const RationalizeResult law = rationalize(disk, lawOnly);
@@ -63,7 +63,7 @@ TEST(FacesCalibration, LandsWithinTenPercentWhereTheLawAloneMissesByMore) {
     EXPECT_GT(g.panelArea, 0);
     EXPECT_GT(g.estimatedFaces, 0);
   }
-  EXPECT_GT(c.estimatedFaces, 0);
+  EXPECT_LT(c.estimatedFaces, kFaces);  // it saw that the law's b0 gives too few panels
   // The report and the model file say how b0 was chosen (the file without the timing).
   ASSERT_TRUE(r.report.contains("facesCalibration"));
   EXPECT_EQ(r.report["facesCalibration"]["b0"].get<double>(), r.b0World);

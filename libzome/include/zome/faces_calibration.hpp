@@ -26,8 +26,8 @@ struct RationalizeOptions;
 /// Fewest panels a calibration growth grows (fewer give a noisy mean panel area).
 constexpr long kMinCalibrationPanels = 40;
 /// Calibration growths, under the node orientations of tries 0, 1, ... (tryRotation), in
-/// parallel: the count of one orientation at one b0 scatters by ±10 % (chaotic growth); the
-/// mean of two is steadier.
+/// parallel (one after the other with grow.threads 1): the count of one orientation at one b0
+/// scatters by ±10 % and more (chaotic growth); the mean of two is steadier.
 constexpr int kCalibrationOrientations = 2;
 /// Panel area of a whole model per surface area, as measured on the shared disks (docs/engine.md,
 /// "Panel count"): coverage below 1 and tilted panels (sheets) roughly cancel; the factor also
@@ -44,6 +44,7 @@ struct FacesCalibrationGrowth {
 
 struct FacesCalibration {
   double targetFaces = 0;     ///< N
+  double share = 0;           ///< RationalizeOptions::facesCalibration: each growth grows ⌈share · N⌉ panels (at least 40)
   double lawB0 = 0;           ///< b0 of the law alone (world units): the one the calibration grows at
   double b0 = 0;              ///< the corrected b0 (world units): the one the run grows with
   std::vector<FacesCalibrationGrowth> growths;  ///< one per orientation

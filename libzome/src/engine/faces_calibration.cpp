@@ -36,6 +36,7 @@ nlohmann::json FacesCalibration::toJson(bool withTime) const {
                   {"estimatedFaces", g.estimatedFaces},
                   {"wholeSurface", g.wholeSurface}});
   nlohmann::json j = {{"targetFaces", targetFaces},
+                      {"share", share},
                       {"lawB0", lawB0},
                       {"b0", b0},
                       {"estimatedFaces", estimatedFaces},
@@ -49,6 +50,7 @@ FacesCalibration calibrateFaces(const TriMesh& mesh, double area, const Rational
   const auto t0 = std::chrono::steady_clock::now();
   FacesCalibration c;
   c.targetFaces = options.faces > 0 ? options.faces : 500.0;
+  c.share = options.facesCalibration;
   c.lawB0 = c.b0 = lawB0;
   const long wanted = std::max(kMinCalibrationPanels, (long)std::ceil(options.facesCalibration * c.targetFaces));
   // The surface as the run at lawB0 would prepare it, seeded at its harmonic centre: the figures
@@ -89,21 +91,21 @@ FacesCalibration calibrateFaces(const TriMesh& mesh, double area, const Rational
   };
   c.growths.resize(kCalibrationOrientations);
   std::vector<std::exception_ptr> errors(kCalibrationOrientations);
+  auto growCaught = [&](int k) {
+    try {
+      grow(k, c.growths[k]);
+    } catch (...) {
+      errors[k] = std::current_exception();
+    }
+  };
+  // In parallel, unless the run was asked for one thread (the figures are the same either way).
   std::vector<std::thread> threads;
   for (int k = 1; k < kCalibrationOrientations; ++k)
-    threads.emplace_back([&, k] {
-      try {
-        grow(k, c.growths[k]);
-      } catch (...) {
-        errors[k] = std::current_exception();
-      }
-    });
-  try {
-    grow(0, c.growths[0]);
-  } catch (...) {
-    errors[0] = std::current_exception();
-  }
+    if (options.grow.threads != 1) threads.emplace_back(growCaught, k);
+  growCaught(0);
   for (auto& t : threads) t.join();
+  if (options.grow.threads == 1)
+    for (int k = 1; k < kCalibrationOrientations; ++k) growCaught(k);
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
   if (cancel && cancel->load()) return c;
