@@ -33,6 +33,7 @@ nlohmann::json withoutTimings(nlohmann::json r) {
   r.erase("seconds");
   r.erase("growSeconds");
   r["check"].erase("seconds");
+  if (r.contains("facesCalibration")) r["facesCalibration"].erase("seconds");
   for (const char* k : {"seconds", "projections", "costEvaluations"}) r["engine"].erase(k);
   return r;
 }

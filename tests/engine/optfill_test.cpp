@@ -39,6 +39,7 @@ void compareWithExhaustive(const std::string& name, double faces, int steps, int
   const TriMesh input = readSurface(mesh(name));
   RationalizeOptions ro;
   ro.faces = faces;
+  ro.facesCalibration = 0;  // the law's b0: the scale whose front segments these comparisons were chosen at
   Session session(input, ro);
   GrowOptions o;
   o.b0World = session.b0World();
