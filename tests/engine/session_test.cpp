@@ -62,7 +62,11 @@ struct Recorder : Observer {
 
 TEST(Session, ReusesTheSurfaceAcrossSeeds) {
   const TriMesh input = readDisk("hemisphere_disk.obj");
-  Session s(input, small(60));
+  // The law's b0: the input is used as it is there, so the harmonic centre is one of its vertices
+  // (the calibrated b0 is 5 % smaller and remeshes the hemisphere).
+  RationalizeOptions o = small(60);
+  o.facesCalibration = 0;
+  Session s(input, o);
   const Surface* surface = &s.surface();
   const SurfacePreparation prep = surface->preparation();
   const std::vector<double> g0 = s.field();
@@ -89,8 +93,8 @@ TEST(Session, ReusesTheSurfaceAcrossSeeds) {
             12);
 
   // The model for this seed equals a fresh rationalize() with the same seed.
-  const RationalizeResult fromSession = s.start(small(60))->finish();
-  RationalizeOptions fresh = small(60);
+  const RationalizeResult fromSession = s.start(o)->finish();
+  RationalizeOptions fresh = o;
   fresh.seedVertex = v;
   expectSameModel(fromSession.model, rationalize(input, fresh).model, "session vs rationalize");
   EXPECT_EQ(fromSession.report["parameters"]["seedVertex"].get<long>(), v);

@@ -98,14 +98,16 @@ FacesCalibration calibrateFaces(const TriMesh& mesh, double area, const Rational
       errors[k] = std::current_exception();
     }
   };
-  // In parallel, unless the run was asked for one thread (the figures are the same either way).
+  // Each on a thread of its own (a grower sets its thread's OpenMP thread count, which must not
+  // stay set on the caller's), in parallel unless the run was asked for one thread (the figures
+  // are the same either way).
   std::vector<std::thread> threads;
-  for (int k = 1; k < kCalibrationOrientations; ++k)
-    if (options.grow.threads != 1) threads.emplace_back(growCaught, k);
-  growCaught(0);
-  for (auto& t : threads) t.join();
-  if (options.grow.threads == 1)
-    for (int k = 1; k < kCalibrationOrientations; ++k) growCaught(k);
+  for (int k = 0; k < kCalibrationOrientations; ++k) {
+    threads.emplace_back(growCaught, k);
+    if (options.grow.threads == 1) threads.back().join();
+  }
+  for (auto& t : threads)
+    if (t.joinable()) t.join();
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
   if (cancel && cancel->load()) return c;
