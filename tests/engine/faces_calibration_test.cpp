@@ -24,10 +24,14 @@ TriMesh readDisk(const std::string& name) {
   return readSurface(mesh(name), ro);
 }
 
+// The calibration is off by default (docs/engine.md, "Panel count"): these runs ask for it.
+constexpr double kShare = 0.2;
+
 RationalizeOptions facesRun(double faces) {
   RationalizeOptions o;
   o.faces = faces;
   o.tries = 1;
+  o.facesCalibration = kShare;
   return o;
 }
 

@@ -43,8 +43,9 @@ struct RationalizeOptions {
   double facesExponent = 1.85;
   /// `faces` only: share of the wanted panels grown first, at the law's b0 under two orientations
   /// in parallel, to correct b0 for this surface (faces_calibration.hpp; at least 40 panels).
-  /// 0 = the law alone. 0..0.5, default 0.2.
-  double facesCalibration = 0.2;
+  /// 0 = the law alone. 0..0.5, default 0: measured, 0.2 brings the 500-face rows closer but the
+  /// 1500-face rows no closer, for about +28 % CPU (docs/engine.md, "Panel count").
+  double facesCalibration = 0;
   /// Start at this vertex of the input (0-based), or ...
   std::optional<long> seedVertex;
   /// ... at the surface point closest to this world point; default: the harmonic centre.
