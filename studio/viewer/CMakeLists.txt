@@ -1,5 +1,5 @@
 # studio_viewer: the OpenGL viewer widget (docs/studio.md, "The viewer"). OpenGL 3.3 core through
-# GLEW, Qt's QOpenGLWidget for the window and QOpenGLContext/QOffscreenSurface for snapshots
+# GLEW, a QOpenGLWindow (in a window container) for the view and QOpenGLContext/QOffscreenSurface for snapshots
 # and picks while hidden.
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL REQUIRED)
