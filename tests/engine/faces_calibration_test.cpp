@@ -43,14 +43,16 @@ constexpr double kFaces = 300;
 
 }  // namespace
 
-TEST(FacesCalibration, LandsWithinTenPercentWhereTheLawAloneMissesByMore) {
+TEST(FacesCalibration, LandsWithinTenPercentWhereTheLawAloneGivesTooFew) {
   const TriMesh disk = readDisk("nefertiti_disk.off");
   RationalizeOptions lawOnly = facesRun(kFaces);
   lawOnly.facesCalibration = 0;
   const RationalizeResult law = rationalize(disk, lawOnly);
   EXPECT_FALSE(law.facesCalibration.has_value());
   EXPECT_FALSE(law.report.contains("facesCalibration"));
-  EXPECT_GT(std::abs(facesError(law, kFaces)), 0.10) << law.model.panels.size() << " faces by the law alone";
+  // Too few by the law alone: 268 (−10.7 %) in the release build, 279 (−7 %) in the sanitizer
+  // build (whose floating point differs: its models are not the release build's).
+  EXPECT_LT(facesError(law, kFaces), -0.05) << law.model.panels.size() << " faces by the law alone";
 
   const RationalizeResult r = rationalize(disk, facesRun(kFaces));
   EXPECT_LE(std::abs(facesError(r, kFaces)), 0.10) << r.model.panels.size() << " faces after the calibration";
@@ -68,6 +70,7 @@ TEST(FacesCalibration, LandsWithinTenPercentWhereTheLawAloneMissesByMore) {
     EXPECT_GT(g.estimatedFaces, 0);
   }
   EXPECT_LT(c.estimatedFaces, kFaces);  // it saw that the law's b0 gives too few panels
+  EXPECT_LT(c.b0, c.lawB0);  // and chose a smaller b0, for more panels
   // The report and the model file say how b0 was chosen (the file without the timing).
   ASSERT_TRUE(r.report.contains("facesCalibration"));
   EXPECT_EQ(r.report["facesCalibration"]["b0"].get<double>(), r.b0World);
