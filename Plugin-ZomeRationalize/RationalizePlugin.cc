@@ -662,8 +662,8 @@ void RationalizePlugin::canceledJob(QString jobId) {
 void RationalizePlugin::refreshLive() {
   Run* r = run(liveModel_);
   if (!r || !live_) return;
-  // As often as the viewer draws cheaply: on software GL a refresh (the frame and the window's
-  // recomposition) costs tens of ms of CPU that the growth would otherwise have.
+  // As often as the viewer draws cheaply: on software GL a refresh's frame costs 15-20 ms of CPU
+  // that the growth would otherwise have.
   if (studio::ViewerProxy* v = PluginFunctions::viewer()) {
     const int interval = v->liveRefreshIntervalMs();
     if (interval != refresh_.interval()) refresh_.setInterval(interval);

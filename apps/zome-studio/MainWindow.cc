@@ -223,8 +223,8 @@ void MainWindow::appendLog(Logtype type, QString source, QString message) {
 
 void MainWindow::refreshObjects() {
   // Called on every change of every object (a live growth changes its model 15-20 times a second):
-  // items are updated in place, and only what they show, since any repaint of a widget recomposes
-  // the whole window (the GL viewer is part of it) on a software rasteriser.
+  // items are updated in place, and only what they show: a rebuilt list repaints at every change,
+  // and each repaint takes CPU from the growth.
   refreshing_ = true;
   const std::vector<int> ids = store_.ids();
   if (objectList_->count() != int(ids.size())) {

@@ -73,6 +73,11 @@ GLViewer::GLViewer(QWidget* parent) : QWidget(parent) {
 
 bool GLViewer::isValid() const { return window_->isValid(); }
 
+QSize GLViewer::pixelSize() const {
+  const qreal dpr = window_->devicePixelRatio();
+  return {int(window_->width() * dpr), int(window_->height() * dpr)};
+}
+
 QWindow* GLViewer::viewWindow() const { return window_; }
 
 GLViewer::~GLViewer() {
@@ -182,7 +187,7 @@ void GLViewer::initializeGL() {
 }
 
 bool GLViewer::eventFilter(QObject* watched, QEvent* event) {
-  if (event->type() == QEvent::UpdateRequest) ++windowRepaints_;  // one recomposition of the window
+  if (event->type() == QEvent::UpdateRequest) ++windowRepaints_;  // one repaint of the window's widgets
   return QWidget::eventFilter(watched, event);
 }
 
@@ -201,7 +206,7 @@ void GLViewer::setLiveAnimation(bool on) {
 
 int GLViewer::frameGapMs() const {
   // A live animation is paced by its own refresh (liveRefreshIntervalMs): a frame deferred past
-  // it would recompose the window a second time, apart from the toolbox's refresh.
+  // it would only arrive late, beside the next refresh's.
   if (live_) return 0;
   // Drawing may take about a quarter of the time between frames (it shares the cores with the
   // growth), but frames never come less often than every kMaxFrameGapMs (the live view refreshes
@@ -223,8 +228,8 @@ void GLViewer::paintGL() {
   if (!widgetRenderer_) return;
   QElapsedTimer timer;
   timer.start();
-  const qreal dpr = window_->devicePixelRatio();
-  drawFrame(window_->defaultFramebufferObject(), int(window_->width() * dpr), int(window_->height() * dpr));
+  const QSize size = pixelSize();
+  drawFrame(window_->defaultFramebufferObject(), size.width(), size.height());
   window_->context()->functions()->glFinish();  // the frame time covers the GL work, not just its submission
   lastGlErrors_ = widgetRenderer_->takeGlErrors();
   lastFrameMs_ = timer.nsecsElapsed() / 1e6;
@@ -243,8 +248,7 @@ void GLViewer::paintGL() {
 QImage GLViewer::grabFramebuffer() {
   if (!isValid() || !widgetRenderer_) return QImage();
   window_->makeCurrent();
-  const qreal dpr = window_->devicePixelRatio();
-  const int w = int(window_->width() * dpr), h = int(window_->height() * dpr);
+  const int w = pixelSize().width(), h = pixelSize().height();
   QImage image;
   {
     QOpenGLFramebufferObject fbo(w, h, QOpenGLFramebufferObject::CombinedDepthStencil);

@@ -23,6 +23,7 @@
 #include <QElapsedTimer>
 #include <QImage>
 #include <QPoint>
+#include <QSize>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <QVector3D>
@@ -136,6 +137,8 @@ private:
   void paintGL();
   /// Draws the frame the view shows into framebuffer `fbo` of w × h pixels (the view's context current).
   void drawFrame(unsigned fbo, int w, int h);
+  /// The view's size in device pixels (what its frames are drawn at).
+  QSize pixelSize() const;
   /// Makes a context current (the widget's when it exists, else a private offscreen one) and
   /// returns its renderer; nullptr (lastError_ set) when no GL 3.3 context can be had.
   Renderer* makeAnyContextCurrent(bool* widgetContext);

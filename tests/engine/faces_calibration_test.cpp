@@ -11,18 +11,12 @@
 #include "zome/mesh_io.hpp"
 #include "zome/rationalize.hpp"
 #include "zome/session.hpp"
+#include "test_meshes.hpp"
 
 using namespace zome;
+using test::readDisk;
 
 namespace {
-
-std::string mesh(const std::string& name) { return std::string(ZOME_MESHES) + "/" + name; }
-
-TriMesh readDisk(const std::string& name) {
-  ReadOptions ro;
-  ro.requireDisk = true;
-  return readSurface(mesh(name), ro);
-}
 
 // The calibration is off by default (docs/engine.md, "Panel count"): these runs ask for it.
 constexpr double kShare = 0.2;

@@ -16,18 +16,12 @@
 #include "zome/mesh_io.hpp"
 #include "zome/rationalize.hpp"
 #include "zome/repair.hpp"
+#include "test_meshes.hpp"
 
 using namespace zome;
+using test::readDisk;
 
 namespace {
-
-std::string mesh(const std::string& name) { return std::string(ZOME_MESHES) + "/" + name; }
-
-TriMesh disk(const std::string& name) {
-  ReadOptions ro;
-  ro.requireDisk = true;
-  return readSurface(mesh(name), ro);
-}
 
 RationalizeOptions oneTry(long faces) {
   RationalizeOptions opt;
@@ -115,7 +109,7 @@ TEST(GrowthDecisions, ADeadlockIsRepairedThroughTheGrowerAndEscalatesOnlyWhereIt
 TEST(GrowthDecisions, NoBoundaryFinishAwayFromTheRim) {
   // With the ordinary boundary rule on a real surface, a fill that fails is finished as the
   // model's end only within kInteriorRimDistance · b0 of ∂S; the rest are deadlocks.
-  const TriMesh input = disk("hemisphere_disk.obj");
+  const TriMesh input = readDisk("hemisphere_disk.obj");
   const RationalizeOptions opt = oneTry(150);
   DecisionLog log;
   const RationalizeResult r = rationalize(input, opt, &log);
@@ -132,9 +126,7 @@ TEST(GrowthDecisions, NoBoundaryFinishAwayFromTheRim) {
 }
 
 TEST(GrowthDecisions, TheSeedVertexIsWhereTheFirstNodeLands) {
-  ReadOptions ro;
-  ro.requireDisk = true;
-  const TriMesh input = readSurface(mesh("nefertiti_disk.off"), ro);
+  const TriMesh input = readDisk("nefertiti_disk.off");
   for (long seed : {10L, (long)input.n_vertices() / 2}) {
     RationalizeOptions opt;
     opt.faces = 60;
@@ -158,9 +150,7 @@ TEST(GrowthDecisions, TheSeedVertexIsWhereTheFirstNodeLands) {
 }
 
 TEST(GrowthDecisions, OneTryGivesTheSameFileOnOneAndTwoThreads) {
-  ReadOptions ro;
-  ro.requireDisk = true;
-  const TriMesh input = readSurface(mesh("suzanne_face_disk.obj"), ro);
+  const TriMesh input = readDisk("suzanne_face_disk.obj");
   std::string text[2];
   for (int t = 1; t <= 2; ++t) {
     RationalizeOptions opt;
@@ -209,7 +199,7 @@ struct SegmentLog : Observer {
 // sum below 360°, and it is maximal: each end is convex, finished, or would bring the sum to 360°.
 TEST(GrowthDecisions, SegmentRulesHoldOnEveryFrontOfARealGrowth) {
   SegmentLog log;
-  rationalize(disk("nefertiti_disk.off"), oneTry(150), &log);
+  rationalize(readDisk("nefertiti_disk.off"), oneTry(150), &log);
   ASSERT_GT(log.segments.size(), 50u);
   int convex = 0, beside = 0, concave = 0, multiInner = 0, boundedBy360 = 0;
   for (const SegmentLog::Chosen& c : log.segments) {

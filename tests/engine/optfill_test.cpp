@@ -16,12 +16,12 @@
 #include "zome/rationalize.hpp"
 #include "zome/session.hpp"
 #include "zome/surface.hpp"
+#include "test_meshes.hpp"
 
 using namespace zome;
+using test::meshPath;
 
 namespace {
-
-std::string mesh(const std::string& name) { return std::string(ZOME_MESHES) + "/" + name; }
 
 std::set<std::vector<GVec3>> panelSet(const FillResult& r) {
   std::set<std::vector<GVec3>> s;
@@ -37,7 +37,7 @@ double seconds(std::chrono::steady_clock::time_point t0) {
 // exhaustive enumeration on every front segment of at most `maxInner` inner nodes.
 void compareWithExhaustive(const std::string& name, double faces, int steps, int maxInner, int maxDepth,
                            int wantCompared) {
-  const TriMesh input = readSurface(mesh(name));
+  const TriMesh input = readSurface(meshPath(name));
   RationalizeOptions ro;
   ro.faces = faces;
   ro.facesCalibration = 0;  // the law's b0: the scale whose front segments these comparisons were chosen at
@@ -103,7 +103,7 @@ TEST(OptFillExact, BranchAndBoundFindsTheExhaustiveOptimumOnTheBunnyHead) {
 
 TEST(OptFillParallel, OneTryGivesTheSameModelFileWhateverTheThreadCount) {
   // The first level's subtrees run on two threads; the waves and their merge order are fixed.
-  const TriMesh input = readSurface(mesh("nefertiti_disk.off"));
+  const TriMesh input = readSurface(meshPath("nefertiti_disk.off"));
   RationalizeOptions ro;
   ro.faces = 80;
   ro.tries = 1;

@@ -8,12 +8,13 @@
 #include "zome/error.hpp"
 #include "zome/mesh_io.hpp"
 #include "zome/rationalize.hpp"
+#include "test_meshes.hpp"
 
 using namespace zome;
+using test::meshPath;
+using test::readDisk;
 
 namespace {
-
-std::string mesh(const std::string& name) { return std::string(ZOME_MESHES) + "/" + name; }
 
 class DiskSurfaces : public ::testing::TestWithParam<const char*> {};
 
@@ -22,7 +23,7 @@ class DiskSurfaces : public ::testing::TestWithParam<const char*> {};
 TEST_P(DiskSurfaces, GrowsAValidModelCoveringTheSurface) {
   ReadOptions ro;
   ro.requireDisk = true;
-  const TriMesh input = readSurface(mesh(GetParam()), ro);
+  const TriMesh input = readSurface(meshPath(GetParam()), ro);
   RationalizeOptions opt;
   // 200 faces, except the cow head: at 200 faces b0 is wider than its horns and ears, which one
   // sheet then cannot follow (80-85 % coverage, whatever the search does); at 500 it is a
@@ -97,19 +98,19 @@ TEST(Rationalize, NonDiskInputsAreRepairedOrGetAClearError) {
   for (const char* name : {"bunny_closed.obj", "head_3loops.off", "suzanne_head_2loops.obj"}) {
     ReadOptions ro;
     ro.requireDisk = true;
-    EXPECT_THROW(readSurface(mesh(name), ro), InputError) << name;
+    EXPECT_THROW(readSurface(meshPath(name), ro), InputError) << name;
   }
   RationalizeOptions opt;
   opt.faces = 60;
   opt.tries = 1;
   try {
-    rationalize(readSurface(mesh("bunny_closed.obj")), opt);
+    rationalize(readSurface(meshPath("bunny_closed.obj")), opt);
     ADD_FAILURE() << "bunny_closed.obj was accepted without a cut";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("closed surface"), std::string::npos) << e.what();
   }
   for (const char* name : {"head_3loops.off", "suzanne_head_2loops.obj"}) {
-    const RationalizeResult r = rationalize(readSurface(mesh(name)), opt);
+    const RationalizeResult r = rationalize(readSurface(meshPath(name)), opt);
     EXPECT_FALSE(r.model.panels.empty()) << name;
     EXPECT_TRUE(checkModel(r.model).ok()) << name;
     ASSERT_TRUE(r.report.contains("input")) << name;
@@ -136,9 +137,7 @@ TEST(Rationalize, OptionsAreValidated) {
 }
 
 TEST(Rationalize, TimeLimitGivesAValidPartialModel) {
-  ReadOptions ro;
-  ro.requireDisk = true;
-  const TriMesh input = readSurface(mesh("hemisphere_disk.obj"), ro);
+  const TriMesh input = readDisk("hemisphere_disk.obj");
   RationalizeOptions opt;
   opt.faces = 400;
   opt.limits.maxSteps = 6;
@@ -150,9 +149,7 @@ TEST(Rationalize, TimeLimitGivesAValidPartialModel) {
 }
 
 TEST(Rationalize, TriesGiveTheSameModelWhateverTheThreadCount) {
-  ReadOptions ro;
-  ro.requireDisk = true;
-  const TriMesh input = readSurface(mesh("hemisphere_disk.obj"), ro);
+  const TriMesh input = readDisk("hemisphere_disk.obj");
   ZomeModel models[2];
   for (int t = 0; t < 2; ++t) {
     RationalizeOptions opt;

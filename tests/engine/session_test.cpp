@@ -18,18 +18,14 @@
 #include "zome/prepare_input.hpp"
 #include "zome/session.hpp"
 #include "zome/surface.hpp"
+#include "test_meshes.hpp"
 
 using namespace zome;
+using test::meshPath;
+using test::readDisk;
 
 namespace {
 
-std::string mesh(const std::string& name) { return std::string(ZOME_MESHES) + "/" + name; }
-
-TriMesh readDisk(const std::string& name) {
-  ReadOptions ro;
-  ro.requireDisk = true;
-  return readSurface(mesh(name), ro);
-}
 
 RationalizeOptions small(double faces, int tries = 1) {
   RationalizeOptions o;
@@ -145,7 +141,7 @@ TEST(Session, StepwiseGrowthEqualsOneGoAndTheCli) {
   // The CLI writes the same model, byte for byte.
   const std::string file = (std::filesystem::temp_directory_path() / "session_cli.zome.json").string();
   const clitest::CliRun r =
-      clitest::runZome("rationalize '" + mesh("nefertiti_disk.off") + "' -o '" + file + "' --faces 60 --tries 1 --quiet");
+      clitest::runZome("rationalize '" + meshPath("nefertiti_disk.off") + "' -o '" + file + "' --faces 60 --tries 1 --quiet");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(clitest::slurpFile(file), io::modelToText(oneGo.model));
 }
@@ -306,7 +302,7 @@ TEST(Session, PausedStepsAndResumedGrowthEqualsOneGo) {
 // An input that is not a disk (the studio hands the Session the surface as read) is repaired as
 // `zome rationalize` repairs the file: both grow the same model and report the same repairs.
 TEST(Session, RepairsANonDiskAsTheCliDoes) {
-  const TriMesh input = readSurface(mesh("head_3loops.off"));
+  const TriMesh input = readSurface(meshPath("head_3loops.off"));
   const RationalizeOptions o = small(60);
   Session s(input, o);
   ASSERT_NE(s.repairs(), nullptr) << "head_3loops.off has three boundary loops";
@@ -320,7 +316,7 @@ TEST(Session, RepairsANonDiskAsTheCliDoes) {
 
   const std::string dir = std::filesystem::temp_directory_path().string();
   const std::string file = dir + "/session_repaired_cli.zome.json", report = dir + "/session_repaired_cli.json";
-  const clitest::CliRun cli = clitest::runZome("rationalize '" + mesh("head_3loops.off") + "' -o '" + file +
+  const clitest::CliRun cli = clitest::runZome("rationalize '" + meshPath("head_3loops.off") + "' -o '" + file +
                                                "' --report '" + report + "' --faces 60 --tries 1 --quiet");
   ASSERT_EQ(cli.exitCode, 0) << cli.err;
   EXPECT_EQ(clitest::slurpFile(file), io::modelToText(r.model));
@@ -332,7 +328,7 @@ TEST(Session, RepairsANonDiskAsTheCliDoes) {
   s.setSeedVertex(5);
   EXPECT_EQ(s.seedVertex(), 5);
   const RationalizeResult seeded = s.start(o)->finish();
-  const clitest::CliRun cliSeeded = clitest::runZome("rationalize '" + mesh("head_3loops.off") + "' -o '" + file +
+  const clitest::CliRun cliSeeded = clitest::runZome("rationalize '" + meshPath("head_3loops.off") + "' -o '" + file +
                                                      "' --faces 60 --tries 1 --seed-vertex 5 --quiet");
   ASSERT_EQ(cliSeeded.exitCode, 0) << cliSeeded.err;
   EXPECT_EQ(clitest::slurpFile(file), io::modelToText(seeded.model));

@@ -18,18 +18,13 @@
 #include "zome/session.hpp"
 #include "zome/surface.hpp"
 #include "zome/symmetry.hpp"
+#include "test_meshes.hpp"
 
 using namespace zome;
+using test::readDisk;
 
 namespace {
 
-std::string mesh(const std::string& name) { return std::string(ZOME_MESHES) + "/" + name; }
-
-TriMesh readDisk(const std::string& name) {
-  ReadOptions ro;
-  ro.requireDisk = true;
-  return readSurface(mesh(name), ro);
-}
 
 // The message of the exception of type E that f throws ("" if it throws none or another type).
 template <class E>

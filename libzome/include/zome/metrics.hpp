@@ -55,6 +55,11 @@ struct ErrorMetrics {
 ErrorMetrics measureModel(const ZomeModel& model, const TriMesh& original, double b0World,
                           const MetricsOptions& options = {});
 
+/// World area of one panel (node indices of `model`; planar and convex: half the norm of its
+/// fan's summed cross products), and of all of them (measureModel's modelArea, without a surface).
+double panelArea(const ZomeModel& model, const std::vector<int>& panel);
+double panelArea(const ZomeModel& model);
+
 /// Distance (world units) from every vertex of `original` to the nearest point of the model's
 /// panels (quads split in two triangles): the studio's distance-to-model colour map. Every entry
 /// is +inf for a model without panels.

@@ -22,6 +22,7 @@
 namespace zome {
 
 struct GrowOptions;
+struct Placement;
 
 /// Projections of lattice points and costs of placed panels, cached for the whole run.
 /// The prefetch* calls evaluate missing entries in parallel (OpenMP). While `setConcurrent(true)`
@@ -98,6 +99,9 @@ private:
   // the other half (Boundary), then nodeVerdict on its projection. admissible() and
   // edgeLowerBound() both filter with it.
   PruneReason cornerVerdict(const GVec3& p, const GrowOptions& opt);
+  // Projects, in one batch, the corners off the strut of every placement of `strut` at `anchor`
+  // (the corners admissible() and edgeLowerBound() judge), and `anchor` itself when asked.
+  void prefetchPlacementCorners(const GVec3& anchor, const std::vector<Placement>& places, bool withAnchor);
   // A panel's cost samples are exact lattice combinations of its corners: with k samples per
   // edge and K = k², sample x has the key K·x = Σ w_i c_i (integer weights summing to K), so a
   // sample shared by several panels (an edge point) is projected once. The corners are lattice

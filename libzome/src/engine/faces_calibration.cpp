@@ -1,6 +1,5 @@
 #include "zome/faces_calibration.hpp"
 
-#include <Eigen/Geometry>
 
 #include <chrono>
 #include <cmath>
@@ -10,23 +9,11 @@
 
 #include "zome/error.hpp"
 #include "zome/grower.hpp"
+#include "zome/metrics.hpp"
 #include "zome/rationalize.hpp"
 #include "zome/surface.hpp"
 
 namespace zome {
-
-namespace {
-
-// World area of a planar convex panel.
-double panelArea(const ZomeModel& m, const std::vector<int>& panel) {
-  const Eigen::Vector3d p0 = m.worldPosition(panel[0]);
-  Eigen::Vector3d twice = Eigen::Vector3d::Zero();
-  for (size_t i = 1; i + 1 < panel.size(); ++i)
-    twice += (m.worldPosition(panel[i]) - p0).cross(m.worldPosition(panel[i + 1]) - p0);
-  return 0.5 * twice.norm();
-}
-
-}  // namespace
 
 nlohmann::json FacesCalibration::toJson(bool withTime) const {
   nlohmann::json gs = nlohmann::json::array();
@@ -82,7 +69,7 @@ FacesCalibration calibrateFaces(const TriMesh& mesh, double area, const Rational
     }
     const ZomeModel model = grower.model();
     out.panels = (long)model.panels.size();
-    for (const auto& p : model.panels) out.panelArea += panelArea(model, p);
+    out.panelArea = panelArea(model);
     if (out.panels == 0 || !(out.panelArea > 0)) return;
     out.wholeSurface = !more;
     // A whole model counts itself; a part predicts the whole from its mean panel area.

@@ -45,17 +45,6 @@ Eigen::Vector3d vertexPoint(const TriMesh& m, long i) {
 // The model of a grower: in symmetry mode the grown half merged with its mirror image.
 ZomeModel modelOf(const Grower& g) { return g.options().symmetric ? mirrorHalfModel(g.model()) : g.model(); }
 
-// Total panel area of a model, world units² (a panel is planar and convex: a fan of triangles).
-double panelArea(const ZomeModel& m) {
-  double area = 0;
-  for (const std::vector<int>& p : m.panels) {
-    const Eigen::Vector3d a = m.worldPosition(p[0]);
-    for (size_t i = 1; i + 1 < p.size(); ++i)
-      area += 0.5 * (m.worldPosition(p[i]) - a).cross(m.worldPosition(p[i + 1]) - a).norm();
-  }
-  return area;
-}
-
 // b0 from the scale request: an explicit scale, a real height/width (the input's world extent
 // along Y/X becomes that long when built), or the measured panel count law for `faces` (which
 // the Session then corrects by a calibration growth, faces_calibration.hpp).

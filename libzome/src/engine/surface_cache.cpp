@@ -198,6 +198,15 @@ int SurfaceCache::filterSlice(const GrowOptions& opt) {
   return (int)filters_.size() - 1;
 }
 
+void SurfaceCache::prefetchPlacementCorners(const GVec3& anchor, const std::vector<Placement>& places,
+                                            bool withAnchor) {
+  std::vector<GVec3> pts;
+  for (const Placement& pl : places)
+    for (int j = 2; j < pl.corners; ++j) pts.push_back(anchor + pl.offset[j]);
+  if (withAnchor) pts.push_back(anchor);
+  prefetch(pts);
+}
+
 PruneReason SurfaceCache::cornerVerdict(const GVec3& p, const GrowOptions& opt) {
   if (halfSpace_ && mirrorSide(p) < 0) return PruneReason::Boundary;  // symmetry mode: the other half
   return nodeVerdict(at(p), opt);
@@ -211,11 +220,7 @@ const SurfaceCache::Admissible& SurfaceCache::admissible(const GVec3& anchor, in
     if (it != admissible_.end()) return it->second;
   }
   const std::vector<Placement>& places = PanelTable::instance().placements(Strut::fromId(strut));
-  std::vector<GVec3> pts;
-  for (const Placement& pl : places)
-    for (int j = 2; j < pl.corners; ++j) pts.push_back(anchor + pl.offset[j]);
-  pts.push_back(anchor);
-  prefetch(pts);
+  prefetchPlacementCorners(anchor, places, /*withAnchor=*/true);
   const Eigen::Vector3d nu = at(anchor).normal;
   const double cosTilt = std::cos(opt.maxTiltDeg * kDegToRad);
   Admissible a;
@@ -251,10 +256,7 @@ double SurfaceCache::edgeLowerBound(const GVec3& anchor, int strut, const GrowOp
   // checks that), and the half space in symmetry mode. No tilt filter: it is measured at the
   // anchor of the level that places the panel, which need not be this one.
   const std::vector<Placement>& places = PanelTable::instance().placements(Strut::fromId(strut));
-  std::vector<GVec3> pts;
-  for (const Placement& pl : places)
-    for (int j = 2; j < pl.corners; ++j) pts.push_back(anchor + pl.offset[j]);
-  prefetch(pts);
+  prefetchPlacementCorners(anchor, places, /*withAnchor=*/false);
   std::vector<CostRequest> req;
   for (int i = 0; i < (int)places.size(); ++i) {
     const Placement& pl = places[i];

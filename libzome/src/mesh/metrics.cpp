@@ -238,4 +238,18 @@ std::vector<double> surfaceToModelDistances(const TriMesh& original, const ZomeM
   return d;
 }
 
+double panelArea(const ZomeModel& model, const std::vector<int>& panel) {
+  const Eigen::Vector3d p0 = model.worldPosition(panel[0]);
+  Eigen::Vector3d twice = Eigen::Vector3d::Zero();
+  for (size_t i = 1; i + 1 < panel.size(); ++i)
+    twice += (model.worldPosition(panel[i]) - p0).cross(model.worldPosition(panel[i + 1]) - p0);
+  return 0.5 * twice.norm();
+}
+
+double panelArea(const ZomeModel& model) {
+  double area = 0;
+  for (const std::vector<int>& p : model.panels) area += panelArea(model, p);
+  return area;
+}
+
 }  // namespace zome

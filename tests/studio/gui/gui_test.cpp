@@ -73,6 +73,15 @@ struct HiddenObjects {
   std::vector<int> ids;
 };
 
+// A clean frame for one test: the other objects hidden, a fresh hemisphere opened (surface <= 0
+// if it failed).
+struct HemisphereAlone {
+  HemisphereAlone(studio::MainWindow& window, studio::ObjectStore& store)
+      : hidden(store), surface(window.openFile(ZOME_MESHES "/hemisphere_disk.obj")) {}
+  const HiddenObjects hidden;
+  const int surface;
+};
+
 QVector3D point(const zome::TriMesh& m, zome::TriMesh::VertexHandle v) {
   const auto p = m.point(v);
   return {float(p[0]), float(p[1]), float(p[2])};
@@ -335,8 +344,8 @@ TEST(StudioWindow, ViewMenuTurnsTheCameraAndTogglesTheWireframe) {
   REQUIRE_DISPLAY();
   studio::MainWindow& window = *host().window();
   studio::ObjectStore& store = host().store();
-  const HiddenObjects hidden(store);  // what earlier tests left, out of the frame
-  const int s = window.openFile(ZOME_MESHES "/hemisphere_disk.obj");
+  const HemisphereAlone scene(window, store);
+  const int s = scene.surface;
   ASSERT_GT(s, 0);
 
   QAction* top = window.findChild<QAction*>("view:top");
@@ -383,8 +392,8 @@ TEST(StudioWindow, DebuggerRowsAreTheTraceAndAClickedCandidateIsGhostedInTheView
   REQUIRE_DISPLAY();
   studio::MainWindow& window = *host().window();
   studio::ObjectStore& store = host().store();
-  const HiddenObjects hidden(store);  // what earlier tests left, out of the frame
-  const int s = window.openFile(ZOME_MESHES "/hemisphere_disk.obj");
+  const HemisphereAlone scene(window, store);
+  const int s = scene.surface;
   ASSERT_GT(s, 0);
   const double tries = call<double>("zomerationalize", "parameter", Q_ARG(QString, "tries"));
   ASSERT_TRUE(call<bool>("zomerationalize", "setFaces", Q_ARG(int, 60)));
