@@ -76,6 +76,7 @@ void InspectorWidget::addRecord(const json& r) {
     it->setText(4, QString::number(r["removed"].size()));
     it->setText(5, QString::number(r["reopened"].size()));
     it->setText(6, refilledText(r));
+    it->setText(7, QString::fromStdString(r.value("kind", std::string())));  // the deadlock's kind
     it->setText(8, where(r.value("where", json())));
   } else if (type == "fill") {
     const long k = r["index"];

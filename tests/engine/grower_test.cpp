@@ -156,6 +156,24 @@ TEST(OptFill, DepthOneCannotCoverA300DegreeNode) {
   // A single panel cannot close the 1-ring around a node with a 300° uncovered angle.
   const FillResult r = optFill(f.Z, {f.v[0], f.v[1], f.v[2]}, f.cache, f.o);
   EXPECT_FALSE(r.found);
+  // Panels could start the fill; none completes it within one panel: an exhausted search.
+  EXPECT_FALSE(r.noFirstPanel);
+}
+
+TEST(OptFill, AFillThatNothingCanStartSaysSo) {
+  // The triangle floats 1 b0 above the plane S; new corners must lie within 0.3 b0 of S and
+  // panels within 5° of its tangent plane, so every corner a panel on the active strut could
+  // add stays at least 1 − 5 b0 · sin 5° ≈ 0.56 b0 above S: nothing can start the fill.
+  OneTriangleOnAPlane f;
+  f.o.maxNodeDistance = 0.3;
+  f.o.maxTiltDeg = 5;
+  Transform lifted = f.t;
+  lifted.translation.z() = f.o.b0World;
+  SurfaceCache cache{f.plane, lifted, f.o.b0World, CostOptions{}};
+  const FillResult r = optFill(f.Z, {f.v[0], f.v[1], f.v[2]}, cache, f.o);
+  EXPECT_FALSE(r.found);
+  EXPECT_TRUE(r.noFirstPanel);
+  EXPECT_GT(r.pruned[(int)PruneReason::Distance] + r.pruned[(int)PruneReason::Orientation], 0);
 }
 
 TEST(Grower, SegmentRulesOnTheInitialPanel) {

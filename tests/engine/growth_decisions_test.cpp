@@ -2,6 +2,7 @@
 // (events, levels, the size of a repair, give-up), where a failed fill is the model's end, the
 // seed landing the first node, and the same file whatever the number of threads.
 #include <algorithm>
+#include <array>
 #include <map>
 #include <string>
 
@@ -80,6 +81,20 @@ TEST(GrowthDecisions, ADeadlockIsRepairedThroughTheGrowerAndEscalatesOnlyWhereIt
     removed += (int)e.removedPanels.size();
   }
   EXPECT_EQ(removed, g.stats().panelsRemoved);
+  // Every deadlock has one kind; the counts add up, and each repair's record keeps the kind of
+  // the deadlock it repaired.
+  std::array<int, kNumDeadlockKinds> kinds{};
+  for (const DeadlockEvent& d : log->deadlocks) ++kinds[(int)d.kind];
+  EXPECT_EQ(kinds, g.stats().deadlockKinds);
+  EXPECT_EQ(kinds[0] + kinds[1] + kinds[2], g.stats().deadlocks);
+  for (size_t i = 0; i < g.repairs().size(); ++i) {
+    const RepairRecord& rec = g.repairs()[i];
+    const auto d = std::find_if(log->deadlocks.begin(), log->deadlocks.end(),
+                                [&](const DeadlockEvent& x) { return x.step == rec.step; });
+    ASSERT_NE(d, log->deadlocks.end());
+    EXPECT_EQ(rec.kind, d->kind) << "repair " << i;
+    EXPECT_EQ(rec.toJson().at("kind"), deadlockKindName(d->kind));
+  }
   // This run reaches the whole ladder: a place where the problem recurs is widened, and one
   // where it recurs past maxRepairLevel is given up.
   int maxLevel = 0;

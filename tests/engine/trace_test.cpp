@@ -243,6 +243,11 @@ TEST(Trace, RepairsAreSubtractedOnAnAnalyticSurface) {
       EXPECT_FALSE(r["removed"].empty());
       EXPECT_FALSE(r["reopened"].empty());
       EXPECT_TRUE(r["refilled"].is_boolean()) << "known once the run has finished";
+      // The kind of the deadlock it repaired, as the grower's own record has it.
+      const int number = r["repair"].get<int>();
+      ASSERT_GE(number, 1);
+      ASSERT_LE(number, (int)g.repairs().size());
+      EXPECT_EQ(r.value("kind", std::string()), deadlockKindName(g.repairs()[number - 1].kind));
       // Its refill: panels that later fills placed (the Inspector's "after" picture).
       std::set<std::string> later;
       for (size_t j = i + 1; j < records.size(); ++j)

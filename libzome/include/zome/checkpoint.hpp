@@ -67,6 +67,7 @@ struct StepRecord {
   std::array<long, kNumPruneReasons> pruned{};
   bool budgetExhausted = false;
   bool branchingCut = false;
+  bool noFirstPanel = false;
   bool isSegment() const { return kind != StepKind::Initial && kind != StepKind::ChainEnd; }
 };
 

@@ -148,9 +148,18 @@ struct FillEvent {
   bool initial = false;                       ///< the initial panel
 };
 
+/// Why a segment has no valid fill (docs/engine.md, "What the failed fills are"): nothing can
+/// start it (every panel on the active strut is refused: the anchor's filters, or the parts of the
+/// model around it), the whole depth-limited search found no fill, or the search reached its
+/// safety budget (GrowOptions::fillBudget) first.
+enum class DeadlockKind { NoFirstPanel, Exhausted, Budget };
+const char* deadlockKindName(DeadlockKind k);  ///< "no first panel", "exhausted", "budget"
+constexpr int kNumDeadlockKinds = 3;
+
 /// A segment without a valid fill where the surface continues (paper §3.6).
 struct DeadlockEvent {
   long step = 0;
+  DeadlockKind kind = DeadlockKind::Exhausted;
   std::vector<int> segment;            ///< node ids u0 … u(n+1)
   Eigen::Vector3d where = Eigen::Vector3d::Zero();  ///< world position (centroid of the segment)
   std::array<long, kNumPruneReasons> pruned{};      ///< candidates pruned per reason

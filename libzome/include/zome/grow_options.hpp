@@ -109,6 +109,7 @@ struct GrowStats {
   long budgetExhausted = 0;       ///< fills whose search hit GrowOptions::fillBudget (maybe not optimal)
   long branchingCut = 0;          ///< fills whose search GrowOptions::maxBranching cut (maybe not optimal)
   int deadlocks = 0;              ///< segments without a valid fill away from the boundary
+  std::array<int, kNumDeadlockKinds> deadlockKinds{};  ///< ... per DeadlockKind (they sum to deadlocks)
   int repairs = 0;                ///< deletions performed (the "fixes" of the paper's Table 1)
   int panelsRemoved = 0;          ///< panels deleted by repairs
   int finishedBoundary = 0;       ///< front nodes finished by the boundary rule

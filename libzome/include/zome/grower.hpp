@@ -37,7 +37,8 @@ struct RepairRecord {
   double radius = 0;                               ///< world radius
   int level = 1;                                   ///< multiplier of the longest strut
   int panelsRemoved = 0;
-  /// {"step", "where", "radius", "level", "panelsRemoved"}: the model's and the report's record.
+  DeadlockKind kind = DeadlockKind::Exhausted;     ///< why the fill it repairs failed
+  /// {"step", "where", "radius", "level", "panelsRemoved", "kind"}: the model's and the report's record.
   nlohmann::json toJson() const;
 };
 
@@ -97,7 +98,7 @@ private:
   int pop();
   void emitProgress(bool force);
   void finishNodes(const std::vector<int>& nodes, bool boundary);
-  bool repair(const std::vector<int>& segment);
+  bool repair(const std::vector<int>& segment, DeadlockKind kind);
   /// Is one of `inner` where the model may end: within kInteriorRimDistance · b0 of ∂S (or of
   /// the mirror plane in symmetry mode)?
   bool atModelEnd(const std::vector<int>& inner);

@@ -61,6 +61,7 @@ struct FillResult {
   /// Candidate ids (CandidateEvent::id) of the best fill's panels; only with a candidate observer.
   std::vector<long> winner;
   bool budgetExhausted = false;  ///< fillBudget reached: the result may not be the optimum
+  bool noFirstPanel = false;     ///< not found, and no first-level candidate was valid
   bool branchingCut = false;     ///< maxBranching cut a level: the result may not be the optimum
 };
 

@@ -7,7 +7,7 @@
 ///   "fill":    {"index", "segment"{"nodes","angles","g","rule"}, "candidates"[{"id","parent",
 ///               "depth","placement","corners","cost","fillCost","reason","collidedWith"}],
 ///               "cuts"{reason: count}, "winner"{"candidates","panels"}}   one per grow step
-///   "repair":  {"level", "removed", "reopened"}             one per deadlock repair
+///   "repair":  {"level", "removed", "reopened", "kind"}     one per deadlock repair
 /// A panel is its list of corners, a corner a node's exact coordinates [ax,bx,ay,by,az,bz] as in
 /// .zome.json, so the initial panels plus every winner's minus every repair's removed ones are
 /// exactly the model's panels. Further keys (documented there) carry what the GUI shows besides.

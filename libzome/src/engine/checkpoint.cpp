@@ -43,13 +43,13 @@ std::string checksumOf(const nlohmann::json& j) {
 }
 
 // A step as a compact array: [kind, node, candidates, [pruned...], flags, [[class, a,b, a,b, a,b, ...], ...]],
-// flags = 1 (budget exhausted) | 2 (branching cut).
+// flags = 1 (budget exhausted) | 2 (branching cut) | 4 (no valid first panel: a deadlock kind).
 nlohmann::json stepJson(const StepRecord& r) {
   nlohmann::json j = nlohmann::json::array({(int)r.kind, r.node});
   if (!r.isSegment()) return j;
   j.push_back(r.candidates);
   j.push_back(r.pruned);
-  j.push_back((r.budgetExhausted ? 1 : 0) | (r.branchingCut ? 2 : 0));
+  j.push_back((r.budgetExhausted ? 1 : 0) | (r.branchingCut ? 2 : 0) | (r.noFirstPanel ? 4 : 0));
   nlohmann::json panels = nlohmann::json::array();
   for (const PlannedPanel& p : r.panels) {
     nlohmann::json q = nlohmann::json::array({p.panelClass});
@@ -77,9 +77,10 @@ StepRecord stepFrom(const nlohmann::json& j) {
   r.candidates = j[2].get<long>();
   for (int i = 0; i < kNumPruneReasons; ++i) r.pruned[i] = j[3][i].get<long>();
   const int flags = j[4].get<int>();
-  if (flags < 0 || flags > 3) throw std::runtime_error("unknown step flags " + std::to_string(flags));
+  if (flags < 0 || flags > 7) throw std::runtime_error("unknown step flags " + std::to_string(flags));
   r.budgetExhausted = (flags & 1) != 0;
   r.branchingCut = (flags & 2) != 0;
+  r.noFirstPanel = (flags & 4) != 0;
   for (const nlohmann::json& q : j[5]) {
     if (!q.is_array() || q.size() < 1 + 3 * 6 || (q.size() - 1) % 6 != 0)
       throw std::runtime_error("a panel is not [class, 3 or 4 corners of 6 integers]");

@@ -114,9 +114,20 @@ const char* stopReasonName(StopReason r) {
   return "";
 }
 
+const char* deadlockKindName(DeadlockKind k) {
+  switch (k) {
+    case DeadlockKind::NoFirstPanel: return "no first panel";
+    case DeadlockKind::Exhausted: return "exhausted";
+    case DeadlockKind::Budget: return "budget";
+  }
+  return "";
+}
+
 nlohmann::json GrowStats::toJson() const {
   nlohmann::json pr = nlohmann::json::object();
   for (int i = 1; i < kNumPruneReasons; ++i) pr[pruneReasonName((PruneReason)i)] = pruned[i];
+  nlohmann::json kinds = nlohmann::json::object();
+  for (int i = 0; i < kNumDeadlockKinds; ++i) kinds[deadlockKindName((DeadlockKind)i)] = deadlockKinds[i];
   return {{"steps", steps},
           {"fills", fills},
           {"candidates", candidates},
@@ -124,6 +135,7 @@ nlohmann::json GrowStats::toJson() const {
           {"budgetExhausted", budgetExhausted},
           {"branchingCut", branchingCut},
           {"deadlocks", deadlocks},
+          {"deadlockKinds", kinds},
           {"repairs", repairs},
           {"panelsRemoved", panelsRemoved},
           {"finishedBoundary", finishedBoundary},

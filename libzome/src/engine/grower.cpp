@@ -243,7 +243,7 @@ void Grower::finishNodes(const std::vector<int>& nodes, bool boundary) {
   }
 }
 
-bool Grower::repair(const std::vector<int>& segment) {
+bool Grower::repair(const std::vector<int>& segment, DeadlockKind kind) {
   const double longest = Lattice::instance().longestStrut();
   std::vector<GVec3> centres;
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
@@ -317,6 +317,7 @@ bool Grower::repair(const std::vector<int>& segment) {
   rec.radius = radius * transform_.scale;
   rec.level = level;
   rec.panelsRemoved = (int)removed.size();
+  rec.kind = kind;
   repairs_.push_back(rec);
   // Re-open the front around the hole.
   std::vector<int> reopened;
@@ -448,6 +449,7 @@ bool Grower::step() {
     r.pruned = logged->pruned;
     r.budgetExhausted = logged->budgetExhausted;
     r.branchingCut = logged->branchingCut;
+    r.noFirstPanel = logged->noFirstPanel;
   } else {
     r = optFill(Z_, seg, *cache_, options_, observer_, step);
   }
@@ -496,9 +498,14 @@ bool Grower::step() {
     finishNodes(inner, true);
   } else {
     ++stats_.deadlocks;
+    const DeadlockKind why = r.budgetExhausted ? DeadlockKind::Budget
+                             : r.noFirstPanel  ? DeadlockKind::NoFirstPanel
+                                               : DeadlockKind::Exhausted;
+    ++stats_.deadlockKinds[(int)why];
     if (observer_) {
       DeadlockEvent e;
       e.step = step;
+      e.kind = why;
       e.segment = seg;
       Eigen::Vector3d c = Eigen::Vector3d::Zero();
       for (int x : seg) c += Z_.position(x).toDouble();
@@ -507,7 +514,7 @@ bool Grower::step() {
       observer_->deadlock(e);
     }
     outcome = StepKind::Repair;
-    if (!repair(seg)) {
+    if (!repair(seg, why)) {
       outcome = StepKind::GiveUp;
       finishNodes(inner, false);
     }
@@ -529,6 +536,7 @@ bool Grower::step() {
     rec.pruned = r.pruned;
     rec.budgetExhausted = r.budgetExhausted;
     rec.branchingCut = r.branchingCut;
+    rec.noFirstPanel = r.noFirstPanel;
     if (r.found)
       for (const PlannedPanel& p : r.panels) rec.panels.push_back({p.corners, p.panelClass});
     log_->append(std::move(rec));
@@ -615,7 +623,8 @@ nlohmann::json RepairRecord::toJson() const {
           {"where", {where.x(), where.y(), where.z()}},
           {"radius", radius},
           {"level", level},
-          {"panelsRemoved", panelsRemoved}};
+          {"panelsRemoved", panelsRemoved},
+          {"kind", deadlockKindName(kind)}};
 }
 
 ZomeModel Grower::model() const {

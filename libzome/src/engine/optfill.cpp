@@ -310,6 +310,7 @@ public:
     std::vector<std::pair<size_t, long>> wave;  // (candidate index, candidate id)
     size_t ci = 0;
     int waves = 0;
+    bool rootCut = false;  // the bound cut part of the first level
     const int threads = detail::searchThreads();
     const bool parallel = !wantCandidates_ && threads > 1;
     while (ci < lv.kept.size() && !stop_) {
@@ -328,6 +329,7 @@ public:
         }
         if (c.bound >= best_ && !cx_.exhaustive) {
           boundCut(lv, ci);
+          rootCut = true;
           ci = lv.kept.size();
           break;
         }
@@ -379,6 +381,9 @@ public:
       }
     }
     if (stop_ && ci < lv.kept.size()) cut(CutReason::Budget, PruneReason::Budget, (long)(lv.kept.size() - ci));
+    // Nothing could start the fill: no first-level candidate was valid, and none was left
+    // unexamined because the rest of the fill could not fit in maxDepth (that is an exhausted search).
+    result_.noFirstPanel = !result_.found && branches_ == 0 && !rootCut;
     return std::move(result_);
   }
 

@@ -306,7 +306,7 @@ void TraceRecorder::fillCommitted(const FillEvent& e) {
 void TraceRecorder::deadlock(const DeadlockEvent& e) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (open_.is_null()) return;
-  json d{{"where", point(e.where)}};
+  json d{{"where", point(e.where)}, {"kind", deadlockKindName(e.kind)}};
   // A deadlock where an earlier repair deleted panels: that repair's refill did not succeed.
   json after = json::array();
   for (size_t i = 0; i < repairs_.size(); ++i)
@@ -343,6 +343,8 @@ void TraceRecorder::repaired(const RepairEvent& e) {
                           {"reopened", corners(e.reopenedPositions)},
                           {"reopenedIds", e.reopened},
                           {"refilled", nullptr}});
+  // The deadlock it repairs came first in the same step: its kind says why the fill failed.
+  if (!open_.is_null() && open_.contains("deadlock")) openRepairs_.back()["kind"] = open_["deadlock"]["kind"];
 }
 
 void TraceRecorder::repairRefused(const RepairRefusedEvent& e) {
