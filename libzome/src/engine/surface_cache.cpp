@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
+#include <shared_mutex>
 
 #include "zome/angles.hpp"
 #include "zome/grow_options.hpp"
@@ -32,36 +34,24 @@ SurfaceCache::SurfaceCache(const SurfaceQuery& surface, const Transform& transfo
     for (int j = 0; j <= k; ++j) add(quadWeights_, {(k - i) * (k - j), i * (k - j), i * j, (k - i) * j});
 }
 
-// Locks for the concurrent phase: no-ops while one thread uses the cache.
+// Locks for the concurrent phase: empty (no-op) locks while one thread uses the cache.
 namespace {
-struct ReadLock {
-  ReadLock(std::shared_mutex& m, bool on) : m_(on ? &m : nullptr) {
-    if (m_) m_->lock_shared();
-  }
-  ~ReadLock() {
-    if (m_) m_->unlock_shared();
-  }
-  std::shared_mutex* m_;
-};
-struct WriteLock {
-  WriteLock(std::shared_mutex& m, bool on) : m_(on ? &m : nullptr) {
-    if (m_) m_->lock();
-  }
-  ~WriteLock() {
-    if (m_) m_->unlock();
-  }
-  std::shared_mutex* m_;
-};
+std::shared_lock<std::shared_mutex> readLock(std::shared_mutex& m, bool on) {
+  return on ? std::shared_lock<std::shared_mutex>(m) : std::shared_lock<std::shared_mutex>();
+}
+std::unique_lock<std::shared_mutex> writeLock(std::shared_mutex& m, bool on) {
+  return on ? std::unique_lock<std::shared_mutex>(m) : std::unique_lock<std::shared_mutex>();
+}
 }  // namespace
 
 const SurfacePoint& SurfaceCache::at(const GVec3& p) {
   {
-    ReadLock lock(mutex_, concurrent_);
+    const auto lock = readLock(mutex_, concurrent_);
     auto it = points_.find(p);
     if (it != points_.end()) return it->second;
   }
   const SurfacePoint sp = surface_.project(world(p));
-  WriteLock lock(mutex_, concurrent_);
+  const auto lock = writeLock(mutex_, concurrent_);
   auto r = points_.emplace(p, sp);
   if (r.second) ++projections_;
   return r.first->second;
@@ -70,7 +60,7 @@ const SurfacePoint& SurfaceCache::at(const GVec3& p) {
 void SurfaceCache::prefetch(const std::vector<GVec3>& points) {
   std::vector<GVec3> missing;
   {
-    ReadLock lock(mutex_, concurrent_);
+    const auto lock = readLock(mutex_, concurrent_);
     for (const GVec3& p : points)
       if (!points_.count(p)) missing.push_back(p);
   }
@@ -80,7 +70,7 @@ void SurfaceCache::prefetch(const std::vector<GVec3>& points) {
   std::vector<SurfacePoint> out(missing.size());
   const long n = (long)missing.size();
   detail::parallelFor(n, !concurrent_, [&](long i) { out[i] = surface_.project(world(missing[i])); });
-  WriteLock lock(mutex_, concurrent_);
+  const auto lock = writeLock(mutex_, concurrent_);
   for (long i = 0; i < n; ++i)
     if (points_.emplace(missing[i], out[i]).second) ++projections_;
 }
@@ -100,7 +90,7 @@ void SurfaceCache::sampleKeys(const GVec3& anchor, int strut, int placement, std
 void SurfaceCache::projectSamples(const std::vector<GVec3>& keys) {
   std::vector<GVec3> missing;
   {
-    ReadLock lock(mutex_, concurrent_);
+    const auto lock = readLock(mutex_, concurrent_);
     for (const GVec3& k : keys)
       if (!samples_.count(k)) missing.push_back(k);
   }
@@ -113,7 +103,7 @@ void SurfaceCache::projectSamples(const std::vector<GVec3>& keys) {
   detail::parallelFor(n, !concurrent_, [&](long i) {
     out[i] = surface_.project(transform_.apply(Eigen::Vector3d(missing[i].toDouble() * inv)));
   });
-  WriteLock lock(mutex_, concurrent_);
+  const auto lock = writeLock(mutex_, concurrent_);
   for (long i = 0; i < n; ++i)
     if (samples_.emplace(missing[i], out[i]).second) ++projections_;
 }
@@ -130,7 +120,7 @@ PanelFit SurfaceCache::fitFromSamples(const GVec3& anchor, int strut, int placem
     const SurfacePoint& p = at(anchor + pl.offset[i]);
     energy.add(c[i], p.point, p.normal);
   }
-  ReadLock lock(mutex_, concurrent_);
+  const auto lock = readLock(mutex_, concurrent_);
   for (const GVec3& k : keys) {
     const SurfacePoint& p = samples_.at(k);
     energy.add(transform_.apply(Eigen::Vector3d(k.toDouble() * inv)), p.point, p.normal);
@@ -141,7 +131,7 @@ PanelFit SurfaceCache::fitFromSamples(const GVec3& anchor, int strut, int placem
 PanelFit SurfaceCache::fit(const GVec3& anchor, int strut, int placement) {
   const Key key{anchor, strut * 4096 + placement};
   {
-    ReadLock lock(mutex_, concurrent_);
+    const auto lock = readLock(mutex_, concurrent_);
     auto it = costs_.find(key);
     if (it != costs_.end()) return it->second;
   }
@@ -149,7 +139,7 @@ PanelFit SurfaceCache::fit(const GVec3& anchor, int strut, int placement) {
   sampleKeys(anchor, strut, placement, keys);
   projectSamples(keys);
   const PanelFit f = fitFromSamples(anchor, strut, placement, keys);
-  WriteLock lock(mutex_, concurrent_);
+  const auto lock = writeLock(mutex_, concurrent_);
   if (costs_.emplace(key, f).second) ++costEvaluations_;
   return f;
 }
@@ -157,7 +147,7 @@ PanelFit SurfaceCache::fit(const GVec3& anchor, int strut, int placement) {
 void SurfaceCache::prefetchCosts(const std::vector<CostRequest>& requests) {
   std::vector<CostRequest> missing;
   {
-    ReadLock lock(mutex_, concurrent_);
+    const auto lock = readLock(mutex_, concurrent_);
     for (const CostRequest& r : requests)
       if (!costs_.count(Key{r.anchor, r.strut * 4096 + r.placement})) missing.push_back(r);
   }
@@ -176,7 +166,7 @@ void SurfaceCache::prefetchCosts(const std::vector<CostRequest>& requests) {
   std::vector<PanelFit> fits(missing.size());
   for (size_t i = 0; i < missing.size(); ++i)
     fits[i] = fitFromSamples(missing[i].anchor, missing[i].strut, missing[i].placement, keys[i]);
-  WriteLock lock(mutex_, concurrent_);
+  const auto lock = writeLock(mutex_, concurrent_);
   for (size_t i = 0; i < missing.size(); ++i)
     if (costs_.emplace(Key{missing[i].anchor, missing[i].strut * 4096 + missing[i].placement}, fits[i]).second)
       ++costEvaluations_;
@@ -187,11 +177,11 @@ int SurfaceCache::filterSlice(const GrowOptions& opt) {
   // slice per distinct (maxTiltDeg, maxNodeDistance, rimOverhang, maxPanelDistance).
   const std::array<double, 4> filter{opt.maxTiltDeg, opt.maxNodeDistance, opt.rimOverhang, opt.maxPanelDistance};
   {
-    ReadLock lock(mutex_, concurrent_);
+    const auto lock = readLock(mutex_, concurrent_);
     const auto it = std::find(filters_.begin(), filters_.end(), filter);
     if (it != filters_.end()) return (int)(it - filters_.begin());
   }
-  WriteLock lock(mutex_, concurrent_);
+  const auto lock = writeLock(mutex_, concurrent_);
   const auto it = std::find(filters_.begin(), filters_.end(), filter);
   if (it != filters_.end()) return (int)(it - filters_.begin());
   filters_.push_back(filter);
@@ -215,7 +205,7 @@ PruneReason SurfaceCache::cornerVerdict(const GVec3& p, const GrowOptions& opt) 
 const SurfaceCache::Admissible& SurfaceCache::admissible(const GVec3& anchor, int strut, const GrowOptions& opt) {
   const Key key{anchor, filterSlice(opt) * 1024 + strut};
   {
-    ReadLock lock(mutex_, concurrent_);
+    const auto lock = readLock(mutex_, concurrent_);
     auto it = admissible_.find(key);
     if (it != admissible_.end()) return it->second;
   }
@@ -239,14 +229,14 @@ const SurfaceCache::Admissible& SurfaceCache::admissible(const GVec3& anchor, in
       a.excluded.emplace_back(i, r);
     }
   }
-  WriteLock lock(mutex_, concurrent_);
+  const auto lock = writeLock(mutex_, concurrent_);
   return admissible_.emplace(key, std::move(a)).first->second;
 }
 
 double SurfaceCache::edgeLowerBound(const GVec3& anchor, int strut, const GrowOptions& opt) {
   const Key key{anchor, filterSlice(opt) * 1024 + strut};
   {
-    ReadLock lock(mutex_, concurrent_);
+    const auto lock = readLock(mutex_, concurrent_);
     auto it = edgeBounds_.find(key);
     if (it != edgeBounds_.end()) return it->second;
   }
@@ -270,7 +260,7 @@ double SurfaceCache::edgeLowerBound(const GVec3& anchor, int strut, const GrowOp
     const PanelFit f = fit(anchor, strut, r.placement);
     if (panelAdmissible(f, opt)) least = std::min(least, f.cost);
   }
-  WriteLock lock(mutex_, concurrent_);
+  const auto lock = writeLock(mutex_, concurrent_);
   return edgeBounds_.emplace(key, least).first->second;
 }
 
