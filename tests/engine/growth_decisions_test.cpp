@@ -93,6 +93,7 @@ TEST(GrowthDecisions, ADeadlockIsRepairedThroughTheGrowerAndEscalatesOnlyWhereIt
                                 [&](const DeadlockEvent& x) { return x.step == rec.step; });
     ASSERT_NE(d, log->deadlocks.end());
     EXPECT_EQ(rec.kind, d->kind) << "repair " << i;
+    EXPECT_EQ(log->repairs[i].kind, d->kind) << "repair event " << i;
     EXPECT_EQ(rec.toJson().at("kind"), deadlockKindName(d->kind));
   }
   // This run reaches the whole ladder: a place where the problem recurs is widened, and one

@@ -88,7 +88,9 @@ TEST(Bom, CsvRowsAndTotals) {
       EXPECT_GT(std::stod(r[5]), 40.0);
     }
     if (r[0] == "panel") panelSum += std::stoi(r[4]);
-    if (r[0] == "ball") EXPECT_EQ(r[2], "PZB-BAL-W");
+    if (r[0] == "ball") {
+      EXPECT_EQ(r[2], "PZB-BAL-W");
+    }
   }
   EXPECT_EQ(strutRows, 9);
   EXPECT_EQ(totals["balls"], (int)m.nodes.size());

@@ -228,8 +228,9 @@ TEST(StrutsExport, BallIsTheZomeBall) {
   }
   // Blue holes sit 1 lattice unit from the centre: the ball is 17.673 mm across blue holes.
   for (size_t f = 0; f < ball.faces.size(); ++f)
-    if (lat.direction(ball.faceDirection[f]).color == Color::Blue)
+    if (lat.direction(ball.faceDirection[f]).color == Color::Blue) {
       EXPECT_NEAR(2 * ball.faceDistance[f] * kMmPerLatticeUnit, 17.673, 1e-9);
+    }
   // A uniform small rhombicosidodecahedron: all edges the same length.
   double lo = 1e9, hi = 0;
   for (auto& [e, n] : halfEdges) {

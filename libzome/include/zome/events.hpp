@@ -172,6 +172,7 @@ struct RepairEvent {
   Eigen::Vector3d where = Eigen::Vector3d::Zero();  ///< world centre
   double radius = 0;                   ///< world radius of the deletion
   int level = 1;                       ///< radius multiplier (1×, 2×, … the longest strut)
+  DeadlockKind kind = DeadlockKind::Exhausted;  ///< why the fill it repairs failed
   std::vector<int> removedPanels;      ///< ids of the deleted panels
   std::vector<std::vector<GVec3>> removedCorners;  ///< their corners
   std::vector<int> reopened;           ///< front nodes put back into the queue

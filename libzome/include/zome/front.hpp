@@ -19,6 +19,7 @@
 
 #include "zome/gvec.hpp"
 #include "zome/lattice.hpp"
+#include "zome/stable_hash_map.hpp"
 
 namespace zome {
 
@@ -110,7 +111,7 @@ private:
   std::vector<std::vector<Half>> out_;            // outgoing half-edges with a panel
   std::vector<std::array<int, kNumDirections>> slot_;
   std::vector<int> next_, prev_;
-  std::unordered_map<GVec3, int> index_;
+  StableHashMap<GVec3, int, std::hash<GVec3>> index_;
   std::vector<FrontPanel> panels_;
   int live_ = 0;
   double cell_ = 1.0;

@@ -8,12 +8,12 @@
 #include <array>
 #include <optional>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "zome/gvec.hpp"
+#include "zome/stable_hash_map.hpp"
 
 namespace zome {
 
@@ -84,7 +84,7 @@ private:
   std::array<Direction, kNumDirections> directions_;
   std::array<GVec3, kNumStruts> strutVectors_;
   std::array<double, kNumStruts> lengths_;
-  std::unordered_map<GVec3, int> strutIndex_;  // vector -> strut id
+  StableHashMap<GVec3, int, std::hash<GVec3>> strutIndex_;  // vector -> strut id
   double longest_ = 0;
 };
 

@@ -7,7 +7,6 @@
 /// lower bounds of the fill search).
 #include <array>
 #include <shared_mutex>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -17,6 +16,7 @@
 #include "zome/cost.hpp"
 #include "zome/gvec.hpp"
 #include "zome/model.hpp"
+#include "zome/stable_hash_map.hpp"
 #include "zome/surface_query.hpp"
 
 namespace zome {
@@ -114,17 +114,17 @@ private:
   Transform transform_;
   double b0World_;
   CostOptions costOptions_;
-  std::unordered_map<GVec3, SurfacePoint> points_;
-  std::unordered_map<GVec3, SurfacePoint> samples_;  // by key K·x
+  StableHashMap<GVec3, SurfacePoint, std::hash<GVec3>> points_;
+  StableHashMap<GVec3, SurfacePoint, std::hash<GVec3>> samples_;  // by key K·x
   std::vector<std::array<int, 4>> triWeights_, quadWeights_;
   int sampleScale_ = 1;  // K
-  std::unordered_map<Key, PanelFit, KeyHash> costs_;
-  std::unordered_map<Key, Admissible, KeyHash> admissible_;
-  std::unordered_map<Key, double, KeyHash> edgeBounds_;
+  StableHashMap<Key, PanelFit, KeyHash> costs_;
+  StableHashMap<Key, Admissible, KeyHash> admissible_;
+  StableHashMap<Key, double, KeyHash> edgeBounds_;
   std::vector<std::array<double, 4>> filters_;  // filter parameters of each admissible_ slice
   long projections_ = 0, costEvaluations_ = 0;
   bool halfSpace_ = false;
-  // Guards the maps and counters while concurrent_ (unordered_map keeps references to its
+  // Guards the maps and counters while concurrent_ (both kinds of map keep references to their
   // elements valid across inserts, so a returned reference stays usable after the lock).
   mutable std::shared_mutex mutex_;
   bool concurrent_ = false;

@@ -108,9 +108,9 @@ const Lattice& Lattice::instance() {
 }
 
 std::optional<Strut> Lattice::strutFor(const GVec3& v) const {
-  auto it = strutIndex_.find(v);
-  if (it == strutIndex_.end()) return std::nullopt;
-  return Strut::fromId(it->second);
+  const int* id = strutIndex_.find(v);
+  if (!id) return std::nullopt;
+  return Strut::fromId(*id);
 }
 
 std::optional<int> Lattice::directionOf(const GVec3& v) const {

@@ -45,6 +45,7 @@ FacesCalibration calibrateFaces(const TriMesh& mesh, double area, const Rational
   SurfaceOptions so;
   so.targetEdgeLength = lawB0 / 4;
   so.allowRemesh = options.allowRemesh;
+  so.cacheEntries = 0;  // as in Session: the engine's SurfaceCache is the cache
   Surface surface(mesh, so);
   const Eigen::Vector3d centre = surface.harmonicCentre();
   surface.setStart(centre);

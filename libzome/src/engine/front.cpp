@@ -11,8 +11,8 @@ namespace zome {
 FrontMesh::FrontMesh() { cell_ = Lattice::instance().longestStrut(); }
 
 int FrontMesh::findNode(const GVec3& p) const {
-  auto it = index_.find(p);
-  return it == index_.end() ? -1 : it->second;
+  const int* id = index_.find(p);
+  return id ? *id : -1;
 }
 
 FrontMesh::CellKey FrontMesh::cellOf(const Eigen::Vector3d& x) const {

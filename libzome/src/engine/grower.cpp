@@ -343,6 +343,7 @@ bool Grower::repair(const std::vector<int>& segment, DeadlockKind kind) {
     e.where = rec.where;
     e.radius = rec.radius;
     e.level = level;
+    e.kind = rec.kind;
     for (const RemovedPanel& r : removed) {
       e.removedPanels.push_back(r.id);
       e.removedCorners.push_back(r.corners);

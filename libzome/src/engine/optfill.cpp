@@ -202,7 +202,7 @@ Context::Context(const FrontMesh& Z_, const std::vector<int>& segment, SurfaceCa
   std::vector<GVec3> segPos;
   for (size_t i = 0; i < segment.size(); ++i) {
     const int v = segment[i];
-    chain.push_back({posOf(v), v, i > 0 && i + 1 < segment.size(), (int)i, cache.world(posOf(v)), {}});
+    chain.push_back({posOf(v), v, i > 0 && i + 1 < segment.size(), (int)i, cache.world(posOf(v)), Eigen::Vector3d::UnitZ()});
     segPos.push_back(posOf(v));
   }
   inner = (int)segment.size() - 2;
@@ -293,6 +293,9 @@ public:
         step_(cx.step), chain_(cx.chain), fresh_(cx.fresh), fillEdges_(cx.edges) {
     freshOwner_.assign(fresh_.size(), -1);
     hardLimit_ = opt_.fillBudget;  // also without any fill found: a safety net, not a search strategy
+    // One Level per depth, reused by every node of the tree at that depth (recursion at depth d
+    // only touches levels_[d + 1 …], so a level's reference stays valid while its loop runs).
+    levels_.resize((size_t)std::max(opt_.maxDepth, 1));
   }
 
   // The whole search. The first level's valid candidates are searched in waves (waveSize):
@@ -306,7 +309,8 @@ public:
     const int k = firstInner();
     ZOME_ASSERT(k > 0, "a segment has an inner node");
     if (opt_.maxDepth < 1) return std::move(result_);
-    Level lv = prepare(0, k);
+    Level lv;
+    prepare(0, k, lv);
     std::vector<std::pair<size_t, long>> wave;  // (candidate index, candidate id)
     size_t ci = 0;
     int waves = 0;
@@ -353,7 +357,7 @@ public:
         s.expensive_ = expensive_;
         s.nextId_ = nextId_;
       }
-      if (parallel) {
+      if (parallel && wave.size() > 1) {
         cache_.setConcurrent(true);
         try {
           detail::WavePool::instance().run((int)wave.size(), threads, [&](int i) {
@@ -369,7 +373,8 @@ public:
       } else {
         // The same searches one after the other, each merged at once: a subtree's pruning bound
         // is still the wave's (best_ as copied above), only the events' newBest flags and ids
-        // follow the running best.
+        // follow the running best. A wave of one subtree (the first) runs here too, with the
+        // cache not in concurrent mode, so that its batches of projections use the other cores.
         const long spentBefore = expensive_;
         for (size_t i = 0; i < wave.size(); ++i) {
           subtrees[i]->nextId_ = nextId_;
@@ -580,14 +585,14 @@ private:
   }
 
   // The candidates of the level at `depth` on the active strut into chain node k, with the
-  // anchor-only filters, topology and arrival applied (and counted), by increasing bound.
-  Level prepare(int depth, int k) {
+  // anchor-only filters, topology and arrival applied (and counted), by increasing bound, into lv.
+  void prepare(int depth, int k, Level& lv) {
     const Lattice& L = Lattice::instance();
     const PanelTable& T = PanelTable::instance();
     const ChainNode x = chain_[k - 1], u = chain_[k];
     const auto s = L.strutFor(x.p - u.p);
     ZOME_ASSERT(s.has_value(), "front edge is not a strut");
-    Level lv;
+    lv.kept.clear();
     lv.strut = s->id();
     lv.places = &T.placements(*s);
     const std::vector<Placement>& places = *lv.places;
@@ -607,7 +612,8 @@ private:
       }
     }
     // Topology (exact hash lookups) and arrival time of the new nodes.
-    std::vector<SurfaceCache::CostRequest> requests;
+    std::vector<SurfaceCache::CostRequest>& requests = requests_;
+    requests.clear();
     for (size_t t = 0; t < adm.placements.size(); ++t) {
       const int i = adm.placements[t];
       const Placement& pl = places[i];
@@ -683,7 +689,6 @@ private:
       return a.bound != b.bound ? a.bound < b.bound : a.placement < b.placement;
     });
     lv.anchorNormal = cache_.transform().rotation.transpose() * cache_.at(u.p).normal;
-    return lv;
   }
 
   void recurse(int depth) {
@@ -693,7 +698,8 @@ private:
       return;
     }
     if (depth >= opt_.maxDepth || stop_) return;
-    const Level lv = prepare(depth, k);
+    Level& lv = levels_[depth];
+    prepare(depth, k, lv);
     // By increasing bound: exact validity, recursion. maxBranching (a safety net) caps the valid
     // candidates recursed into per level.
     int branches = 0;
@@ -767,8 +773,8 @@ private:
         if (hit) *hit = nodeHit(cx_.nbNodes[node], cx_.nbNodeIds[node]);
         return PruneReason::Strut;
       }
-      for (const GVec3& f : fresh_)
-        if (strictlyInsideSegment(f, a, e)) {
+      for (const GVec3& f : fresh_)  // the exact test only where the double prefilter allows it
+        if (nearSegment(f.toDouble(), ad, ed) && strictlyInsideSegment(f, a, e)) {
           if (hit) *hit = nodeHit(f, -1);
           return PruneReason::Strut;
         }
@@ -787,18 +793,19 @@ private:
         return PruneReason::Strut;
       }
       for (const FillEdge& e : fillEdges_)
-        if (strictlyInsideSegment(pos[j], e.a, e.b)) {
+        if (nearSegment(qd, e.a.toDouble(), e.b.toDouble()) && strictlyInsideSegment(pos[j], e.a, e.b)) {
           if (hit) *hit = fillEdgeHit(e);
           return PruneReason::Strut;
         }
     }
-    const std::vector<GVec3> poly(pos.begin(), pos.begin() + m);
     const int under = overlappedPanel(c, anchorNormal);
     if (under >= 0) {
       if (hit) *hit = panelHit((size_t)under);
       return PruneReason::Overlap;
     }
     // Intersections with the neighbourhood and with the fill itself (exact).
+    std::vector<GVec3>& poly = poly_;
+    poly.assign(pos.begin(), pos.begin() + m);
     Eigen::AlignedBox3d box = boxOf(poly);
     box = Eigen::AlignedBox3d(box.min().array() - 1e-6, box.max().array() + 1e-6);
     for (size_t i = 0; i < cx_.nbPanels.size(); ++i)
@@ -863,33 +870,31 @@ private:
   void apply(const Candidate& c, const Placement& pl, int k, int strut, long id) {
     const int depth = (int)fill_.size();
     const int m = c.corners, b = c.closure, last = c.lastNew();
-    const std::vector<GVec3> poly(c.positions.begin(), c.positions.begin() + m);
-    // Save state.
-    const std::vector<ChainNode> savedChain = chain_;
+    std::vector<GVec3> poly(c.positions.begin(), c.positions.begin() + m);
     const size_t freshSize = fresh_.size(), edgeSize = fillEdges_.size();
-    // New nodes, struts, chain.
-    std::vector<ChainNode> mid;
+    // New nodes, struts, chain: the chain nodes k … k+b−1 (the closure tail) give way to the new
+    // nodes, in place; `covered` keeps them for the way back.
+    std::array<ChainNode, 4> covered;
+    std::copy(chain_.begin() + k, chain_.begin() + k + b, covered.begin());
+    chain_.erase(chain_.begin() + k, chain_.begin() + k + b);
     for (int j = 2; j <= last; ++j) {
       fresh_.push_back(c.positions[j]);
       freshOwner_.push_back(id);
-      mid.push_back({c.positions[j], -1, false, -1, cache_.world(c.positions[j]), cache_.at(c.positions[j]).normal});
+      chain_.insert(chain_.begin() + k + (j - 2),
+                    ChainNode{c.positions[j], -1, false, -1, cache_.world(c.positions[j]), cache_.at(c.positions[j]).normal});
     }
     for (int j = 1; j <= last; ++j) {
       const int d = pl.edges[j].direction;
       fillEdges_.push_back({c.positions[j], c.positions[(j + 1) % m], d, Lattice::instance().direction(d).opposite, id});
     }
-    std::vector<ChainNode> next(chain_.begin(), chain_.begin() + k);
-    next.insert(next.end(), mid.begin(), mid.end());
-    next.insert(next.end(), chain_.begin() + k + b, chain_.end());
-    chain_ = std::move(next);
+    Eigen::AlignedBox3d box = boxOf(poly);
     PlannedPanel pp;
-    pp.corners = poly;
+    pp.corners = std::move(poly);
     pp.panelClass = pl.panelClass;
     pp.strut = strut;
     pp.placement = c.placement;
     pp.cost = c.cost;
-    fill_.push_back(pp);
-    Eigen::AlignedBox3d box = boxOf(poly);
+    fill_.push_back(std::move(pp));
     fillBoxes_.push_back(Eigen::AlignedBox3d(box.min().array() - 1e-6, box.max().array() + 1e-6));
     sum_ += c.cost;
 
@@ -898,7 +903,8 @@ private:
     sum_ -= c.cost;
     fill_.pop_back();
     fillBoxes_.pop_back();
-    chain_ = savedChain;
+    chain_.erase(chain_.begin() + k, chain_.begin() + k + (last - 1));
+    chain_.insert(chain_.begin() + k, covered.begin(), covered.begin() + b);
     fresh_.resize(freshSize);
     freshOwner_.resize(freshSize);
     fillEdges_.resize(edgeSize);
@@ -913,6 +919,9 @@ private:
   bool wantCandidates_;
   long step_;
   std::vector<ChainNode> chain_;
+  std::vector<Level> levels_;                        // scratch per depth (recurse)
+  std::vector<SurfaceCache::CostRequest> requests_;  // scratch of prepare()
+  mutable std::vector<GVec3> poly_;                  // scratch of validate()
   std::vector<PlannedPanel> fill_;
   std::vector<Eigen::AlignedBox3d> fillBoxes_;
   std::vector<GVec3> fresh_;

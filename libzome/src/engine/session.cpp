@@ -181,6 +181,10 @@ Session::Session(const TriMesh& input, const RationalizeOptions& options) : impl
   SurfaceOptions so;
   so.targetEdgeLength = m.b0 / 4;
   so.allowRemesh = options.allowRemesh;
+  // No projection cache by world point: the engine's SurfaceCache keeps every projection by its
+  // exact lattice key, so that second cache hit 423 of 322 755 queries (bunny head, 500 faces)
+  // and cost a lock, a hash and an insert per projection (it changes speed, never results).
+  so.cacheEntries = 0;
   m.surface = std::make_unique<Surface>(mesh, so);
   m.centreVertex = nearestVertex(m.surface->harmonicCentre());
   if (options.seedVertex) {

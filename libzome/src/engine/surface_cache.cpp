@@ -47,14 +47,13 @@ std::unique_lock<std::shared_mutex> writeLock(std::shared_mutex& m, bool on) {
 const SurfacePoint& SurfaceCache::at(const GVec3& p) {
   {
     const auto lock = readLock(mutex_, concurrent_);
-    auto it = points_.find(p);
-    if (it != points_.end()) return it->second;
+    if (const SurfacePoint* sp = points_.find(p)) return *sp;
   }
   const SurfacePoint sp = surface_.project(world(p));
   const auto lock = writeLock(mutex_, concurrent_);
   auto r = points_.emplace(p, sp);
   if (r.second) ++projections_;
-  return r.first->second;
+  return *r.first;
 }
 
 void SurfaceCache::prefetch(const std::vector<GVec3>& points) {
@@ -62,7 +61,7 @@ void SurfaceCache::prefetch(const std::vector<GVec3>& points) {
   {
     const auto lock = readLock(mutex_, concurrent_);
     for (const GVec3& p : points)
-      if (!points_.count(p)) missing.push_back(p);
+      if (!points_.contains(p)) missing.push_back(p);
   }
   std::sort(missing.begin(), missing.end());
   missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
@@ -92,7 +91,7 @@ void SurfaceCache::projectSamples(const std::vector<GVec3>& keys) {
   {
     const auto lock = readLock(mutex_, concurrent_);
     for (const GVec3& k : keys)
-      if (!samples_.count(k)) missing.push_back(k);
+      if (!samples_.contains(k)) missing.push_back(k);
   }
   if (missing.empty()) return;
   std::sort(missing.begin(), missing.end());
@@ -122,7 +121,7 @@ PanelFit SurfaceCache::fitFromSamples(const GVec3& anchor, int strut, int placem
   }
   const auto lock = readLock(mutex_, concurrent_);
   for (const GVec3& k : keys) {
-    const SurfacePoint& p = samples_.at(k);
+    const SurfacePoint& p = *samples_.find(k);
     energy.add(transform_.apply(Eigen::Vector3d(k.toDouble() * inv)), p.point, p.normal);
   }
   return {energy.value(), energy.maxDistance()};
@@ -132,8 +131,7 @@ PanelFit SurfaceCache::fit(const GVec3& anchor, int strut, int placement) {
   const Key key{anchor, strut * 4096 + placement};
   {
     const auto lock = readLock(mutex_, concurrent_);
-    auto it = costs_.find(key);
-    if (it != costs_.end()) return it->second;
+    if (const PanelFit* f = costs_.find(key)) return *f;
   }
   std::vector<GVec3> keys;
   sampleKeys(anchor, strut, placement, keys);
@@ -149,7 +147,7 @@ void SurfaceCache::prefetchCosts(const std::vector<CostRequest>& requests) {
   {
     const auto lock = readLock(mutex_, concurrent_);
     for (const CostRequest& r : requests)
-      if (!costs_.count(Key{r.anchor, r.strut * 4096 + r.placement})) missing.push_back(r);
+      if (!costs_.contains(Key{r.anchor, r.strut * 4096 + r.placement})) missing.push_back(r);
   }
   if (missing.empty()) return;
   // Keys first (sequential), then the missing projections in parallel, then the costs in order.
@@ -206,8 +204,7 @@ const SurfaceCache::Admissible& SurfaceCache::admissible(const GVec3& anchor, in
   const Key key{anchor, filterSlice(opt) * 1024 + strut};
   {
     const auto lock = readLock(mutex_, concurrent_);
-    auto it = admissible_.find(key);
-    if (it != admissible_.end()) return it->second;
+    if (const Admissible* a = admissible_.find(key)) return *a;
   }
   const std::vector<Placement>& places = PanelTable::instance().placements(Strut::fromId(strut));
   prefetchPlacementCorners(anchor, places, /*withAnchor=*/true);
@@ -230,15 +227,14 @@ const SurfaceCache::Admissible& SurfaceCache::admissible(const GVec3& anchor, in
     }
   }
   const auto lock = writeLock(mutex_, concurrent_);
-  return admissible_.emplace(key, std::move(a)).first->second;
+  return *admissible_.emplace(key, std::move(a)).first;
 }
 
 double SurfaceCache::edgeLowerBound(const GVec3& anchor, int strut, const GrowOptions& opt) {
   const Key key{anchor, filterSlice(opt) * 1024 + strut};
   {
     const auto lock = readLock(mutex_, concurrent_);
-    auto it = edgeBounds_.find(key);
-    if (it != edgeBounds_.end()) return it->second;
+    if (const double* b = edgeBounds_.find(key)) return *b;
   }
   // Every panel containing the edge is one of these placements (PanelTable lists each panel on
   // each of its edges). Filters that hold whatever anchor the fill uses: the boundary rule on
@@ -261,7 +257,7 @@ double SurfaceCache::edgeLowerBound(const GVec3& anchor, int strut, const GrowOp
     if (panelAdmissible(f, opt)) least = std::min(least, f.cost);
   }
   const auto lock = writeLock(mutex_, concurrent_);
-  return edgeBounds_.emplace(key, least).first->second;
+  return *edgeBounds_.emplace(key, least).first;
 }
 
 }  // namespace zome

@@ -342,9 +342,8 @@ void TraceRecorder::repaired(const RepairEvent& e) {
                           {"removedIds", e.removedPanels},
                           {"reopened", corners(e.reopenedPositions)},
                           {"reopenedIds", e.reopened},
-                          {"refilled", nullptr}});
-  // The deadlock it repairs came first in the same step: its kind says why the fill failed.
-  if (!open_.is_null() && open_.contains("deadlock")) openRepairs_.back()["kind"] = open_["deadlock"]["kind"];
+                          {"refilled", nullptr},
+                          {"kind", deadlockKindName(e.kind)}});
 }
 
 void TraceRecorder::repairRefused(const RepairRefusedEvent& e) {

@@ -294,7 +294,9 @@ TEST(StudioWindow, ClickPicksTheVertexUnderThePixelThenShortcutsGrowPauseStepRes
   // 120 faces: the resumed growth lasts long enough (about half a second here) to measure its
   // refresh rate over several frames.
   EXPECT_GT(resumedMs, 300) << "too short a growth to measure the refresh rate";
-  if (resumedMs > 0) EXPECT_GE(framesAfterResume * 1000.0 / resumedMs, 10.0) << "the live view refreshes >= 10 Hz";
+  if (resumedMs > 0) {
+    EXPECT_GE(framesAfterResume * 1000.0 / resumedMs, 10.0) << "the live view refreshes >= 10 Hz";
+  }
 
   // The model in the pixels: strut colours and white balls over the surface, none before.
   const QImage grown = frame();
@@ -461,7 +463,9 @@ TEST(StudioWindow, DebuggerRowsAreTheTraceAndAClickedCandidateIsGhostedInTheView
     EXPECT_EQ(item->text(1).toInt(), c["depth"].get<int>());
     EXPECT_EQ(item->text(5).toStdString(), c["reason"].get<std::string>());
     const long parent = c["parent"].get<long>();
-    if (parent >= 0 && byId.count(parent)) EXPECT_EQ(item->parent(), byId[parent]) << "under its parent";
+    if (parent >= 0 && byId.count(parent)) {
+      EXPECT_EQ(item->parent(), byId[parent]) << "under its parent";
+    }
   }
 
   // Click the picked candidate's row: its ghost and the panel it hit, in the view.
