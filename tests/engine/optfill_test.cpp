@@ -2,16 +2,20 @@
 // real surfaces, and the parallel search against the sequential one.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <iostream>
+#include <limits>
 #include <set>
 
 #include <gtest/gtest.h>
 
 #include "analytic_surfaces.hpp"
+#include "zome/boundary_rule.hpp"
 #include "zome/grower.hpp"
 #include "zome/io/model_json.hpp"
 #include "zome/mesh_io.hpp"
 #include "zome/optfill.hpp"
+#include "zome/panels.hpp"
 #include "zome/surface_cache.hpp"
 #include "zome/rationalize.hpp"
 #include "zome/session.hpp"
@@ -151,6 +155,44 @@ struct CapGrowth {
 };
 
 }  // namespace
+
+TEST(OptFillDecisions, TheLazyEdgeLowerBoundIsTheLeastCostOfEveryPanelOnTheEdge) {
+  // edgeLowerBound() samples panels by increasing lower bound and stops at the least cost found
+  // (surface_cache.cpp); it must equal, bit for bit, the minimum over every placement of the
+  // edge's strut whose corners pass the boundary rule and whose samples are within
+  // maxPanelDistance, computed here panel by panel in a second cache.
+  CapGrowth c(10);
+  SurfaceCache all{c.cap, c.g.transform(), c.o.b0World, [&] {
+                     CostOptions co;
+                     co.alpha = c.o.alpha;
+                     co.samplesPerEdge = c.o.costSamples;
+                     return co;
+                   }()};
+  const FrontMesh& Z = c.g.state();
+  const std::vector<int> loop = Z.frontLoop();
+  ASSERT_GE(loop.size(), 6u);
+  int finite = 0;
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const GVec3 a = Z.position(loop[(i + 1) % loop.size()]), b = Z.position(loop[i]);
+    const auto s = Lattice::instance().strutFor(b - a);
+    ASSERT_TRUE(s.has_value());
+    double least = std::numeric_limits<double>::infinity();
+    const std::vector<Placement>& places = PanelTable::instance().placements(*s);
+    for (int p = 0; p < (int)places.size(); ++p) {
+      bool ok = true;
+      for (int j = 2; j < places[p].corners && ok; ++j)
+        ok = nodeVerdict(all.at(a + places[p].offset[j]), c.o) == PruneReason::None;
+      if (!ok) continue;
+      const PanelFit f = all.fit(a, s->id(), p);
+      if (panelAdmissible(f, c.o)) least = std::min(least, f.cost);
+    }
+    const double lazy = c.cache.edgeLowerBound(a, s->id(), c.o);
+    EXPECT_EQ(lazy, least) << "front edge " << i;
+    finite += std::isfinite(least);
+    EXPECT_LT(c.cache.costEvaluations(), all.costEvaluations()) << "the lazy bound sampled every panel";
+  }
+  EXPECT_GT(finite, 3);
+}
 
 TEST(OptFillDecisions, ThePointyPenaltyChangesTheWinnerOnACurvedPatch) {
   // Paper §3.3.1: Cost(F) ← Cost(F) · f(Amin) · f(Amax). The factor multiplies the summed panel

@@ -43,9 +43,13 @@ public:
     ++count_;
   }
   /// (1 − α)·E_close + α·E_orient over the samples added (0 for none).
-  double value() const {
-    if (count_ == 0) return 0;
-    return (1.0 - alpha_) * (close_ / (count_ * b0_ * b0_)) + alpha_ * (orient_ / (4.0 * count_));
+  double value() const { return valueOver(count_); }
+  /// value() as if `count` samples had been added, the ones not added contributing 0. With the
+  /// first samples of a panel added in the order value() adds them, this is never above the
+  /// panel's value() (IEEE sums of non-negative terms only grow): a lower bound, bit for bit.
+  double valueOver(int count) const {
+    if (count == 0) return 0;
+    return (1.0 - alpha_) * (close_ / (count * b0_ * b0_)) + alpha_ * (orient_ / (4.0 * count));
   }
   /// The largest |π(x) − x| over the samples added (world length).
   double maxDistance() const;

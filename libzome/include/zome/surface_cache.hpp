@@ -108,6 +108,9 @@ private:
   // nodes and use at(); `keys` holds the other samples.
   void sampleKeys(const GVec3& anchor, int strut, int placement, std::vector<GVec3>& keys) const;
   PanelFit fitFromSamples(const GVec3& anchor, int strut, int placement, const std::vector<GVec3>& keys);
+  // The panel's energy terms of its corners (lattice nodes, projected with at()), as
+  // fitFromSamples() adds them first.
+  PanelEnergy cornerTerms(const GVec3& anchor, const Placement& pl);
   void projectSamples(const std::vector<GVec3>& keys);
 
   const SurfaceQuery& surface_;

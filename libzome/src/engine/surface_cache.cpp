@@ -107,18 +107,24 @@ void SurfaceCache::projectSamples(const std::vector<GVec3>& keys) {
     if (samples_.emplace(missing[i], out[i]).second) ++projections_;
 }
 
-PanelFit SurfaceCache::fitFromSamples(const GVec3& anchor, int strut, int placement, const std::vector<GVec3>& keys) {
-  // The energy of panelCost() (cost.hpp, PanelEnergy) on the same samples, with cached projections.
-  const Placement& pl = PanelTable::instance().placements(Strut::fromId(strut))[placement];
+PanelEnergy SurfaceCache::cornerTerms(const GVec3& anchor, const Placement& pl) {
   std::array<Eigen::Vector3d, 4> c;
   for (int i = 0; i < pl.corners; ++i) c[i] = world(anchor + pl.offset[i]);
-  const Eigen::Vector3d n = panelNormal(c.data(), pl.corners);
-  const double inv = 1.0 / sampleScale_;
-  PanelEnergy energy(n, b0World_, costOptions_.alpha);
+  PanelEnergy energy(panelNormal(c.data(), pl.corners), b0World_, costOptions_.alpha);
   for (int i = 0; i < pl.corners; ++i) {
     const SurfacePoint& p = at(anchor + pl.offset[i]);
     energy.add(c[i], p.point, p.normal);
   }
+  return energy;
+}
+
+PanelFit SurfaceCache::fitFromSamples(const GVec3& anchor, int strut, int placement, const std::vector<GVec3>& keys) {
+  // The energy of panelCost() (cost.hpp, PanelEnergy) on the same samples, with cached
+  // projections: the corners first (cornerTerms(), which edgeLowerBound() also reads), then the
+  // other samples.
+  const Placement& pl = PanelTable::instance().placements(Strut::fromId(strut))[placement];
+  const double inv = 1.0 / sampleScale_;
+  PanelEnergy energy = cornerTerms(anchor, pl);
   const auto lock = readLock(mutex_, concurrent_);
   for (const GVec3& k : keys) {
     const SurfacePoint& p = *samples_.find(k);
@@ -243,18 +249,33 @@ double SurfaceCache::edgeLowerBound(const GVec3& anchor, int strut, const GrowOp
   // anchor of the level that places the panel, which need not be this one.
   const std::vector<Placement>& places = PanelTable::instance().placements(Strut::fromId(strut));
   prefetchPlacementCorners(anchor, places, /*withAnchor=*/false);
-  std::vector<CostRequest> req;
+  // The least cost, computed exactly but lazily: by increasing lower bound (the energy of the
+  // corners alone over all of a panel's samples, PanelEnergy::valueOver, never above its cost bit
+  // for bit), in batches of kBatch (their projections in parallel), until the next lower bound
+  // reaches the least admissible cost found. The same value as the minimum over every placement;
+  // most panels on the edge are never sampled (the search samples those it needs itself).
+  std::vector<std::pair<double, int>> order;  // (lower bound of the cost, placement)
   for (int i = 0; i < (int)places.size(); ++i) {
     const Placement& pl = places[i];
     bool ok = true;
     for (int j = 2; j < pl.corners && ok; ++j) ok = cornerVerdict(anchor + pl.offset[j], opt) == PruneReason::None;
-    if (ok) req.push_back({anchor, strut, i});
+    if (ok) {
+      const size_t samples = (pl.corners == 3 ? triWeights_ : quadWeights_).size();
+      order.emplace_back(cornerTerms(anchor, pl).valueOver(pl.corners + (int)samples), i);
+    }
   }
-  prefetchCosts(req);
+  std::sort(order.begin(), order.end());
+  constexpr size_t kBatch = 16;
   double least = std::numeric_limits<double>::infinity();
-  for (const CostRequest& r : req) {
-    const PanelFit f = fit(anchor, strut, r.placement);
-    if (panelAdmissible(f, opt)) least = std::min(least, f.cost);
+  std::vector<CostRequest> req;
+  for (size_t from = 0; from < order.size() && order[from].first < least; from += kBatch) {
+    req.clear();
+    for (size_t i = from; i < std::min(order.size(), from + kBatch); ++i) req.push_back({anchor, strut, order[i].second});
+    prefetchCosts(req);
+    for (size_t i = from; i < std::min(order.size(), from + kBatch) && order[i].first < least; ++i) {
+      const PanelFit f = fit(anchor, strut, order[i].second);
+      if (panelAdmissible(f, opt)) least = std::min(least, f.cost);
+    }
   }
   const auto lock = writeLock(mutex_, concurrent_);
   return *edgeBounds_.emplace(key, least).first;
