@@ -14,6 +14,17 @@
 
 namespace zome {
 
+/// splitmix64's finaliser: spreads every bit of v over the result, so that the low bits of a
+/// weak hash can pick a slot (StableHashMap, the mesh's projection cache).
+inline uint64_t mixBits(uint64_t v) {
+  v ^= v >> 30;
+  v *= 0xbf58476d1ce4e5b9ULL;
+  v ^= v >> 27;
+  v *= 0x94d049bb133111ebULL;
+  v ^= v >> 31;
+  return v;
+}
+
 template <class Key, class Value, class Hash>
 class StableHashMap {
 public:
@@ -25,7 +36,7 @@ public:
   /// The value at `key`, or nullptr.
   const Value* find(const Key& key) const {
     if (slots_.empty()) return nullptr;
-    const uint64_t h = mix(hash_(key));
+    const uint64_t h = mixBits(hash_(key));
     const uint32_t tag = tagOf(h);
     for (size_t i = h & mask_;; i = (i + 1) & mask_) {
       const Slot s = slots_[i];
@@ -41,7 +52,7 @@ public:
   std::pair<Value*, bool> emplace(const Key& key, V&& value) {
     if (Value* v = find(key)) return {v, false};
     if ((size_ + 1) * 2 > slots_.size()) grow();
-    const uint64_t h = mix(hash_(key));
+    const uint64_t h = mixBits(hash_(key));
     size_t i = h & mask_;
     while (slots_[i].index != kEmpty) i = (i + 1) & mask_;
     entries_.emplace_back(key, std::forward<V>(value));
@@ -54,7 +65,7 @@ public:
   /// storage is not reused: erasing is rare (repairs), so the deque only grows.
   bool erase(const Key& key) {
     if (slots_.empty()) return false;
-    const uint64_t h = mix(hash_(key));
+    const uint64_t h = mixBits(hash_(key));
     const uint32_t tag = tagOf(h);
     size_t i = h & mask_;
     for (;; i = (i + 1) & mask_) {
@@ -65,7 +76,7 @@ public:
     for (size_t j = (i + 1) & mask_;; j = (j + 1) & mask_) {
       const Slot s = slots_[j];
       if (s.index == kEmpty) break;
-      const size_t home = mix(hash_(entries_[s.index].first)) & mask_;
+      const size_t home = mixBits(hash_(entries_[s.index].first)) & mask_;
       // s may move into the hole at i unless its home lies cyclically in (i, j].
       if (((j - home) & mask_) >= ((j - i) & mask_)) {
         slots_[i] = s;
@@ -90,14 +101,6 @@ private:
     uint32_t index = kEmpty;
   };
   static constexpr uint32_t kEmpty = 0xffffffffu;
-  static uint64_t mix(uint64_t v) {  // splitmix64 finaliser: the low bits pick the slot
-    v ^= v >> 30;
-    v *= 0xbf58476d1ce4e5b9ULL;
-    v ^= v >> 27;
-    v *= 0x94d049bb133111ebULL;
-    v ^= v >> 31;
-    return v;
-  }
   static uint32_t tagOf(uint64_t h) { return (uint32_t)(h >> 32); }
   void grow() {
     const size_t n = slots_.empty() ? 64 : slots_.size() * 2;
@@ -107,7 +110,7 @@ private:
     mask_ = n - 1;
     for (const Slot& s : old) {
       if (s.index == kEmpty) continue;
-      size_t i = mix(hash_(entries_[s.index].first)) & mask_;
+      size_t i = mixBits(hash_(entries_[s.index].first)) & mask_;
       while (slots_[i].index != kEmpty) i = (i + 1) & mask_;
       slots_[i] = s;
     }

@@ -269,10 +269,11 @@ double SurfaceCache::edgeLowerBound(const GVec3& anchor, int strut, const GrowOp
   double least = std::numeric_limits<double>::infinity();
   std::vector<CostRequest> req;
   for (size_t from = 0; from < order.size() && order[from].first < least; from += kBatch) {
+    const size_t to = std::min(order.size(), from + kBatch);
     req.clear();
-    for (size_t i = from; i < std::min(order.size(), from + kBatch); ++i) req.push_back({anchor, strut, order[i].second});
+    for (size_t i = from; i < to; ++i) req.push_back({anchor, strut, order[i].second});
     prefetchCosts(req);
-    for (size_t i = from; i < std::min(order.size(), from + kBatch) && order[i].first < least; ++i) {
+    for (size_t i = from; i < to && order[i].first < least; ++i) {
       const PanelFit f = fit(anchor, strut, order[i].second);
       if (panelAdmissible(f, opt)) least = std::min(least, f.cost);
     }

@@ -15,6 +15,7 @@
 
 #include <Eigen/Geometry>
 
+#include "zome/stable_hash_map.hpp"
 #include "zome/trimesh.hpp"
 
 namespace zome::detail {
@@ -140,16 +141,8 @@ private:
     bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
   };
   struct KeyHash {
-    static uint64_t mix(uint64_t v) {  // splitmix64 finaliser
-      v ^= v >> 30;
-      v *= 0xbf58476d1ce4e5b9ULL;
-      v ^= v >> 27;
-      v *= 0x94d049bb133111ebULL;
-      v ^= v >> 31;
-      return v;
-    }
     size_t operator()(const Key& k) const {
-      return static_cast<size_t>(mix(k.x ^ mix(k.y ^ mix(k.z))));
+      return static_cast<size_t>(mixBits(k.x ^ mixBits(k.y ^ mixBits(k.z))));
     }
   };
   static Key makeKey(const Eigen::Vector3d& x) {
