@@ -720,7 +720,7 @@ void RationalizePlugin::showResult(int modelId) {
   object->overlays.erase(kFront);
   object->overlays.erase(kSegment);
   const nlohmann::json& rep = res.report;
-  const QString figures =
+  QString figures =
       QString("%1 faces (%2 triangles, %3 quads, quad:tri %4), coverage %5 %, mean distance %6 b0, "
               "sheets %7, %8 fixes, stop: %9; try %10 of %11 won")
           .arg(rep["faces"].get<long>())
@@ -734,6 +734,15 @@ void RationalizePlugin::showResult(int modelId) {
           .arg(QString(zome::stopReasonName(res.stats.stopReason)))
           .arg(res.chosenTry)
           .arg(r->growth->tries());
+  const zome::GrowStats::Improvement& im = res.stats.improvement;
+  if (im.attempts > 0)
+    figures += QString("; local improvement kept %1 of %2 attempts, holes %3 → %4, panel cost %5 → %6")
+                   .arg(im.kept)
+                   .arg(im.attempts)
+                   .arg(im.holesBefore)
+                   .arg(im.holesAfter)
+                   .arg(im.costBefore, 0, 'f', 3)
+                   .arg(im.costAfter, 0, 'f', 3);
   if (toolbox_) {
     toolbox_->setFigures(figures);
     toolbox_->setStatus("done");

@@ -327,6 +327,15 @@ int runRationalize(int argc, char** argv) {
                 r.metrics.meanDistance, rep["seconds"].get<double>(),
                 r.stats.stopReason == StopReason::Done ? "" : (std::string(" (stopped: ") + stopReasonName(r.stats.stopReason) + ")").c_str());
   std::cout << line;
+  if (opt.grow.improveRounds > 0) {
+    const GrowStats::Improvement& im = r.stats.improvement;
+    std::snprintf(line, sizeof line,
+                  "local improvement: %d of %d attempts kept; holes %d -> %d, panel cost %.3f -> %.3f, "
+                  "largest sample distance %.3f -> %.3f b0, %.1f s\n",
+                  im.kept, im.attempts, im.holesBefore, im.holesAfter, im.costBefore, im.costAfter,
+                  im.maxDistanceBefore, im.maxDistanceAfter, im.seconds);
+    std::cout << line;
+  }
   if (rep.contains("symmetry")) {
     const auto& s = rep["symmetry"];
     const auto& n = s["plane"]["normal"];

@@ -16,6 +16,70 @@
 
 namespace zome::test {
 
+/// "" if the panels form a topological disk, whatever their order: every directed edge in at most
+/// one panel (so an edge is in at most two, oppositely oriented), the panels around each node one
+/// fan (at most one boundary edge leaving it), connected, one boundary loop, V − E + F = 1.
+inline std::string diskError(const ZomeModel& m) {
+  std::map<std::pair<int, int>, int> half;  // directed edge -> panel
+  for (size_t p = 0; p < m.panels.size(); ++p)
+    for (size_t i = 0; i < m.panels[p].size(); ++i) {
+      const std::pair<int, int> e{m.panels[p][i], m.panels[p][(i + 1) % m.panels[p].size()]};
+      if (!half.emplace(e, (int)p).second) return "an edge is used twice in the same direction";
+    }
+  std::map<int, int> boundaryOut, boundaryIn;  // node -> boundary edges leaving / entering it
+  std::map<int, int> next;                     // boundary successor
+  std::set<std::pair<int, int>> edges;
+  for (const auto& [e, p] : half) {
+    edges.insert({std::min(e.first, e.second), std::max(e.first, e.second)});
+    if (!half.count({e.second, e.first})) {
+      ++boundaryOut[e.first];
+      ++boundaryIn[e.second];
+      next[e.first] = e.second;
+    }
+  }
+  for (const auto& [v, k] : boundaryOut)
+    if (k != 1 || boundaryIn[v] != 1) return "the boundary touches itself at node " + std::to_string(v);
+  // Each node's panels form one fan: connected through the edges at that node.
+  std::map<int, std::vector<int>> panelsAt;
+  for (size_t p = 0; p < m.panels.size(); ++p)
+    for (int v : m.panels[p]) panelsAt[v].push_back((int)p);
+  for (const auto& [v, ps] : panelsAt) {
+    std::set<int> seen{ps[0]}, todo{ps[0]};
+    while (!todo.empty()) {
+      const int p = *todo.begin();
+      todo.erase(todo.begin());
+      const auto& f = m.panels[p];
+      for (size_t i = 0; i < f.size(); ++i)
+        if (f[i] == v)
+          for (int w : {f[(i + 1) % f.size()], f[(i + f.size() - 1) % f.size()]})
+            for (const std::pair<int, int>& e : {std::pair<int, int>{v, w}, std::pair<int, int>{w, v}})
+              if (auto it = half.find(e); it != half.end() && seen.insert(it->second).second) todo.insert(it->second);
+    }
+    if (seen.size() != ps.size()) return "node " + std::to_string(v) + " is not manifold";
+  }
+  // Connected (through edges) and one boundary loop.
+  std::set<int> reached{0}, todo{0};
+  while (!todo.empty()) {
+    const int p = *todo.begin();
+    todo.erase(todo.begin());
+    const auto& f = m.panels[p];
+    for (size_t i = 0; i < f.size(); ++i)
+      if (auto it = half.find({f[(i + 1) % f.size()], f[i]}); it != half.end() && reached.insert(it->second).second)
+        todo.insert(it->second);
+  }
+  if (reached.size() != m.panels.size()) return "the panels are not connected";
+  if (next.empty()) return "no boundary";
+  size_t loop = 0;
+  int v = next.begin()->first;
+  do {
+    v = next[v];
+    ++loop;
+  } while (v != next.begin()->first && loop <= next.size());
+  if (loop != next.size()) return "more than one boundary loop";
+  if ((long)panelsAt.size() - (long)edges.size() + (long)m.panels.size() != 1) return "Euler characteristic is not 1";
+  return "";
+}
+
 inline std::string validateModel(const ZomeModel& m) {
   const PanelTable& T = PanelTable::instance();
   const Lattice& L = Lattice::instance();
@@ -52,10 +116,7 @@ inline std::string validateModel(const ZomeModel& m) {
     for (size_t v = 0; v < m.nodes.size(); ++v)
       if (strictlyInsideSegment(m.nodes[v], m.nodes[e.first], m.nodes[e.second]))
         return "node " + std::to_string(v) + " lies inside a strut";
-  FrontMesh Z;
-  for (const auto& c : polys) Z.addPanel(c, -1);
-  if (!Z.isDisk()) return "not a disk";
-  return "";
+  return diskError(m);
 }
 
 }  // namespace zome::test

@@ -70,6 +70,13 @@ struct GrowOptions {
   int maxRepairLevel = 3;
   /// Times a front node may fail to be filled before it is finished for good, >= 1. Default 4.
   int maxAttemptsPerNode = 4;
+  /// Local improvement after the growth (the paper's §7.1 future work; docs/engine.md, "Local
+  /// improvement"): rounds over the worst places (holes, then the costliest panels), each place
+  /// peeled and regrown, the change kept only where the model gets better. 0..16, default 0 (off).
+  int improveRounds = 0;
+  /// Deletion radii tried at one place, 1×, 2×, … this many × the longest strut there (the first
+  /// that makes the model better is kept), 1..4. Default 3 (as maxRepairLevel).
+  int improveLevels = 3;
   /// Safety bound on the model size, >= 1. Default 200000 panels.
   int maxPanels = 200000;
   /// OpenMP threads for candidate evaluation; 0 = the OpenMP default. The result never depends on it.
@@ -115,6 +122,18 @@ struct GrowStats {
   int finishedBoundary = 0;       ///< front nodes finished by the boundary rule
   int finishedInterior = 0;       ///< ... of which farther than kInteriorRimDistance (2 b0) from ∂S along S (holes)
   int finishedGivenUp = 0;        ///< front nodes given up after retries / exhausted repairs
+  /// The local improvement (improveRounds > 0): places tried and changes kept, and the model's
+  /// own figures before and after it (holes: front nodes where the model does not end; cost: the
+  /// sum of the panels' §3.3 energies; largest cost-sample distance to S, in b0).
+  struct Improvement {
+    int attempts = 0;
+    int kept = 0;
+    int holesBefore = 0, holesAfter = 0;
+    double costBefore = 0, costAfter = 0;
+    double maxDistanceBefore = 0, maxDistanceAfter = 0;
+    double seconds = 0;
+    nlohmann::json toJson() const;
+  } improvement;
   long costEvaluations = 0;       ///< panel costs computed (cache misses)
   long projections = 0;           ///< node projections computed (cache misses)
   double seconds = 0;             ///< wall clock spent in step()

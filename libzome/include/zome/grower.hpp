@@ -82,7 +82,8 @@ public:
   std::vector<int> segmentFor(int v, SegmentKind* kind = nullptr, SegmentRule* rule = nullptr);
 
 private:
-  friend class SymmetricGrowth;  // symmetry mode (src/engine/symmetric_growth.cpp)
+  friend class SymmetricGrowth;   // symmetry mode (src/engine/symmetric_growth.cpp)
+  friend class LocalImprovement;  // after the growth (src/engine/local_improvement.cpp)
   void placeInitialPanel();
   /// (strut id, placement index) of the placements anchored at the start point (the lattice
   /// origin) that pass a tilt bound given as its cosine.
@@ -99,6 +100,9 @@ private:
   void emitProgress(bool force);
   void finishNodes(const std::vector<int>& nodes, bool boundary);
   bool repair(const std::vector<int>& segment, DeadlockKind kind);
+  /// The longest strut (lattice length) of the panels at `nodes` along their edges at those
+  /// nodes: the scale of a deletion around them (0 if they have no panel).
+  double longestStrutAt(const std::vector<int>& nodes) const;
   /// Is one of `inner` where the model may end: within kInteriorRimDistance · b0 of ∂S (or of
   /// the mirror plane in symmetry mode)?
   bool atModelEnd(const std::vector<int>& inner);
@@ -130,6 +134,7 @@ private:
   std::vector<int> attempts_;
   bool started_ = false;
   bool done_ = false;
+  bool improved_ = false;  // the local improvement ran (it runs once, when the growth is done)
   double lastProgress_ = -1;
   double runStart_ = 0;
   StepLog* log_ = nullptr;                           // checkpoint recording (not owned)

@@ -123,6 +123,14 @@ const char* deadlockKindName(DeadlockKind k) {
   return "";
 }
 
+nlohmann::json GrowStats::Improvement::toJson() const {
+  return {{"attempts", attempts},       {"kept", kept},
+          {"holesBefore", holesBefore}, {"holesAfter", holesAfter},
+          {"costBefore", costBefore},   {"costAfter", costAfter},
+          {"maxDistanceBefore", maxDistanceBefore}, {"maxDistanceAfter", maxDistanceAfter},
+          {"seconds", seconds}};
+}
+
 nlohmann::json GrowStats::toJson() const {
   nlohmann::json pr = nlohmann::json::object();
   for (int i = 1; i < kNumPruneReasons; ++i) pr[pruneReasonName((PruneReason)i)] = pruned[i];
@@ -141,6 +149,7 @@ nlohmann::json GrowStats::toJson() const {
           {"finishedBoundary", finishedBoundary},
           {"finishedInterior", finishedInterior},
           {"finishedGivenUp", finishedGivenUp},
+          {"improvement", improvement.toJson()},
           {"costEvaluations", costEvaluations},
           {"projections", projections},
           {"seconds", seconds},

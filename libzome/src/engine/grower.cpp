@@ -19,6 +19,7 @@
 #include "zome/repair.hpp"
 #include "zome/surface_cache.hpp"
 #include "zome/symmetry.hpp"
+#include "local_improvement.hpp"
 #include "symmetric_growth.hpp"
 
 namespace zome {
@@ -243,6 +244,21 @@ void Grower::finishNodes(const std::vector<int>& nodes, bool boundary) {
   }
 }
 
+double Grower::longestStrutAt(const std::vector<int>& nodes) const {
+  double around = 0;
+  for (int v : nodes)
+    for (int p : Z_.panelsAt(v)) {
+      const std::vector<GVec3> q = Z_.corners(p);
+      for (size_t i = 0; i < q.size(); ++i)
+        if (q[i] == Z_.position(v)) {
+          const Eigen::Vector3d a = q[i].toDouble();
+          around = std::max({around, (q[(i + 1) % q.size()].toDouble() - a).norm(),
+                             (q[(i + q.size() - 1) % q.size()].toDouble() - a).norm()});
+        }
+    }
+  return around;
+}
+
 bool Grower::repair(const std::vector<int>& segment, DeadlockKind kind) {
   const double longest = Lattice::instance().longestStrut();
   std::vector<GVec3> centres;
@@ -281,17 +297,7 @@ bool Grower::repair(const std::vector<int>& segment, DeadlockKind kind) {
   // §3.6: "a small radius (e.g. 1x longest strut) around the nodes of the non-fillable segment":
   // the longest strut at the segment's nodes, not the longest of the system (b2, 2.6 b0), which
   // cleared most of a coarse model (a 100-panel cow head lost 84 panels to two repairs).
-  double around = 0;
-  for (int v : segment)
-    for (int p : Z_.panelsAt(v)) {
-      const std::vector<GVec3> q = Z_.corners(p);
-      for (size_t i = 0; i < q.size(); ++i)
-        if (q[i] == Z_.position(v)) {
-          const Eigen::Vector3d a = q[i].toDouble();
-          around = std::max({around, (q[(i + 1) % q.size()].toDouble() - a).norm(),
-                             (q[(i + q.size() - 1) % q.size()].toDouble() - a).norm()});
-        }
-    }
+  double around = longestStrutAt(segment);
   if (!(around > 0)) around = longest;
   const double radius = level * around;
   // The bad configuration includes the part of Z the segment ran into: front nodes within one
@@ -604,6 +610,15 @@ void Grower::run(const RunLimits& limits) {
     }
     if (!step()) {
       stats_.stopReason = StopReason::Done;
+      // The local improvement, once, when the growth is done (not in symmetry mode, whose chain
+      // of mirror nodes a deletion must not touch).
+      if (options_.improveRounds > 0 && !improved_ && !options_.symmetric) {
+        improved_ = true;
+        if (!LocalImprovement::run(*this, limits, t0))
+          stats_.stopReason = limits.timeLimitSeconds > 0 && now() - t0 >= limits.timeLimitSeconds
+                                  ? StopReason::TimeLimit
+                                  : StopReason::Cancelled;
+      }
       break;
     }
   }
@@ -654,6 +669,7 @@ ZomeModel Grower::model() const {
   stats.erase("seconds");
   stats.erase("projections");
   stats.erase("costEvaluations");
+  stats["improvement"].erase("seconds");
   m.extra["engine"] = {{"parameters", options_.toJson()}, {"stats", stats}, {"repairs", reps},
                        {"nodeOrder", "arrival"}};
   m.extra["panel_classes"] = classes;

@@ -99,6 +99,12 @@ const Row kRows[] = {
      "largest deletion radius multiplier at one place", nullptr, true},
     {ZOME_GROW(maxAttemptsPerNode), K::Int, 1, kInf, false, nullptr, "attempts",
      "times a front node may fail before it is finished for good", nullptr, true},
+    {ZOME_GROW(improveRounds), K::Int, 0, 16, false, "off", "rounds",
+     "local improvement after the growth: rounds over the worst places, each re-filled and kept only where the "
+     "model gets better",
+     "--improve", true},
+    {ZOME_GROW(improveLevels), K::Int, 1, 4, false, nullptr, "x longest strut",
+     "local improvement: deletion radii tried at one place (1x, 2x, ... the longest strut there)", nullptr, true},
     {ZOME_GROW(maxPanels), K::Int, 1, kInf, false, nullptr, "panels", "safety bound on the model size", nullptr, true},
     {ZOME_GROW(threads), K::Int, 1, 1024, false, "all cores", "",
      "threads for candidate evaluation (the result does not depend on it)", "--threads", false},
