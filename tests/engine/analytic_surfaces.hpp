@@ -31,6 +31,37 @@ private:
   double R_;
 };
 
+/// The disk r <= R in the plane z = 0 without the slot |x − x0| < w/2 (a hole of S: points over
+/// it project onto its nearer edge, on ∂S), normal +z, G = r / R. A panel may bridge the slot with
+/// its cost samples on both sides: the test surface of the finer distance grid.
+class SlottedPlane : public SurfaceQuery {
+public:
+  SlottedPlane(double radius, double x0, double width) : R_(radius), x0_(x0), w_(width) {}
+  SurfacePoint project(const Eigen::Vector3d& x) const override {
+    SurfacePoint s;
+    Eigen::Vector2d q(x.x(), x.y());
+    const double r = q.norm();
+    if (r > R_) {
+      q *= R_ / r;
+      s.onBoundary = true;
+    }
+    const double off = q.x() - x0_;
+    if (std::abs(off) < w_ / 2) {
+      q.x() = x0_ + (off < 0 ? -w_ / 2 : w_ / 2);
+      s.onBoundary = true;
+    }
+    s.point = Eigen::Vector3d(q.x(), q.y(), 0);
+    s.normal = Eigen::Vector3d::UnitZ();
+    s.field = std::min(1.0, q.norm() / R_);
+    s.rimDistance = std::min(R_ - q.norm(), std::abs(q.x() - x0_) - w_ / 2);
+    s.distance = (x - s.point).norm();
+    return s;
+  }
+
+private:
+  double R_, x0_, w_;
+};
+
 /// A spherical cap of the sphere with radius Rs centred at (0, 0, −Rs) (top at the origin),
 /// polar angles up to thetaMax; outward normals; G = θ / θmax.
 class SphericalCap : public SurfaceQuery {

@@ -23,7 +23,12 @@ struct PanelFit {
   double maxDistance = 0;  ///< world length
 };
 
-/// The boundary rule for a whole panel: every cost sample within maxPanelDistance·b0 of S.
+/// The finer grid of the panel distance rule: the report's samples (MetricsOptions::samplesPerEdge).
+/// SurfaceCache::gridAdmissible() checks it (docs/engine.md, "Where the surface ends").
+constexpr int kPanelGridSamples = 4;
+
+/// The boundary rule for a whole panel on its cost samples: every one within maxPanelDistance·b0
+/// of S. (Its finer grid: SurfaceCache::gridAdmissible.)
 bool panelAdmissible(const PanelFit& fit, const GrowOptions& options);
 
 }  // namespace zome

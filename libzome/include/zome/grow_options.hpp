@@ -60,6 +60,11 @@ struct GrowOptions {
   /// for nodes): the report measures 4 samples per edge against the original input, up to
   /// 0.18 b0 more than the 2 per edge tested here (cow head at 500 faces: 0.88 with 0.7).
   double maxPanelDistance = 0.6;
+  /// Boundary rule for whole panels on a finer grid: every point of a panel's grid with
+  /// kPanelGridSamples (4) steps per edge, the report's samples, within this distance of S (in
+  /// b0). The cost samples alone let a panel bridge a groove or a rim notch between them (the
+  /// report's largest distance reached 0.80–0.83 b0 with the 0.6 of maxPanelDistance). Default 0.75.
+  double maxPanelGridDistance = 0.75;
   /// Boundary rule: a new node whose projection lies on ∂S (beside or past the rim) is admissible
   /// only if it is within this distance of S (in b0), i.e. the model may overhang the rim by this
   /// much. 0 forbids any node past the rim. Default 0.35.

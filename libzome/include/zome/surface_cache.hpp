@@ -74,6 +74,13 @@ public:
   /// these over the front edges a fill must still consume (docs/engine.md, "Exact fills").
   double edgeLowerBound(const GVec3& anchor, int strut, const GrowOptions& options);
 
+  /// The boundary rule on the panel's finer grid (kPanelGridSamples steps per edge, the report's
+  /// samples): every point within maxPanelGridDistance·b0 of S. The distance to S is 1-Lipschitz,
+  /// so no grid point is farther than the cost samples' largest distance plus its distance to the
+  /// nearest cost sample: the grid is projected only where that bound exceeds the limit (cached).
+  /// Checked lazily, when the search is about to recurse into a panel (optfill.cpp).
+  bool gridAdmissible(const GVec3& anchor, int strut, int placement, const GrowOptions& options);
+
   /// Whether calls may come from several threads (see the class comment). Set by optFill only.
   void setConcurrent(bool on) { concurrent_ = on; }
 
@@ -108,6 +115,11 @@ private:
   // nodes and use at(); `keys` holds the other samples.
   void sampleKeys(const GVec3& anchor, int strut, int placement, std::vector<GVec3>& keys) const;
   PanelFit fitFromSamples(const GVec3& anchor, int strut, int placement, const std::vector<GVec3>& keys);
+  // The finer grid of gridAdmissible(): the keys G·x (G = kPanelGridSamples²) of a placement's
+  // grid points that are not cost samples, their projections, and their largest distance.
+  void gridKeys(const GVec3& anchor, int strut, int placement, std::vector<GVec3>& keys) const;
+  void projectGrid(const std::vector<GVec3>& keys);
+  double gridDistance(const std::vector<GVec3>& keys);
   // The panel's energy terms of its corners (lattice nodes, projected with at()), as
   // fitFromSamples() adds them first.
   PanelEnergy cornerTerms(const GVec3& anchor, const Placement& pl);
@@ -121,10 +133,14 @@ private:
   StableHashMap<GVec3, SurfacePoint, std::hash<GVec3>> samples_;  // by key K·x
   std::vector<std::array<int, 4>> triWeights_, quadWeights_;
   int sampleScale_ = 1;  // K
+  StableHashMap<GVec3, SurfacePoint, std::hash<GVec3>> grid_;     // by key G·x
+  StableHashMap<Key, char, KeyHash> gridVerdicts_;                 // gridAdmissible() per slice and placed panel
+  std::vector<std::array<int, 4>> gridTriWeights_, gridQuadWeights_;  // grid points off the cost grid
+  const std::vector<std::vector<float>>* gaps_ = nullptr;          // [strut][placement], lattice length
   StableHashMap<Key, PanelFit, KeyHash> costs_;
   StableHashMap<Key, Admissible, KeyHash> admissible_;
   StableHashMap<Key, double, KeyHash> edgeBounds_;
-  std::vector<std::array<double, 4>> filters_;  // filter parameters of each admissible_ slice
+  std::vector<std::array<double, 5>> filters_;  // filter parameters of each admissible_ slice
   long projections_ = 0, costEvaluations_ = 0;
   bool halfSpace_ = false;
   // Guards the maps and counters while concurrent_ (both kinds of map keep references to their

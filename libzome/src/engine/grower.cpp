@@ -190,6 +190,7 @@ bool Grower::placeInitialFrom(const InitialCandidates& candidates, const Initial
       const PanelFit f = cache_->fit(origin, r.strut, r.placement);
       if (!panelAdmissible(f, options_)) continue;
       const double c = score(r.strut, r.placement, f.cost);
+      if (!(c < best) || !cache_->gridAdmissible(origin, r.strut, r.placement, options_)) continue;
       if (c < best) {  // strict: ties keep the first (strut id, placement index) order
         best = c;
         pick = &r;

@@ -338,7 +338,7 @@ public:
           break;
         }
         Collision hit;
-        const PruneReason r = validate(c, lv.place(c.placement), k, lv.anchorNormal, wantCandidates_ ? &hit : nullptr);
+        const PruneReason r = validateAll(c, lv, k, wantCandidates_ ? &hit : nullptr);
         if (r != PruneReason::None) {
           emit(0, lv.strut, c, c.cost, c.cost, r, hit.kind == Collision::Kind::None ? nullptr : &hit);
         } else {
@@ -718,7 +718,7 @@ private:
       }
       const double partial = sum_ + c.cost;
       Collision hit;
-      const PruneReason r = validate(c, pl, k, lv.anchorNormal, wantCandidates_ ? &hit : nullptr);
+      const PruneReason r = validateAll(c, lv, k, wantCandidates_ ? &hit : nullptr);
       if (r != PruneReason::None) {
         emit(depth, lv.strut, c, c.cost, partial, r, hit.kind == Collision::Kind::None ? nullptr : &hit);
         continue;
@@ -729,6 +729,16 @@ private:
       apply(c, pl, k, lv.strut, id);
       if (wantCandidates_) pathIds_.pop_back();
     }
+  }
+
+  // The checks before recursing into a candidate: the exact ones of validate(), then the panel's
+  // finer distance grid (SurfaceCache::gridAdmissible: projections, so only for the candidates
+  // the branch and bound reaches).
+  PruneReason validateAll(const Candidate& c, const Level& lv, int k, Collision* hit) {
+    const PruneReason r = validate(c, lv.place(c.placement), k, lv.anchorNormal, hit);
+    if (r != PruneReason::None) return r;
+    return cache_.gridAdmissible(c.positions[0], lv.strut, c.placement, opt_) ? PruneReason::None
+                                                                              : PruneReason::Distance;
   }
 
   // anchorNormal: the surface normal at π(anchor) in lattice axes (the same for the whole level).

@@ -91,6 +91,8 @@ const Row kRows[] = {
      "boundary rule: largest distance of a new node to the surface", nullptr, true},
     {ZOME_GROW(maxPanelDistance), K::Double, 0, kInf, true, nullptr, "b0",
      "boundary rule: largest distance of a panel's cost samples to the surface", nullptr, true},
+    {ZOME_GROW(maxPanelGridDistance), K::Double, 0, kInf, true, nullptr, "b0",
+     "boundary rule: largest distance of a point of a panel's 4-per-edge grid to the surface", nullptr, true},
     {ZOME_GROW(rimOverhang), K::Double, 0, kInf, false, nullptr, "b0",
      "boundary rule: how far the model may overhang the rim of the surface", nullptr, true},
     {ZOME_GROW(maxRepairs), K::Int, 0, kInf, false, nullptr, "repairs", "deadlock repairs allowed in one run", nullptr,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <shared_mutex>
 
@@ -14,6 +15,77 @@
 
 namespace zome {
 
+// Locks for the concurrent phase: empty (no-op) locks while one thread uses the cache.
+namespace {
+std::shared_lock<std::shared_mutex> readLock(std::shared_mutex& m, bool on) {
+  return on ? std::shared_lock<std::shared_mutex>(m) : std::shared_lock<std::shared_mutex>();
+}
+std::unique_lock<std::shared_mutex> writeLock(std::shared_mutex& m, bool on) {
+  return on ? std::unique_lock<std::shared_mutex>(m) : std::unique_lock<std::shared_mutex>();
+}
+}  // namespace
+
+
+namespace {
+
+// Weights (scaled to integers summing to n²) of the regular grid with n steps per edge, as
+// panelSamples() places them (cost.hpp), without the corners; with `skipEvery` > 0 also without
+// the points of the grid with skipEvery steps per edge (n a multiple of it).
+std::vector<std::array<int, 4>> gridWeights(int corners, int n, int skipEvery) {
+  std::vector<std::array<int, 4>> out;
+  auto onCoarse = [&](int i, int j) {
+    return skipEvery > 0 && (i * skipEvery) % n == 0 && (j * skipEvery) % n == 0;
+  };
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) {
+      if (corners == 3 && i + j > n) continue;
+      if (onCoarse(i, j)) continue;
+      const std::array<int, 4> w = corners == 3 ? std::array<int, 4>{n * i, n * j, n * (n - i - j), 0}
+                                                : std::array<int, 4>{(n - i) * (n - j), i * (n - j), i * j, (n - i) * j};
+      if (std::max({w[0], w[1], w[2], w[3]}) < n * n) out.push_back(w);  // not a corner
+    }
+  return out;
+}
+
+// Per placement (of every strut), the farthest a point of the kPanelGridSamples grid lies from
+// the nearest point of the k-per-edge cost grid (corners included), in lattice length: the
+// Lipschitz bound of gridAdmissible(). Built once per k for the process.
+const std::vector<std::vector<float>>& placementGaps(int k) {
+  static std::mutex mutex;
+  static std::map<int, std::vector<std::vector<float>>> byK;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = byK.find(k);
+  if (it != byK.end()) return it->second;
+  const PanelTable& table = PanelTable::instance();
+  const int n = kPanelGridSamples;
+  std::vector<std::vector<float>> gaps(kNumDirections * kNumLengths);
+  for (int s = 0; s < (int)gaps.size(); ++s) {
+    const std::vector<Placement>& places = table.placements(Strut::fromId(s));
+    gaps[s].resize(places.size());
+    for (size_t p = 0; p < places.size(); ++p) {
+      const Placement& pl = places[p];
+      auto point = [&](const std::array<int, 4>& w, int sum) {
+        Eigen::Vector3d x = Eigen::Vector3d::Zero();
+        for (int c = 0; c < pl.corners; ++c) x += (double)w[c] * pl.offset[c].toDouble();
+        return Eigen::Vector3d(x / sum);
+      };
+      std::vector<Eigen::Vector3d> coarse;
+      for (int c = 0; c < pl.corners; ++c) coarse.push_back(pl.offset[c].toDouble());
+      for (const auto& w : gridWeights(pl.corners, k, 0)) coarse.push_back(point(w, k * k));
+      double gap = 0;
+      for (const auto& w : gridWeights(pl.corners, n, n % k == 0 ? k : 0)) {
+        const Eigen::Vector3d x = point(w, n * n);
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const Eigen::Vector3d& c : coarse) nearest = std::min(nearest, (x - c).norm());
+        gap = std::max(gap, nearest);
+      }
+      gaps[s][p] = (float)(gap * (1 + 1e-6)) ;  // rounded up: a bound, not an estimate
+    }
+  }
+  return byK.emplace(k, std::move(gaps)).first->second;
+}
+
+}  // namespace
 
 SurfaceCache::SurfaceCache(const SurfaceQuery& surface, const Transform& transform, double b0World,
                            const CostOptions& cost)
@@ -32,17 +104,99 @@ SurfaceCache::SurfaceCache(const SurfaceQuery& surface, const Transform& transfo
     for (int j = 0; i + j <= k; ++j) add(triWeights_, {k * i, k * j, k * (k - i - j), 0});
   for (int i = 0; i <= k; ++i)
     for (int j = 0; j <= k; ++j) add(quadWeights_, {(k - i) * (k - j), i * (k - j), i * j, (k - i) * j});
+  // The finer grid of the distance rule: only its points off the cost grid are projected (the
+  // others are cost samples already).
+  const int n = kPanelGridSamples;
+  gridTriWeights_ = gridWeights(3, n, n % k == 0 ? k : 0);
+  gridQuadWeights_ = gridWeights(4, n, n % k == 0 ? k : 0);
+  gaps_ = &placementGaps(k);
 }
 
-// Locks for the concurrent phase: empty (no-op) locks while one thread uses the cache.
-namespace {
-std::shared_lock<std::shared_mutex> readLock(std::shared_mutex& m, bool on) {
-  return on ? std::shared_lock<std::shared_mutex>(m) : std::shared_lock<std::shared_mutex>();
+bool SurfaceCache::gridAdmissible(const GVec3& anchor, int strut, int placement, const GrowOptions& opt) {
+  const double limit = opt.maxPanelGridDistance * opt.b0World;
+  const PanelFit f = fit(anchor, strut, placement);
+  if (kPanelGridSamples % costOptions_.samplesPerEdge == 0 && f.maxDistance > limit) return false;  // cost samples are grid points
+  if (f.maxDistance + (double)(*gaps_)[strut][placement] * transform_.scale <= limit) return true;
+  const Key key{anchor, (filterSlice(opt) * kNumDirections * kNumLengths + strut) * 4096 + placement};
+  {
+    const auto lock = readLock(mutex_, concurrent_);
+    if (const char* ok = gridVerdicts_.find(key)) return *ok;
+  }
+  // Per grid point the same bound with its own nearest cost samples: d(x) <= d(c) + |x − c| for
+  // every cost sample c. Only the points whose bound exceeds the limit are projected.
+  const Placement& pl = PanelTable::instance().placements(Strut::fromId(strut))[placement];
+  std::vector<std::pair<Eigen::Vector3d, double>> coarse;  // world point, its distance to S
+  for (int j = 0; j < pl.corners; ++j) {
+    const GVec3 c = anchor + pl.offset[j];
+    coarse.emplace_back(world(c), (at(c).point - world(c)).norm());
+  }
+  std::vector<GVec3> keys;
+  sampleKeys(anchor, strut, placement, keys);
+  {
+    const double inv = 1.0 / sampleScale_;
+    const auto lock = readLock(mutex_, concurrent_);
+    for (const GVec3& k : keys) {
+      const Eigen::Vector3d x = transform_.apply(Eigen::Vector3d(k.toDouble() * inv));
+      coarse.emplace_back(x, (samples_.find(k)->point - x).norm());
+    }
+  }
+  gridKeys(anchor, strut, placement, keys);
+  const double inv = 1.0 / (kPanelGridSamples * kPanelGridSamples);
+  std::vector<GVec3> doubtful;
+  for (const GVec3& k : keys) {
+    const Eigen::Vector3d x = transform_.apply(Eigen::Vector3d(k.toDouble() * inv));
+    double bound = std::numeric_limits<double>::infinity();
+    for (const auto& c : coarse) bound = std::min(bound, c.second + (x - c.first).norm());
+    if (bound > limit) doubtful.push_back(k);
+  }
+  projectGrid(doubtful);
+  const bool ok = gridDistance(doubtful) <= limit;
+  const auto lock = writeLock(mutex_, concurrent_);
+  gridVerdicts_.emplace(key, (char)ok);
+  return ok;
 }
-std::unique_lock<std::shared_mutex> writeLock(std::shared_mutex& m, bool on) {
-  return on ? std::unique_lock<std::shared_mutex>(m) : std::unique_lock<std::shared_mutex>();
+
+void SurfaceCache::gridKeys(const GVec3& anchor, int strut, int placement, std::vector<GVec3>& keys) const {
+  const Placement& pl = PanelTable::instance().placements(Strut::fromId(strut))[placement];
+  keys.clear();
+  for (const auto& w : pl.corners == 3 ? gridTriWeights_ : gridQuadWeights_) {
+    GVec3 x;
+    for (int i = 0; i < pl.corners; ++i)
+      if (w[i] != 0) x += Golden(w[i], 0) * (anchor + pl.offset[i]);
+    keys.push_back(x);
+  }
 }
-}  // namespace
+
+void SurfaceCache::projectGrid(const std::vector<GVec3>& keys) {
+  std::vector<GVec3> missing;
+  {
+    const auto lock = readLock(mutex_, concurrent_);
+    for (const GVec3& k : keys)
+      if (!grid_.contains(k)) missing.push_back(k);
+  }
+  if (missing.empty()) return;
+  std::sort(missing.begin(), missing.end());
+  missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
+  std::vector<SurfacePoint> out(missing.size());
+  const long n = (long)missing.size();
+  const double inv = 1.0 / (kPanelGridSamples * kPanelGridSamples);
+  detail::parallelFor(n, !concurrent_, [&](long i) {
+    out[i] = surface_.project(transform_.apply(Eigen::Vector3d(missing[i].toDouble() * inv)));
+  });
+  const auto lock = writeLock(mutex_, concurrent_);
+  for (long i = 0; i < n; ++i)
+    if (grid_.emplace(missing[i], out[i]).second) ++projections_;
+}
+
+double SurfaceCache::gridDistance(const std::vector<GVec3>& keys) {
+  const double inv = 1.0 / (kPanelGridSamples * kPanelGridSamples);
+  double d = 0;
+  const auto lock = readLock(mutex_, concurrent_);
+  for (const GVec3& k : keys)
+    d = std::max(d, (grid_.find(k)->point - transform_.apply(Eigen::Vector3d(k.toDouble() * inv))).norm());
+  return d;
+}
+
 
 const SurfacePoint& SurfaceCache::at(const GVec3& p) {
   {
@@ -170,6 +324,7 @@ void SurfaceCache::prefetchCosts(const std::vector<CostRequest>& requests) {
   std::vector<PanelFit> fits(missing.size());
   for (size_t i = 0; i < missing.size(); ++i)
     fits[i] = fitFromSamples(missing[i].anchor, missing[i].strut, missing[i].placement, keys[i]);
+
   const auto lock = writeLock(mutex_, concurrent_);
   for (size_t i = 0; i < missing.size(); ++i)
     if (costs_.emplace(Key{missing[i].anchor, missing[i].strut * 4096 + missing[i].placement}, fits[i]).second)
@@ -178,8 +333,10 @@ void SurfaceCache::prefetchCosts(const std::vector<CostRequest>& requests) {
 
 int SurfaceCache::filterSlice(const GrowOptions& opt) {
   // The verdicts depend on the filter parameters too (callers may pass other options): one cache
-  // slice per distinct (maxTiltDeg, maxNodeDistance, rimOverhang, maxPanelDistance).
-  const std::array<double, 4> filter{opt.maxTiltDeg, opt.maxNodeDistance, opt.rimOverhang, opt.maxPanelDistance};
+  // slice per distinct (maxTiltDeg, maxNodeDistance, rimOverhang, maxPanelDistance,
+  // maxPanelGridDistance).
+  const std::array<double, 5> filter{opt.maxTiltDeg, opt.maxNodeDistance, opt.rimOverhang, opt.maxPanelDistance,
+                                     opt.maxPanelGridDistance};
   {
     const auto lock = readLock(mutex_, concurrent_);
     const auto it = std::find(filters_.begin(), filters_.end(), filter);
