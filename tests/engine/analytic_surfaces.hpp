@@ -36,29 +36,22 @@ private:
 /// its cost samples on both sides: the test surface of the finer distance grid.
 class SlottedPlane : public SurfaceQuery {
 public:
-  SlottedPlane(double radius, double x0, double width) : R_(radius), x0_(x0), w_(width) {}
+  SlottedPlane(double radius, double x0, double width) : disk_(radius), R_(radius), x0_(x0), w_(width) {}
   SurfacePoint project(const Eigen::Vector3d& x) const override {
-    SurfacePoint s;
-    Eigen::Vector2d q(x.x(), x.y());
-    const double r = q.norm();
-    if (r > R_) {
-      q *= R_ / r;
-      s.onBoundary = true;
-    }
-    const double off = q.x() - x0_;
+    SurfacePoint s = disk_.project(x);
+    const double off = s.point.x() - x0_;
     if (std::abs(off) < w_ / 2) {
-      q.x() = x0_ + (off < 0 ? -w_ / 2 : w_ / 2);
+      s.point.x() = x0_ + (off < 0 ? -w_ / 2 : w_ / 2);
       s.onBoundary = true;
+      s.field = std::min(1.0, s.point.norm() / R_);
+      s.distance = (x - s.point).norm();
     }
-    s.point = Eigen::Vector3d(q.x(), q.y(), 0);
-    s.normal = Eigen::Vector3d::UnitZ();
-    s.field = std::min(1.0, q.norm() / R_);
-    s.rimDistance = std::min(R_ - q.norm(), std::abs(q.x() - x0_) - w_ / 2);
-    s.distance = (x - s.point).norm();
+    s.rimDistance = std::min(s.rimDistance, std::abs(s.point.x() - x0_) - w_ / 2);
     return s;
   }
 
 private:
+  PlaneDisk disk_;
   double R_, x0_, w_;
 };
 

@@ -116,14 +116,19 @@ private:
   void sampleKeys(const GVec3& anchor, int strut, int placement, std::vector<GVec3>& keys) const;
   PanelFit fitFromSamples(const GVec3& anchor, int strut, int placement, const std::vector<GVec3>& keys);
   // The finer grid of gridAdmissible(): the keys G·x (G = kPanelGridSamples²) of a placement's
-  // grid points that are not cost samples, their projections, and their largest distance.
+  // grid points that are not cost samples, and the largest distance of projected ones.
   void gridKeys(const GVec3& anchor, int strut, int placement, std::vector<GVec3>& keys) const;
-  void projectGrid(const std::vector<GVec3>& keys);
   double gridDistance(const std::vector<GVec3>& keys);
   // The panel's energy terms of its corners (lattice nodes, projected with at()), as
   // fitFromSamples() adds them first.
   PanelEnergy cornerTerms(const GVec3& anchor, const Placement& pl);
   void projectSamples(const std::vector<GVec3>& keys);
+  // The keys Σ w_i c_i of a placement's corners c_i under each weight row.
+  static void weightedKeys(const GVec3& anchor, const Placement& pl, const std::vector<std::array<int, 4>>& weights,
+                           std::vector<GVec3>& keys);
+  // Projects the keys (points key / scale) missing from `into` in parallel and stores them.
+  void projectKeys(StableHashMap<GVec3, SurfacePoint, std::hash<GVec3>>& into, const std::vector<GVec3>& keys,
+                   int scale);
 
   const SurfaceQuery& surface_;
   Transform transform_;

@@ -149,7 +149,7 @@ bool SurfaceCache::gridAdmissible(const GVec3& anchor, int strut, int placement,
     for (const auto& c : coarse) bound = std::min(bound, c.second + (x - c.first).norm());
     if (bound > limit) doubtful.push_back(k);
   }
-  projectGrid(doubtful);
+  projectKeys(grid_, doubtful, kPanelGridSamples * kPanelGridSamples);
   const bool ok = gridDistance(doubtful) <= limit;
   const auto lock = writeLock(mutex_, concurrent_);
   gridVerdicts_.emplace(key, (char)ok);
@@ -158,34 +158,7 @@ bool SurfaceCache::gridAdmissible(const GVec3& anchor, int strut, int placement,
 
 void SurfaceCache::gridKeys(const GVec3& anchor, int strut, int placement, std::vector<GVec3>& keys) const {
   const Placement& pl = PanelTable::instance().placements(Strut::fromId(strut))[placement];
-  keys.clear();
-  for (const auto& w : pl.corners == 3 ? gridTriWeights_ : gridQuadWeights_) {
-    GVec3 x;
-    for (int i = 0; i < pl.corners; ++i)
-      if (w[i] != 0) x += Golden(w[i], 0) * (anchor + pl.offset[i]);
-    keys.push_back(x);
-  }
-}
-
-void SurfaceCache::projectGrid(const std::vector<GVec3>& keys) {
-  std::vector<GVec3> missing;
-  {
-    const auto lock = readLock(mutex_, concurrent_);
-    for (const GVec3& k : keys)
-      if (!grid_.contains(k)) missing.push_back(k);
-  }
-  if (missing.empty()) return;
-  std::sort(missing.begin(), missing.end());
-  missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
-  std::vector<SurfacePoint> out(missing.size());
-  const long n = (long)missing.size();
-  const double inv = 1.0 / (kPanelGridSamples * kPanelGridSamples);
-  detail::parallelFor(n, !concurrent_, [&](long i) {
-    out[i] = surface_.project(transform_.apply(Eigen::Vector3d(missing[i].toDouble() * inv)));
-  });
-  const auto lock = writeLock(mutex_, concurrent_);
-  for (long i = 0; i < n; ++i)
-    if (grid_.emplace(missing[i], out[i]).second) ++projections_;
+  weightedKeys(anchor, pl, pl.corners == 3 ? gridTriWeights_ : gridQuadWeights_, keys);
 }
 
 double SurfaceCache::gridDistance(const std::vector<GVec3>& keys) {
@@ -228,9 +201,8 @@ void SurfaceCache::prefetch(const std::vector<GVec3>& points) {
     if (points_.emplace(missing[i], out[i]).second) ++projections_;
 }
 
-void SurfaceCache::sampleKeys(const GVec3& anchor, int strut, int placement, std::vector<GVec3>& keys) const {
-  const Placement& pl = PanelTable::instance().placements(Strut::fromId(strut))[placement];
-  const auto& weights = pl.corners == 3 ? triWeights_ : quadWeights_;
+void SurfaceCache::weightedKeys(const GVec3& anchor, const Placement& pl, const std::vector<std::array<int, 4>>& weights,
+                                std::vector<GVec3>& keys) {
   keys.clear();
   for (const auto& w : weights) {
     GVec3 k;
@@ -240,26 +212,34 @@ void SurfaceCache::sampleKeys(const GVec3& anchor, int strut, int placement, std
   }
 }
 
-void SurfaceCache::projectSamples(const std::vector<GVec3>& keys) {
+void SurfaceCache::sampleKeys(const GVec3& anchor, int strut, int placement, std::vector<GVec3>& keys) const {
+  const Placement& pl = PanelTable::instance().placements(Strut::fromId(strut))[placement];
+  weightedKeys(anchor, pl, pl.corners == 3 ? triWeights_ : quadWeights_, keys);
+}
+
+void SurfaceCache::projectKeys(StableHashMap<GVec3, SurfacePoint, std::hash<GVec3>>& into, const std::vector<GVec3>& keys,
+                               int scale) {
   std::vector<GVec3> missing;
   {
     const auto lock = readLock(mutex_, concurrent_);
     for (const GVec3& k : keys)
-      if (!samples_.contains(k)) missing.push_back(k);
+      if (!into.contains(k)) missing.push_back(k);
   }
   if (missing.empty()) return;
   std::sort(missing.begin(), missing.end());
   missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
   std::vector<SurfacePoint> out(missing.size());
   const long n = (long)missing.size();
-  const double inv = 1.0 / sampleScale_;
+  const double inv = 1.0 / scale;
   detail::parallelFor(n, !concurrent_, [&](long i) {
     out[i] = surface_.project(transform_.apply(Eigen::Vector3d(missing[i].toDouble() * inv)));
   });
   const auto lock = writeLock(mutex_, concurrent_);
   for (long i = 0; i < n; ++i)
-    if (samples_.emplace(missing[i], out[i]).second) ++projections_;
+    if (into.emplace(missing[i], out[i]).second) ++projections_;
 }
+
+void SurfaceCache::projectSamples(const std::vector<GVec3>& keys) { projectKeys(samples_, keys, sampleScale_); }
 
 PanelEnergy SurfaceCache::cornerTerms(const GVec3& anchor, const Placement& pl) {
   std::array<Eigen::Vector3d, 4> c;
