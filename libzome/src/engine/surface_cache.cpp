@@ -49,7 +49,8 @@ std::vector<std::array<int, 4>> gridWeights(int corners, int n, int skipEvery) {
 
 // Per placement (of every strut), the farthest a point of the kPanelGridSamples grid lies from
 // the nearest point of the k-per-edge cost grid (corners included), in lattice length: the
-// Lipschitz bound of gridAdmissible(). Built once per k for the process.
+// Lipschitz bound of gridAdmissible(). Built once per k for the process; the gap depends on the
+// panel's shape only (both grids are symmetric in the corners), so it is computed once per shape.
 const std::vector<std::vector<float>>& placementGaps(int k) {
   static std::mutex mutex;
   static std::map<int, std::vector<std::vector<float>>> byK;
@@ -58,28 +59,38 @@ const std::vector<std::vector<float>>& placementGaps(int k) {
   if (it != byK.end()) return it->second;
   const PanelTable& table = PanelTable::instance();
   const int n = kPanelGridSamples;
+  std::vector<std::array<int, 4>> coarseWeights[5], fineWeights[5];
+  for (int corners : {3, 4}) {
+    coarseWeights[corners] = gridWeights(corners, k, 0);
+    fineWeights[corners] = gridWeights(corners, n, n % k == 0 ? k : 0);
+  }
+  std::vector<float> byShape(table.shapeCount(), -1.0f);
   std::vector<std::vector<float>> gaps(kNumDirections * kNumLengths);
   for (int s = 0; s < (int)gaps.size(); ++s) {
     const std::vector<Placement>& places = table.placements(Strut::fromId(s));
     gaps[s].resize(places.size());
     for (size_t p = 0; p < places.size(); ++p) {
       const Placement& pl = places[p];
-      auto point = [&](const std::array<int, 4>& w, int sum) {
-        Eigen::Vector3d x = Eigen::Vector3d::Zero();
-        for (int c = 0; c < pl.corners; ++c) x += (double)w[c] * pl.offset[c].toDouble();
-        return Eigen::Vector3d(x / sum);
-      };
-      std::vector<Eigen::Vector3d> coarse;
-      for (int c = 0; c < pl.corners; ++c) coarse.push_back(pl.offset[c].toDouble());
-      for (const auto& w : gridWeights(pl.corners, k, 0)) coarse.push_back(point(w, k * k));
-      double gap = 0;
-      for (const auto& w : gridWeights(pl.corners, n, n % k == 0 ? k : 0)) {
-        const Eigen::Vector3d x = point(w, n * n);
-        double nearest = std::numeric_limits<double>::infinity();
-        for (const Eigen::Vector3d& c : coarse) nearest = std::min(nearest, (x - c).norm());
-        gap = std::max(gap, nearest);
+      float& known = byShape[pl.shape];
+      if (known < 0) {
+        auto point = [&](const std::array<int, 4>& w, int sum) {
+          Eigen::Vector3d x = Eigen::Vector3d::Zero();
+          for (int c = 0; c < pl.corners; ++c) x += (double)w[c] * pl.offset[c].toDouble();
+          return Eigen::Vector3d(x / sum);
+        };
+        std::vector<Eigen::Vector3d> coarse;
+        for (int c = 0; c < pl.corners; ++c) coarse.push_back(pl.offset[c].toDouble());
+        for (const auto& w : coarseWeights[pl.corners]) coarse.push_back(point(w, k * k));
+        double gap = 0;
+        for (const auto& w : fineWeights[pl.corners]) {
+          const Eigen::Vector3d x = point(w, n * n);
+          double nearest = std::numeric_limits<double>::infinity();
+          for (const Eigen::Vector3d& c : coarse) nearest = std::min(nearest, (x - c).norm());
+          gap = std::max(gap, nearest);
+        }
+        known = (float)(gap * (1 + 1e-6));  // rounded up (also over congruent shapes): a bound
       }
-      gaps[s][p] = (float)(gap * (1 + 1e-6)) ;  // rounded up: a bound, not an estimate
+      gaps[s][p] = known;
     }
   }
   return byK.emplace(k, std::move(gaps)).first->second;
