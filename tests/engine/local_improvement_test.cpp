@@ -2,6 +2,7 @@
 // improvement"): off by default, it keeps a change only where the model gets better by the
 // grower's own figures (recomputed here independently with panelCost), a change it does not keep
 // leaves the model exactly as it was, and the result does not depend on the number of threads.
+#include <limits>
 #include <set>
 #include <string>
 
@@ -150,4 +151,36 @@ TEST(LocalImprovement, AResumedRunImprovesToTheSameModel) {
   resumed.replay(log.copy());
   resumed.run();
   EXPECT_EQ(io::modelToText(resumed.model()), io::modelToText(whole.model()));
+}
+
+namespace {
+// Asks to cancel from its `after`-th question on (counting every cancelRequested() call).
+struct CancelAfter : Observer {
+  long asked = 0, after = -1;
+  bool cancelRequested() override { return after >= 0 && ++asked > after; }
+};
+}  // namespace
+
+// A cancel during an attempt stops the run there: the attempt is undone (the growth's model
+// stays, as the last kept state) and the run says why it stopped.
+TEST(LocalImprovement, ACancelDuringAnAttemptUndoesItAndStops) {
+  test::SphericalCap cap(8.0, 0.9);
+  GrowOptions o = narrow();
+  CancelAfter counting;  // never cancels: counts the questions of the growth alone
+  counting.after = std::numeric_limits<long>::max();
+  Grower plain(cap, o, &counting);
+  plain.run();
+  o.improveRounds = 1;
+  CancelAfter cancel;
+  // The growth's questions, the first attempt's level check and its first step pass; the
+  // question after its second step cancels (an observer that is silenced during the attempts
+  // would be asked only at the next level's check, after the whole attempt).
+  cancel.after = counting.asked + 2;
+  Grower improved(cap, o, &cancel);
+  improved.run();
+  EXPECT_EQ(improved.stats().stopReason, StopReason::Cancelled);
+  EXPECT_EQ(cancel.asked, counting.asked + 3);
+  EXPECT_EQ(improved.stats().improvement.attempts, 1);
+  EXPECT_EQ(improved.stats().improvement.kept, 0);
+  EXPECT_EQ(geometry(improved.model()), geometry(plain.model()));
 }

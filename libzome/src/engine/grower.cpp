@@ -190,11 +190,10 @@ bool Grower::placeInitialFrom(const InitialCandidates& candidates, const Initial
       const PanelFit f = cache_->fit(origin, r.strut, r.placement);
       if (!panelAdmissible(f, options_)) continue;
       const double c = score(r.strut, r.placement, f.cost);
+      // strict: ties keep the first (strut id, placement index) order; the grid only for a new best
       if (!(c < best) || !cache_->gridAdmissible(origin, r.strut, r.placement, options_)) continue;
-      if (c < best) {  // strict: ties keep the first (strut id, placement index) order
-        best = c;
-        pick = &r;
-      }
+      best = c;
+      pick = &r;
     }
     stats_.candidates += (long)req.size();
     if (!pick) continue;
@@ -593,16 +592,18 @@ void Grower::replay(const std::vector<StepRecord>& steps) {
   replay_ = nullptr;
 }
 
+StopReason Grower::interruption(const RunLimits& limits, Observer* observer, double t0) {
+  if ((limits.cancel && limits.cancel->load()) || (observer && observer->cancelRequested())) return StopReason::Cancelled;
+  if (limits.timeLimitSeconds > 0 && now() - t0 >= limits.timeLimitSeconds) return StopReason::TimeLimit;
+  return StopReason::Running;
+}
+
 void Grower::run(const RunLimits& limits) {
   const double t0 = now();
   stats_.stopReason = StopReason::Running;
   while (true) {
-    if ((limits.cancel && limits.cancel->load()) || (observer_ && observer_->cancelRequested())) {
-      stats_.stopReason = StopReason::Cancelled;
-      break;
-    }
-    if (limits.timeLimitSeconds > 0 && now() - t0 >= limits.timeLimitSeconds) {
-      stats_.stopReason = StopReason::TimeLimit;
+    if (const StopReason why = interruption(limits, observer_, t0); why != StopReason::Running) {
+      stats_.stopReason = why;
       break;
     }
     if (limits.maxSteps > 0 && stats_.steps >= limits.maxSteps) {
@@ -615,10 +616,8 @@ void Grower::run(const RunLimits& limits) {
       // of mirror nodes a deletion must not touch).
       if (options_.improveRounds > 0 && !improved_ && !options_.symmetric) {
         improved_ = true;
-        if (!LocalImprovement::run(*this, limits, t0))
-          stats_.stopReason = limits.timeLimitSeconds > 0 && now() - t0 >= limits.timeLimitSeconds
-                                  ? StopReason::TimeLimit
-                                  : StopReason::Cancelled;
+        if (const StopReason why = LocalImprovement::run(*this, limits, t0); why != StopReason::Running)
+          stats_.stopReason = why;
       }
       break;
     }

@@ -7,6 +7,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "zome/geometry.hpp"
 #include "zome/panels.hpp"
 #include "zome/repair.hpp"
 #include "zome/surface_cache.hpp"
@@ -48,14 +49,6 @@ PanelFit fitOf(const FrontMesh& Z, int p, SurfaceCache& cache) {
   throw std::logic_error("local improvement: a panel of the model is no placement of the panel table");
 }
 
-double areaOf(const FrontMesh& Z, int p) {
-  const std::vector<GVec3> q = Z.corners(p);
-  Eigen::Vector3d twice = Eigen::Vector3d::Zero();
-  for (size_t i = 1; i + 1 < q.size(); ++i)
-    twice += (q[i].toDouble() - q[0].toDouble()).cross(q[i + 1].toDouble() - q[0].toDouble());
-  return 0.5 * twice.norm();
-}
-
 struct Place {
   std::vector<GVec3> nodes;  // positions: node ids change when an earlier change is kept
 };
@@ -76,7 +69,7 @@ ModelScore LocalImprovement::score(Grower& g) {
     const PanelFit f = fitOf(Z, p, *g.cache_);
     s.cost += f.cost;
     s.maxDistance = std::max(s.maxDistance, f.maxDistance / g.options_.b0World);
-    s.area += areaOf(Z, p);
+    s.area += 0.5 * polygonNormal(Z.corners(p)).toDouble().norm();
   }
   for (int v : Z.frontLoop())
     if (!g.atModelEnd({v})) ++s.holes;
@@ -167,7 +160,7 @@ struct LocalImprovement::Snapshot {
 };
 
 bool LocalImprovement::attempt(Grower& g, const std::vector<GVec3>& centres, double radius, int maxPanels,
-                               const std::function<bool()>& limited, bool& stopped) {
+                               const std::function<StopReason()>& interruption, StopReason& stopped) {
   const std::vector<RemovedPanel> removed = peelAround(g.Z_, centres, radius, maxPanels);
   if (removed.empty()) return false;
   auto reopen = [&](const GVec3& x) {
@@ -196,43 +189,42 @@ bool LocalImprovement::attempt(Grower& g, const std::vector<GVec3>& centres, dou
   const long maxSteps = 50 + 20 * (long)removed.size();
   for (long s = 0; s < maxSteps; ++s) {
     if (!g.step()) return true;
-    if (limited()) {
-      stopped = true;
-      return false;
-    }
+    if ((stopped = interruption()) != StopReason::Running) return false;
   }
   return false;
 }
 
-bool LocalImprovement::run(Grower& g, const RunLimits& limits, double t0) {
+StopReason LocalImprovement::run(Grower& g, const RunLimits& limits, double t0) {
   GrowStats::Improvement& im = g.stats_.improvement;
   const double started = now();
   ModelScore current = score(g);
   im.holesBefore = im.holesAfter = current.holes;
   im.costBefore = im.costAfter = current.cost;
   im.maxDistanceBefore = im.maxDistanceAfter = current.maxDistance;
-  const std::function<bool()> limited = [&] {
-    return (limits.cancel && limits.cancel->load()) || (g.observer_ && g.observer_->cancelRequested()) ||
-           (limits.timeLimitSeconds > 0 && now() - t0 >= limits.timeLimitSeconds);
-  };
   // An attempt runs silently and unrecorded: observers see only what is kept (the final model),
-  // and a checkpoint holds the growth, which a resume replays before improving again.
+  // and a checkpoint holds the growth, which a resume replays before improving again. The
+  // observer may still cancel.
   Observer* const observer = g.observer_;
   StepLog* const log = g.log_;
-  bool stopped = false;
-  for (int round = 0; round < g.options_.improveRounds && !stopped; ++round) {
+  const std::function<StopReason()> interruption = [&] { return Grower::interruption(limits, observer, t0); };
+  StopReason stopped = StopReason::Running;
+  // The worst places of the current model. A change not kept restores the model exactly, so
+  // they are recomputed only after a kept one (ids and costs move).
+  auto placesNow = [&] {
+    std::vector<std::pair<double, int>> costly;
+    for (int p = 0; p < g.Z_.panelCount(); ++p)
+      if (g.Z_.panel(p).alive) costly.emplace_back(-fitOf(g.Z_, p, *g.cache_).cost, p);
+    std::sort(costly.begin(), costly.end());
+    const std::vector<int> loop = g.Z_.frontLoop();
+    std::vector<char> hole(loop.size());
+    for (size_t i = 0; i < loop.size(); ++i) hole[i] = !g.atModelEnd({loop[i]});
+    return worstPlaces(g.Z_, loop, hole, costly);
+  };
+  for (int round = 0; round < g.options_.improveRounds && stopped == StopReason::Running; ++round) {
     std::set<std::vector<GVec3>> tried;
     int keptThisRound = 0;
-    while (!stopped) {
-      // The places, recomputed after every kept change (ids and costs move).
-      std::vector<std::pair<double, int>> costly;
-      for (int p = 0; p < g.Z_.panelCount(); ++p)
-        if (g.Z_.panel(p).alive) costly.emplace_back(-fitOf(g.Z_, p, *g.cache_).cost, p);
-      std::sort(costly.begin(), costly.end());
-      const std::vector<int> loop = g.Z_.frontLoop();
-      std::vector<char> hole(loop.size());
-      for (size_t i = 0; i < loop.size(); ++i) hole[i] = !g.atModelEnd({loop[i]});
-      const std::vector<Place> places = worstPlaces(g.Z_, loop, hole, costly);
+    std::vector<Place> places = placesNow();
+    while (stopped == StopReason::Running) {
       const Place* place = nullptr;
       for (const Place& p : places)
         if (!tried.count(p.nodes)) {
@@ -248,17 +240,15 @@ bool LocalImprovement::run(Grower& g, const RunLimits& limits, double t0) {
       if (!(around > 0)) around = Lattice::instance().longestStrut();
       // The ladder of §3.6's repair: 1×, 2×, … the longest strut, a bite of
       // kRepairPanelsPerLevel panels per level; the first level that makes the model better stays.
-      for (int level = 1; level <= g.options_.improveLevels; ++level) {
-        if (limited()) {
-          stopped = true;
-          break;
-        }
+      bool kept = false;
+      for (int level = 1; level <= g.options_.improveLevels && !kept; ++level) {
+        if ((stopped = interruption()) != StopReason::Running) break;
         const Snapshot before(g);
         ++im.attempts;
         g.observer_ = nullptr;
         g.log_ = nullptr;
         const bool complete =
-            attempt(g, place->nodes, level * around, kRepairPanelsPerLevel * level, limited, stopped);
+            attempt(g, place->nodes, level * around, kRepairPanelsPerLevel * level, interruption, stopped);
         g.observer_ = observer;
         g.log_ = log;
         const ModelScore after = complete ? score(g) : current;
@@ -267,11 +257,13 @@ bool LocalImprovement::run(Grower& g, const RunLimits& limits, double t0) {
           g.stats_.finishedInterior = std::max(0, before.stats.finishedInterior + after.holes - current.holes);
           current = after;
           ++keptThisRound;
-          break;
+          kept = true;
+        } else {
+          before.restore(g);
+          if (stopped != StopReason::Running) break;
         }
-        before.restore(g);
-        if (stopped) break;
       }
+      if (kept) places = placesNow();
     }
     if (keptThisRound == 0) break;  // the regrowth is deterministic: another round would repeat this one
   }
@@ -279,7 +271,7 @@ bool LocalImprovement::run(Grower& g, const RunLimits& limits, double t0) {
   im.costAfter = current.cost;
   im.maxDistanceAfter = current.maxDistance;
   im.seconds += now() - started;
-  return !stopped;
+  return stopped;
 }
 
 }  // namespace zome

@@ -30,19 +30,19 @@ struct ModelScore {
 class LocalImprovement {
 public:
   /// Runs g.options().improveRounds rounds on a grower whose growth is done, within `limits`
-  /// (measured from `t0`). Fills g.stats_.improvement. Returns false if a limit stopped it (the
-  /// model is then the last kept state).
-  static bool run(Grower& g, const RunLimits& limits, double t0);
+  /// (measured from `t0`). Fills g.stats_.improvement. Returns the limit that stopped it
+  /// (Cancelled, TimeLimit; the model is then the last kept state) or Running if none did.
+  static StopReason run(Grower& g, const RunLimits& limits, double t0);
   /// The score of g's current model.
   static ModelScore score(Grower& g);
 
 private:
   struct Snapshot;
   // Peels up to maxPanels panels within `radius` of `centres`, reopens the front around and
-  // regrows. True if the regrowth ended (the model is then complete again); `stopped` tells a
-  // limit.
+  // regrows. True if the regrowth ended (the model is then complete again); `stopped` receives
+  // the limit that cut it (interruption(), Grower::interruption's verdict).
   static bool attempt(Grower& g, const std::vector<GVec3>& centres, double radius, int maxPanels,
-                      const std::function<bool()>& limited, bool& stopped);
+                      const std::function<StopReason()>& interruption, StopReason& stopped);
 };
 
 }  // namespace zome

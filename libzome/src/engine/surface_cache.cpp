@@ -23,14 +23,12 @@ std::shared_lock<std::shared_mutex> readLock(std::shared_mutex& m, bool on) {
 std::unique_lock<std::shared_mutex> writeLock(std::shared_mutex& m, bool on) {
   return on ? std::unique_lock<std::shared_mutex>(m) : std::unique_lock<std::shared_mutex>();
 }
-}  // namespace
-
-
-namespace {
 
 // Weights (scaled to integers summing to n²) of the regular grid with n steps per edge, as
-// panelSamples() places them (cost.hpp), without the corners; with `skipEvery` > 0 also without
-// the points of the grid with skipEvery steps per edge (n a multiple of it).
+// panelSamples() places them (cost.hpp), without the corners: a triangle's (i/n, j/n,
+// 1 − i/n − j/n) becomes n·(i, j, n − i − j), a quad's bilinear ((1−s)(1−t), s(1−t), st, (1−s)t)
+// with s = i/n, t = j/n becomes ((n−i)(n−j), i(n−j), ij, (n−i)j). With `skipEvery` > 0 also
+// without the points of the grid with skipEvery steps per edge (n a multiple of it).
 std::vector<std::array<int, 4>> gridWeights(int corners, int n, int skipEvery) {
   std::vector<std::array<int, 4>> out;
   auto onCoarse = [&](int i, int j) {
@@ -102,19 +100,12 @@ SurfaceCache::SurfaceCache(const SurfaceQuery& surface, const Transform& transfo
                            const CostOptions& cost)
     : surface_(surface), transform_(transform), b0World_(b0World), costOptions_(cost) {
   costOptions_.validate();
-  // Sample weights of panelSamples() (cost.hpp), scaled by K = k² to integers: a triangle's
-  // (i/k, j/k, 1 − i/k − j/k) becomes k·(i, j, k − i − j), a quad's bilinear ((1−s)(1−t), s(1−t),
-  // st, (1−s)t) with s = i/k, t = j/k becomes ((k−i)(k−j), i(k−j), ij, (k−i)j).
+  // Sample weights of panelSamples() (cost.hpp), scaled by K = k² to integers (gridWeights). The
+  // corners themselves (one weight K) are lattice nodes: they are looked up with at() instead.
   const int k = costOptions_.samplesPerEdge;
   sampleScale_ = k * k;
-  // The corners themselves (one weight K) are lattice nodes: they are looked up with at() instead.
-  auto add = [&](std::vector<std::array<int, 4>>& to, const std::array<int, 4>& w) {
-    if (std::max({w[0], w[1], w[2], w[3]}) < sampleScale_) to.push_back(w);
-  };
-  for (int i = 0; i <= k; ++i)
-    for (int j = 0; i + j <= k; ++j) add(triWeights_, {k * i, k * j, k * (k - i - j), 0});
-  for (int i = 0; i <= k; ++i)
-    for (int j = 0; j <= k; ++j) add(quadWeights_, {(k - i) * (k - j), i * (k - j), i * j, (k - i) * j});
+  triWeights_ = gridWeights(3, k, 0);
+  quadWeights_ = gridWeights(4, k, 0);
   // The finer grid of the distance rule: only its points off the cost grid are projected (the
   // others are cost samples already).
   const int n = kPanelGridSamples;
@@ -139,7 +130,8 @@ bool SurfaceCache::gridAdmissible(const GVec3& anchor, int strut, int placement,
   std::vector<std::pair<Eigen::Vector3d, double>> coarse;  // world point, its distance to S
   for (int j = 0; j < pl.corners; ++j) {
     const GVec3 c = anchor + pl.offset[j];
-    coarse.emplace_back(world(c), (at(c).point - world(c)).norm());
+    const Eigen::Vector3d x = world(c);
+    coarse.emplace_back(x, (at(c).point - x).norm());
   }
   std::vector<GVec3> keys;
   sampleKeys(anchor, strut, placement, keys);
