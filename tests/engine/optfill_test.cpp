@@ -105,6 +105,55 @@ TEST(OptFillExact, BranchAndBoundFindsTheExhaustiveOptimumOnTheBunnyHead) {
   compareWithExhaustive("bunny_head_disk.obj", 60, 16, 2, 5, 3);
 }
 
+// firstFillBudget only limits a search that has found no fill yet: a search it does not stop is
+// the search of the full budget (same fill, same count), and one it stops ends within a wave of
+// the limit (a wave has at most 4 subtrees, each stops at it), counted as a budget hit. Checked
+// on every front segment of a coarse growth.
+TEST(OptFillBudget, TheFirstFillBudgetStopsOnlyASearchThatHasFoundNothing) {
+  const TriMesh input = readSurface(meshPath("bunny_head_disk.obj"));
+  RationalizeOptions ro;
+  ro.faces = 300;
+  Session session(input, ro);
+  GrowOptions o;
+  o.b0World = session.b0World();
+  o.start = session.startPoint();
+  Grower g(session.surface(), o);
+  for (int i = 0; i < 80; ++i) ASSERT_TRUE(g.step());
+  CostOptions co;
+  co.alpha = o.alpha;
+  co.samplesPerEdge = o.costSamples;
+  SurfaceCache cache(session.surface(), g.transform(), o.b0World, co);
+  GrowOptions full = o, tight = o;
+  full.firstFillBudget = full.fillBudget;
+  tight.firstFillBudget = 20;  // below the table's minimum, so that a coarse growth has such fills
+  int same = 0, stopped = 0, lost = 0;
+  std::set<std::vector<int>> seen;
+  for (int v : g.state().frontLoop()) {
+    const std::vector<int> seg = g.segmentFor(v);
+    if (!seen.insert(seg).second) continue;
+    const FillResult a = optFill(g.state(), seg, cache, full);
+    const FillResult b = optFill(g.state(), seg, cache, tight);
+    if (!b.budgetExhausted) {
+      ++same;
+      ASSERT_EQ(b.found, a.found) << "segment at node " << v;
+      EXPECT_EQ(b.examined, a.examined) << "segment at node " << v;
+      if (!a.found) continue;
+      EXPECT_EQ(b.cost, a.cost) << "segment at node " << v;
+      EXPECT_EQ(panelSet(b), panelSet(a)) << "segment at node " << v;
+    } else {
+      ++stopped;
+      EXPECT_GT(b.examined, 20) << "segment at node " << v;
+      EXPECT_LE(b.examined, 4 * 21) << "segment at node " << v;
+      EXPECT_LT(b.examined, a.examined) << "segment at node " << v;
+      if (a.found && !b.found) ++lost;  // its first fill lies beyond the limit
+    }
+  }
+  std::cout << "[ info ] " << same << " segments searched as with the full budget, " << stopped << " stopped ("
+            << lost << " of them fillable with the full budget)\n";
+  EXPECT_GE(same, 10);
+  EXPECT_GE(stopped, 1);
+}
+
 TEST(OptFillParallel, OneTryGivesTheSameModelFileWhateverTheThreadCount) {
   // The first level's subtrees run on two threads; the waves and their merge order are fixed.
   const TriMesh input = readSurface(meshPath("nefertiti_disk.off"));

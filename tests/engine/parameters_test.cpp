@@ -51,7 +51,7 @@ TEST(Parameters, NamesAreUniqueAndDescribed) {
   EXPECT_EQ(findParameter("nosuch"), nullptr);
   EXPECT_THROW(parameter("nosuch"), OptionsError);
   // Every GrowOptions number the old set() knew is in the table, with the run-level ones.
-  for (const char* n : {"alpha", "costSamples", "maxDepth", "maxBranching", "fillBudget", "maxTiltDeg", "maxNodeDistance",
+  for (const char* n : {"alpha", "costSamples", "maxDepth", "maxBranching", "fillBudget", "firstFillBudget", "maxTiltDeg", "maxNodeDistance",
                         "rimOverhang", "maxRepairs", "maxRepairLevel", "maxAttemptsPerNode", "maxPanels", "threads",
                         "faces", "scale", "heightMetres", "widthMetres", "tries", "timeLimitSeconds"})
     EXPECT_NE(findParameter(n), nullptr) << n;

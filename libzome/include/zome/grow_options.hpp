@@ -47,6 +47,13 @@ struct GrowOptions {
   /// Default 60000: a safety net for the worst case, reached by few fills (counted in
   /// GrowStats::budgetExhausted; docs/engine.md has the figures).
   long fillBudget = 60000;
+  /// Candidate panels examined per fill while no complete fill has been found, >= 100: past it
+  /// the search gives up (a deadlock of kind "budget"). Default 15000: where a fill exists the
+  /// search finds a first one within a few candidates (median 3, 99th percentile 1000-2700 on
+  /// the shared disks); the fills that exhaust it are nearly all segments without any fill,
+  /// whose full 60000 were a third of the growth time on the slowest rows (docs/engine.md,
+  /// "Safety nets"). At most fillBudget.
+  long firstFillBudget = 15000;
   /// A panel whose normal is tilted more than this (degrees) against the surface normal at the
   /// active node is not tried. (0, 180]. Default 75 (50 halves the cost evaluations but loses
   /// coverage on steep parts, e.g. 77 % instead of 100 % on three_peaks_disk at 60 faces).

@@ -55,6 +55,7 @@ struct FillResult {
   double rawCost = 0;                                     ///< Σ cost
   std::vector<PlannedPanel> panels;
   long candidates = 0;                                    ///< candidates examined
+  long examined = 0;  ///< candidates examined in full (what fillBudget and firstFillBudget count)
   std::array<long, kNumPruneReasons> pruned{};
   /// Candidates counted in `pruned` (as cost or budget) without being examined one by one.
   std::array<long, kNumCutReasons> cuts{};

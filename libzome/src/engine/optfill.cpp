@@ -292,7 +292,10 @@ public:
       : cx_(cx), Z_(cx.Z), cache_(cx.cache), opt_(cx.opt), obs_(cx.obs), wantCandidates_(cx.wantCandidates),
         step_(cx.step), chain_(cx.chain), fresh_(cx.fresh), fillEdges_(cx.edges) {
     freshOwner_.assign(fresh_.size(), -1);
-    hardLimit_ = opt_.fillBudget;  // also without any fill found: a safety net, not a search strategy
+    // Safety nets, not a search strategy: fillBudget for the whole search, firstFillBudget while
+    // no complete fill is known (the exhaustive reference search has neither).
+    hardLimit_ = opt_.fillBudget;
+    firstLimit_ = std::min(opt_.firstFillBudget, opt_.fillBudget);
     // One Level per depth, reused by every node of the tree at that depth (recursion at depth d
     // only touches levels_[d + 1 …], so a level's reference stays valid while its loop runs).
     levels_.resize((size_t)std::max(opt_.maxDepth, 1));
@@ -389,6 +392,7 @@ public:
     // Nothing could start the fill: no first-level candidate was valid, and none was left
     // unexamined because the rest of the fill could not fit in maxDepth (that is an exhausted search).
     result_.noFirstPanel = !result_.found && branches_ == 0 && !rootCut;
+    result_.examined = expensive_;
     return std::move(result_);
   }
 
@@ -436,7 +440,9 @@ private:
   // One more candidate examined in full: false (and counted) once the budget is spent.
   bool spend() {
     ++expensive_;
-    if (expensive_ > hardLimit_ || (expensive_ > opt_.fillBudget && (best_ < kInf || cx_.exhaustive))) {
+    const bool spent = cx_.exhaustive ? expensive_ > opt_.fillBudget
+                                      : expensive_ > (best_ < kInf ? hardLimit_ : firstLimit_);
+    if (spent) {
       stop_ = true;
       result_.budgetExhausted = true;
       cut(CutReason::Budget, PruneReason::Budget, 1);
@@ -942,7 +948,7 @@ private:
   double sum_ = 0;
   double best_ = kInf;  // cost of the best complete fill known to this search (pruning bound)
   double reportedBest_ = kInf;  // with a candidate observer: the best of every fill reached so far
-  long expensive_ = 0, hardLimit_ = 0;
+  long expensive_ = 0, hardLimit_ = 0, firstLimit_ = 0;
   int branches_ = 0;    // valid first-level candidates (run)
   bool stop_ = false;
   FillResult result_;

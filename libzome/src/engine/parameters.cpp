@@ -85,6 +85,8 @@ const Row kRows[] = {
      "safety net: valid candidate panels recursed into per level of a fill (the search is exact below it)", nullptr, true},
     {ZOME_GROW(fillBudget), K::Int, 100, kInf, false, nullptr, "candidates",
      "safety net: candidate panels examined per fill before the best fill found is taken", nullptr, true},
+    {ZOME_GROW(firstFillBudget), K::Int, 100, kInf, false, nullptr, "candidates",
+     "safety net: candidate panels examined per fill before a search that has found no fill gives up", nullptr, true},
     {ZOME_GROW(maxTiltDeg), K::Double, 0, 180, true, nullptr, "degrees",
      "largest tilt of a panel's normal against the surface normal at the active node", nullptr, true},
     {ZOME_GROW(maxNodeDistance), K::Double, 0, kInf, true, nullptr, "b0",

@@ -291,9 +291,11 @@ TEST(StudioWindow, ClickPicksTheVertexUnderThePixelThenShortcutsGrowPauseStepRes
   std::printf("[gui] seed %d at (%.1f, %.1f); paused at %d panels, %d Step presses -> %d panels; after Ctrl+R "
               "%d frames in %.0f ms\n",
               seed, seedPixel.x(), seedPixel.y(), heldPanels, stepsPressed, steppedPanels, framesAfterResume, resumedMs);
-  // 120 faces: the resumed growth lasts long enough (about half a second here) to measure its
-  // refresh rate over several frames.
-  EXPECT_GT(resumedMs, 300) << "too short a growth to measure the refresh rate";
+  // 120 faces: the resumed growth lasts long enough to measure its refresh rate over a few frames
+  // (0.25 s, 3-4 frames, on the faster machine of 2026-12-23; 0.5 s before). More faces crowd the
+  // picture, so that the strut-pixel check below no longer holds.
+  EXPECT_GT(resumedMs, 150) << "too short a growth to measure the refresh rate";
+  EXPECT_GE(framesAfterResume, 2) << "too few frames to measure the refresh rate";
   if (resumedMs > 0) {
     EXPECT_GE(framesAfterResume * 1000.0 / resumedMs, 10.0) << "the live view refreshes >= 10 Hz";
   }
