@@ -293,7 +293,7 @@ public:
         step_(cx.step), chain_(cx.chain), fresh_(cx.fresh), fillEdges_(cx.edges) {
     freshOwner_.assign(fresh_.size(), -1);
     // Safety nets, not a search strategy: fillBudget for the whole search, firstFillBudget while
-    // no complete fill is known (the exhaustive reference search has neither).
+    // no complete fill is known (the exhaustive reference search counts fillBudget only).
     hardLimit_ = opt_.fillBudget;
     firstLimit_ = std::min(opt_.firstFillBudget, opt_.fillBudget);
     // One Level per depth, reused by every node of the tree at that depth (recursion at depth d
