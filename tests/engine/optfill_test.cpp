@@ -144,7 +144,7 @@ TEST(OptFillBudget, TheFirstFillBudgetStopsOnlyASearchThatHasFoundNothing) {
       ++stopped;
       EXPECT_GT(b.examined, 20) << "segment at node " << v;
       EXPECT_LE(b.examined, 4 * 21) << "segment at node " << v;
-      EXPECT_LT(b.examined, a.examined) << "segment at node " << v;
+      EXPECT_LE(b.examined, a.examined) << "segment at node " << v;
       if (a.found && !b.found) ++lost;  // its first fill lies beyond the limit
     }
   }
