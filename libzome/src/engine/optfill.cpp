@@ -292,10 +292,6 @@ public:
       : cx_(cx), Z_(cx.Z), cache_(cx.cache), opt_(cx.opt), obs_(cx.obs), wantCandidates_(cx.wantCandidates),
         step_(cx.step), chain_(cx.chain), fresh_(cx.fresh), fillEdges_(cx.edges) {
     freshOwner_.assign(fresh_.size(), -1);
-    // Safety nets, not a search strategy: fillBudget for the whole search, firstFillBudget while
-    // no complete fill is known (the exhaustive reference search counts fillBudget only).
-    hardLimit_ = opt_.fillBudget;
-    firstLimit_ = std::min(opt_.firstFillBudget, opt_.fillBudget);
     // One Level per depth, reused by every node of the tree at that depth (recursion at depth d
     // only touches levels_[d + 1 …], so a level's reference stays valid while its loop runs).
     levels_.resize((size_t)std::max(opt_.maxDepth, 1));
@@ -437,12 +433,15 @@ private:
     }
   }
 
-  // One more candidate examined in full: false (and counted) once the budget is spent.
+  // One more candidate examined in full: false (and counted) once the budget is spent. Safety
+  // nets, not a search strategy: fillBudget for the whole search, firstFillBudget (at most
+  // fillBudget) while no complete fill is known; the exhaustive reference search counts
+  // fillBudget only.
   bool spend() {
     ++expensive_;
-    const bool spent = cx_.exhaustive ? expensive_ > opt_.fillBudget
-                                      : expensive_ > (best_ < kInf ? hardLimit_ : firstLimit_);
-    if (spent) {
+    const long limit = best_ < kInf || cx_.exhaustive ? opt_.fillBudget
+                                                      : std::min(opt_.firstFillBudget, opt_.fillBudget);
+    if (expensive_ > limit) {
       stop_ = true;
       result_.budgetExhausted = true;
       cut(CutReason::Budget, PruneReason::Budget, 1);
@@ -948,7 +947,7 @@ private:
   double sum_ = 0;
   double best_ = kInf;  // cost of the best complete fill known to this search (pruning bound)
   double reportedBest_ = kInf;  // with a candidate observer: the best of every fill reached so far
-  long expensive_ = 0, hardLimit_ = 0, firstLimit_ = 0;
+  long expensive_ = 0;
   int branches_ = 0;    // valid first-level candidates (run)
   bool stop_ = false;
   FillResult result_;
