@@ -80,6 +80,7 @@ struct RationalizePlugin::Run {
   std::vector<std::unique_ptr<zome::TraceRecorder>> traces;  // one per try when tracing ...
   std::unique_ptr<zome::ObserverFan> fan;                    // ... try 0's beside the bridge
   std::unique_ptr<zome::Growth> growth;
+  zome::RationalizeOptions options;  // what the growth was started with
   long shownVersion = -1;  // the snapshot version the model object shows
   double progress = 0;     // that snapshot's progress estimate (GrowthSnapshot::progress)
   // What the Debugger and Inspector tabs have of this run's trace (of try fedTry).
@@ -545,10 +546,29 @@ void RationalizePlugin::slotPickModeChanged(const std::string& mode) {
 int RationalizePlugin::start(int surfaceId) {
   auto session = prepare(surfaceId);
   if (!session) return -1;
+  const int id = addRun(startRun(surfaceId, session, options_));
+  if (id >= 0) emit scriptInfo(QString("zomerationalize.start(%1)").arg(surfaceId));
+  return id;
+}
+
+int RationalizePlugin::addRun(std::unique_ptr<Run> r) {
+  if (!r) return -1;
+  zome::ZomeModel empty = r->growth->snapshot().model;
+  const int surfaceId = r->surfaceId;
+  const QString surfaceName = PluginFunctions::surface(surfaceId)->name;
+  const int id = PluginFunctions::addZomeModel(std::move(empty), surfaceName + " (Zome)", surfaceId);
+  runs_[id] = std::move(r);
+  currentSurface_ = surfaceId;
+  return id;
+}
+
+std::unique_ptr<RationalizePlugin::Run> RationalizePlugin::startRun(int surfaceId,
+                                                                    std::shared_ptr<zome::Session> session,
+                                                                    zome::RationalizeOptions o) {
   auto r = std::make_unique<Run>();
   r->surfaceId = surfaceId;
   r->session = session;
-  zome::RationalizeOptions o = options_;
+  r->options = o;
   zome::Observer* observer = bridge_;
   if (trace_) {
     for (int k = 0; k < o.tries; ++k) r->traces.push_back(std::make_unique<zome::TraceRecorder>(nullptr, true));
@@ -561,15 +581,9 @@ int RationalizePlugin::start(int surfaceId) {
     r->growth = session->start(o, observer);
   } catch (const std::exception& e) {
     fail(e.what());
-    return -1;
+    return nullptr;
   }
-  zome::ZomeModel empty = r->growth->snapshot().model;
-  const QString surfaceName = PluginFunctions::surface(surfaceId)->name;
-  const int id = PluginFunctions::addZomeModel(std::move(empty), surfaceName + " (Zome)", surfaceId);
-  runs_[id] = std::move(r);
-  currentSurface_ = surfaceId;
-  emit scriptInfo(QString("zomerationalize.start(%1)").arg(surfaceId));
-  return id;
+  return r;
 }
 
 int RationalizePlugin::step(int modelId, int n) {
@@ -589,6 +603,41 @@ int RationalizePlugin::step(int modelId, int n) {
 bool RationalizePlugin::finish(int modelId) {
   Run* r = run(modelId);
   if (!r) return fail(QString("no growth with model id %1").arg(modelId)), false;
+  if (!growLive(modelId)) return false;
+  // `faces` whose count missed: grown once more at the corrected b0, live too, and the closer
+  // count kept (libzome decides, as in `zome rationalize`: faces_correction.hpp).
+  const zome::RationalizeResult& first = r->growth->result();
+  std::shared_ptr<zome::Session> again;
+  std::optional<zome::RationalizeOptions> o;
+  if (zome::facesCorrectionB0(r->options, first, r->session->b0World()) &&
+      runJob("Preparing the surface at the corrected scale",
+             [&](studio::Job&) { again = r->session->facesCorrection(first); }) &&
+      again)
+    o = zome::facesCorrectionOptions(r->options, first);
+  if (std::unique_ptr<Run> second = o ? startRun(r->surfaceId, again, *o) : nullptr) {
+    emit log(LOGINFO, QString("zomerationalize: %1 faces of %2 asked: growing again at b0 = %3")
+                          .arg(first.model.panels.size())
+                          .arg(o->faces > 0 ? o->faces : 500.0)
+                          .arg(again->b0World()));
+    std::unique_ptr<Run> firstRun = std::move(runs_[modelId]);
+    runs_[modelId] = std::move(second);
+    if (growLive(modelId)) {
+      const zome::FacesCorrection c =
+          zome::chooseFacesCorrection(firstRun->options, firstRun->growth->result(), run(modelId)->growth->result());
+      if (c.kept == 0) runs_[modelId] = std::move(firstRun);
+      run(modelId)->growth->addFacesCorrection(c);
+    } else {
+      runs_[modelId] = std::move(firstRun);
+    }
+    run(modelId)->shownVersion = -1;
+  }
+  showResult(modelId);
+  emit scriptInfo(QString("zomerationalize.finish(%1)").arg(modelId));
+  return true;
+}
+
+bool RationalizePlugin::growLive(int modelId) {
+  Run* r = run(modelId);
   zome::Growth* g = r->growth.get();
   live_ = g;
   liveModel_ = modelId;
@@ -604,9 +653,7 @@ bool RationalizePlugin::finish(int modelId) {
   if (studio::ViewerProxy* v = PluginFunctions::viewer()) v->setLiveAnimation(false);
   live_ = nullptr;
   liveModel_ = -1;
-  if (ok && g->finished()) showResult(modelId);
   updateToolbox();
-  emit scriptInfo(QString("zomerationalize.finish(%1)").arg(modelId));
   return ok && g->finished();
 }
 
@@ -734,6 +781,14 @@ void RationalizePlugin::showResult(int modelId) {
           .arg(QString(zome::stopReasonName(res.stats.stopReason)))
           .arg(res.chosenTry)
           .arg(r->growth->tries());
+  if (const auto& c = res.facesCorrection)
+    figures += QString("; %1 faces of %2 at first, grown again at b0 %3 instead of %4: %5 faces, kept the %6")
+                   .arg(c->firstFaces)
+                   .arg(c->targetFaces)
+                   .arg(c->b0, 0, 'g', 4)
+                   .arg(c->firstB0, 0, 'g', 4)
+                   .arg(c->faces)
+                   .arg(c->kept == 1 ? "second" : "first");
   const zome::GrowStats::Improvement& im = res.stats.improvement;
   if (im.attempts > 0)
     figures += QString("; local improvement kept %1 of %2 attempts, holes %3 → %4, panel cost %5 → %6")
@@ -1021,7 +1076,8 @@ int RationalizePlugin::rewindTo(int k) {
   if (live_) return fail("rewind: a growth is running (pause does not do: cancel it first)"), -1;
   const bool wasTracing = trace_;
   trace_ = true;  // the replay feeds the debugger too
-  const int model = start(r->surfaceId);
+  // The debugged growth's own session and options (a faces correction's growth has a session of its own).
+  const int model = addRun(startRun(r->surfaceId, r->session, r->options));
   trace_ = wasTracing;
   if (model < 0) return -1;
   // Step until fill k's record is closed (the next step has begun, or the growth has ended).

@@ -164,6 +164,12 @@ private:
   /// The surface's session at the current scale with its seed applied (prepared on a Job).
   std::shared_ptr<zome::Session> prepare(int surfaceId);
   Run* run(int modelId);
+  // A growth of `session` with options `o`, observed by the bridge (and traced when tracing is on).
+  std::unique_ptr<Run> startRun(int surfaceId, std::shared_ptr<zome::Session> session, zome::RationalizeOptions o);
+  // Grows model `modelId`'s run to its end while the view follows it; false if it did not finish.
+  bool growLive(int modelId);
+  // Shows a started run as a new model object of its surface; returns the object's id (-1 for none).
+  int addRun(std::unique_ptr<Run> r);
   bool runJob(const QString& description, const std::function<void(studio::Job&)>& work);
   void finishUnfinished(const zome::Session* session);
   void refreshLive();

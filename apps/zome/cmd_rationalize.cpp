@@ -97,12 +97,38 @@ void applySettings(const std::string& list, GrowOptions& grow) {
 }
 
 // --trace T.jsonl: one recorder per try, each streaming to its own part file; the chosen try's
-// file becomes T.jsonl (the trace must describe the model that is written), the others go.
+// file becomes T.jsonl (the trace must describe the model that is written), the others go. A
+// faces correction grows a second time: nextGrowth() gives it part files of its own, and the
+// kept growth's chosen try becomes the file.
 class TraceFiles {
 public:
-  TraceFiles(const std::string& path, int tries) : path_(path) {
-    for (int k = 0; k < tries; ++k) {
-      parts_.push_back(path + (tries == 1 ? std::string() : ".try" + std::to_string(k)) + ".part");
+  TraceFiles(const std::string& path, int tries) : path_(path), tries_(tries) { open(); }
+  ~TraceFiles() { discard(); }
+  TraceRecorder* recorder(int k) { return recorders_[recorders_.size() - tries_ + k].get(); }
+  void nextGrowth() {
+    for (size_t i = recorders_.size() - tries_; i < recorders_.size(); ++i) recorders_[i]->flush();
+    ++growth_;
+    open();
+  }
+  /// Keeps the trace of try `chosen` of growth `growth`; throws InputError if a file could not be written.
+  void keep(int growth, int chosen) {
+    const size_t keptIndex = (size_t)growth * tries_ + chosen;
+    for (size_t i = 0; i < files_.size(); ++i) {
+      recorders_[i]->flush();
+      files_[i]->close();
+      if (!*files_[i] && i == keptIndex) throw InputError("--trace: writing " + parts_[i] + " failed (disk full?)");
+    }
+    if (std::rename(parts_[keptIndex].c_str(), path_.c_str()) != 0)
+      throw InputError("--trace: cannot rename " + parts_[keptIndex] + " to " + path_);
+    parts_[keptIndex].clear();
+    discard();
+  }
+
+private:
+  void open() {
+    for (int k = 0; k < tries_; ++k) {
+      parts_.push_back(path_ + (growth_ > 0 ? ".growth" + std::to_string(growth_) : std::string()) +
+                       (tries_ == 1 ? std::string() : ".try" + std::to_string(k)) + ".part");
       files_.push_back(std::make_unique<std::ofstream>(parts_.back(), std::ios::binary | std::ios::trunc));
       if (!*files_.back()) {
         discard();
@@ -111,28 +137,13 @@ public:
       recorders_.push_back(std::make_unique<TraceRecorder>(files_.back().get(), false));
     }
   }
-  ~TraceFiles() { discard(); }
-  TraceRecorder* recorder(int k) { return recorders_[k].get(); }
-  /// Keeps try `chosen`'s trace as the file; throws InputError if a file could not be written.
-  void keep(int chosen) {
-    for (size_t k = 0; k < files_.size(); ++k) {
-      recorders_[k]->flush();
-      files_[k]->close();
-      if (!*files_[k] && (int)k == chosen) throw InputError("--trace: writing " + parts_[k] + " failed (disk full?)");
-    }
-    if (std::rename(parts_[chosen].c_str(), path_.c_str()) != 0)
-      throw InputError("--trace: cannot rename " + parts_[chosen] + " to " + path_);
-    parts_[chosen].clear();
-    discard();
-  }
-
-private:
   void discard() {
     for (const std::string& p : parts_)
       if (!p.empty()) std::remove(p.c_str());
     parts_.clear();
   }
   std::string path_;
+  int tries_ = 1, growth_ = 0;
   std::vector<std::string> parts_;
   std::vector<std::unique_ptr<std::ofstream>> files_;
   std::vector<std::unique_ptr<TraceRecorder>> recorders_;
@@ -283,6 +294,14 @@ int runRationalize(int argc, char** argv) {
     opt.tryObserver = [&trace](int k) -> Observer* { return trace->recorder(k); };
   }
   ObserverFan observers({&progress, trace ? trace->recorder(0) : nullptr});
+  // A faces correction's second growth: its own trace files.
+  std::unique_ptr<ObserverFan> secondObservers;
+  if (trace)
+    opt.onFacesCorrection = [&]() -> Observer* {
+      trace->nextGrowth();
+      secondObservers = std::make_unique<ObserverFan>(std::vector<Observer*>{&progress, trace->recorder(0)});
+      return secondObservers.get();
+    };
   gInterrupted.store(false);
   auto previous = std::signal(SIGINT, onInterrupt);
   RationalizeResult r;
@@ -293,7 +312,7 @@ int runRationalize(int argc, char** argv) {
     throw;
   }
   std::signal(SIGINT, previous);
-  if (trace) trace->keep(r.chosenTry);
+  if (trace) trace->keep(r.facesCorrection ? r.facesCorrection->kept : 0, r.chosenTry);
 
   if (r.model.panels.empty()) {
     error(std::string("no panel was grown (") + stopReasonName(r.stats.stopReason) + "): nothing written");
@@ -327,6 +346,14 @@ int runRationalize(int argc, char** argv) {
                 r.metrics.meanDistance, rep["seconds"].get<double>(),
                 r.stats.stopReason == StopReason::Done ? "" : (std::string(" (stopped: ") + stopReasonName(r.stats.stopReason) + ")").c_str());
   std::cout << line;
+  if (const auto& c = r.facesCorrection) {
+    std::snprintf(line, sizeof line,
+                  "faces: the first growth gave %ld (%+.1f %% of %g), grown again at b0 = %.4g instead of %.4g: %ld "
+                  "faces%s; kept the %s\n",
+                  c->firstFaces, 100.0 * (c->firstFaces / c->targetFaces - 1), c->targetFaces, c->b0, c->firstB0,
+                  c->faces, c->secondFinished ? "" : " (stopped early)", c->kept == 1 ? "second" : "first");
+    std::cout << line;
+  }
   if (opt.grow.improveRounds > 0) {
     const GrowStats::Improvement& im = r.stats.improvement;
     std::snprintf(line, sizeof line,
@@ -355,8 +382,10 @@ int runRationalize(int argc, char** argv) {
   std::cout << "real size: " << io::formatMillimetres(size.widthMm()) << " wide x "
             << io::formatMillimetres(size.heightMm()) << " high x " << io::formatMillimetres(size.depthMm())
             << " deep (ball centres; b0 = " << io::formatMillimetres(size.b0Mm) << ")\n";
-  // A partial model is valid but unfinished: a batch script must be able to tell it from a finished one.
-  return r.stats.stopReason == StopReason::Done ? kOk : kStopped;
+  // A partial model is valid but unfinished: a batch script must be able to tell it from a finished
+  // one. So is a faces correction whose second growth was stopped (a resume would grow it on).
+  const bool cut = r.facesCorrection && !r.facesCorrection->secondFinished;
+  return r.stats.stopReason == StopReason::Done && !cut ? kOk : kStopped;
 }
 
 }  // namespace zome::cli

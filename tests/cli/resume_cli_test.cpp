@@ -34,6 +34,8 @@ nlohmann::json withoutTimings(nlohmann::json r) {
   r.erase("growSeconds");
   r["check"].erase("seconds");
   if (r.contains("facesCalibration")) r["facesCalibration"].erase("seconds");
+  if (r.contains("facesCorrection"))
+    for (const char* k : {"firstSeconds", "secondSeconds"}) r["facesCorrection"].erase(k);
   for (const char* k : {"seconds", "projections", "costEvaluations"}) r["engine"].erase(k);
   return r;
 }
@@ -116,6 +118,32 @@ TEST(ResumeCli, RepairsBeforeAndAfterTheStopAreReproduced) {
   expectSame(full, stoppedAndResumed(kHemisphere, flags, "repair", stop));
   const nlohmann::json ck = readJson(tmp("repair.ckpt"));
   EXPECT_GE(ck["tries"][0]["steps"].size(), (size_t)stop);
+}
+
+TEST(ResumeCli, AStopInTheSecondGrowthOfAFacesCorrectionIsResumedThere) {
+  // --faces 250 gives 229 faces, outside a 1 % tolerance: grown again at a smaller b0, to more
+  // faces and steps. A step limit between the first growth's steps and the second's stops the
+  // second one: its checkpoint is FILE.growth1.
+  const std::string faces = "--faces 250 --tries 1";
+  const std::string flags = faces + " --faces-tolerance 0.01";
+  const Outcome full = uninterrupted(kHemisphere, flags, "second");
+  ASSERT_TRUE(full.report.contains("facesCorrection")) << "--faces 250 hits 250: choose another";
+  ASSERT_EQ(full.report["facesCorrection"]["kept"], "second");
+  const Outcome once = uninterrupted(kHemisphere, faces + " --faces-tolerance 0", "second_once");
+  const long firstSteps = once.report["engine"]["steps"].get<long>();
+  const long secondSteps = full.report["engine"]["steps"].get<long>();
+  ASSERT_GT(secondSteps, firstSteps + 1) << "the second growth is not the longer one: choose another N";
+  const std::string ck = tmp("second.ckpt"), m = tmp("second_resumed.zome.json"), rp = tmp("second_resumed.json");
+  std::remove(ck.c_str());
+  std::remove((ck + ".growth1").c_str());
+  const CliRun a = zome("rationalize " + shared(kHemisphere) + " -o " + q(m) + " --quiet --checkpoint " + q(ck) +
+                        " --max-steps " + std::to_string((firstSteps + secondSteps) / 2) + " " + flags);
+  EXPECT_EQ(a.exitCode, 5) << "a cut second growth is a stopped run\n" << a.out << a.err;
+  EXPECT_TRUE(std::ifstream(ck + ".growth1").good());
+  const CliRun b = zome("rationalize " + shared(kHemisphere) + " -o " + q(m) + " --report " + q(rp) +
+                        " --quiet --resume " + q(ck) + " " + flags);
+  ASSERT_EQ(b.exitCode, 0) << b.out << b.err;
+  expectSame(full, {slurpFile(m), readJson(rp)});
 }
 
 TEST(ResumeCli, ResumingTwiceAndATimeLimitStopAlsoEqualUninterrupted) {

@@ -26,6 +26,7 @@ RationalizeOptions facesRun(double faces) {
   o.faces = faces;
   o.tries = 1;
   o.facesCalibration = kShare;
+  o.facesTolerance = 0;  // the calibration alone, without the second growth of faces_correction.hpp
   return o;
 }
 

@@ -303,7 +303,10 @@ TEST(Session, PausedStepsAndResumedGrowthEqualsOneGo) {
 // `zome rationalize` repairs the file: both grow the same model and report the same repairs.
 TEST(Session, RepairsANonDiskAsTheCliDoes) {
   const TriMesh input = readSurface(meshPath("head_3loops.off"));
-  const RationalizeOptions o = small(60);
+  // One growth on both sides: the CLI's faces correction (a second growth) is the studio's plugin's
+  // to drive, not Session's (tests/engine/faces_correction_test.cpp).
+  RationalizeOptions o = small(60);
+  o.facesTolerance = 0;
   Session s(input, o);
   ASSERT_NE(s.repairs(), nullptr) << "head_3loops.off has three boundary loops";
   EXPECT_FALSE(s.repairs()->prepared.steps.empty());
@@ -317,7 +320,7 @@ TEST(Session, RepairsANonDiskAsTheCliDoes) {
   const std::string dir = std::filesystem::temp_directory_path().string();
   const std::string file = dir + "/session_repaired_cli.zome.json", report = dir + "/session_repaired_cli.json";
   const clitest::CliRun cli = clitest::runZome("rationalize '" + meshPath("head_3loops.off") + "' -o '" + file +
-                                               "' --report '" + report + "' --faces 60 --tries 1 --quiet");
+                                               "' --report '" + report + "' --faces 60 --faces-tolerance 0 --tries 1 --quiet");
   ASSERT_EQ(cli.exitCode, 0) << cli.err;
   EXPECT_EQ(clitest::slurpFile(file), io::modelToText(r.model));
   const nlohmann::json cliReport = nlohmann::json::parse(clitest::slurpFile(report));
@@ -329,7 +332,7 @@ TEST(Session, RepairsANonDiskAsTheCliDoes) {
   EXPECT_EQ(s.seedVertex(), 5);
   const RationalizeResult seeded = s.start(o)->finish();
   const clitest::CliRun cliSeeded = clitest::runZome("rationalize '" + meshPath("head_3loops.off") + "' -o '" + file +
-                                                     "' --faces 60 --tries 1 --seed-vertex 5 --quiet");
+                                                     "' --faces 60 --faces-tolerance 0 --tries 1 --seed-vertex 5 --quiet");
   ASSERT_EQ(cliSeeded.exitCode, 0) << cliSeeded.err;
   EXPECT_EQ(clitest::slurpFile(file), io::modelToText(seeded.model));
 

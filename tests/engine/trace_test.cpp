@@ -215,13 +215,24 @@ TEST(Trace, ObservingChangesNothing) {
   opt.faces = 50;
   opt.tries = 2;
   const RationalizeResult plain = rationalize(mesh, opt);
-  std::vector<std::unique_ptr<TraceRecorder>> traces;
-  for (int k = 0; k < 2; ++k) traces.push_back(std::make_unique<TraceRecorder>());
-  opt.tryObserver = [&](int k) -> Observer* { return traces[k].get(); };
-  const RationalizeResult traced = rationalize(mesh, opt, traces[0].get());
+  // One recorder per try and growth: a faces correction's second growth is traced on its own.
+  std::vector<std::vector<std::unique_ptr<TraceRecorder>>> traces(1);
+  auto newGrowth = [&] {
+    for (int k = 0; k < 2; ++k) traces.back().push_back(std::make_unique<TraceRecorder>());
+    return traces.back()[0].get();
+  };
+  Observer* first = newGrowth();
+  opt.tryObserver = [&](int k) -> Observer* { return traces.back()[k].get(); };
+  opt.onFacesCorrection = [&]() -> Observer* {
+    traces.emplace_back();
+    return newGrowth();
+  };
+  const RationalizeResult traced = rationalize(mesh, opt, first);
   EXPECT_EQ(io::modelToText(traced.model), io::modelToText(plain.model));
   EXPECT_EQ(traced.chosenTry, plain.chosenTry);
-  checkTrace(traces[traced.chosenTry]->records(), traced.model, traced.stats);
+  EXPECT_EQ(traces.size(), plain.facesCorrection ? 2u : 1u);
+  const size_t growth = traced.facesCorrection ? traced.facesCorrection->kept : 0;
+  checkTrace(traces.at(growth)[traced.chosenTry]->records(), traced.model, traced.stats);
 }
 
 TEST(Trace, RepairsAreSubtractedOnAnAnalyticSurface) {

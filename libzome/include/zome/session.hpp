@@ -99,9 +99,17 @@ public:
   std::unique_ptr<Growth> start(const RationalizeOptions& options, Observer* observer = nullptr,
                                 bool liveSnapshot = true);
 
+  /// `faces` only (faces_correction.hpp): the session of the second growth when `first`, a
+  /// finished run of this session, misses N by more than facesTolerance — the same input, options
+  /// and seed, its surface prepared at the corrected b0 — or nullptr when none is due. The caller
+  /// grows it with facesCorrectionOptions() and keeps what chooseFacesCorrection() says
+  /// (rationalize() and the studio do).
+  std::unique_ptr<Session> facesCorrection(const RationalizeResult& first) const;
+
   struct Impl;
 
 private:
+  Session(const Session& first, double b0);  // facesCorrection()
   std::unique_ptr<Impl> impl_;
 };
 
@@ -162,6 +170,9 @@ public:
   int chosenTry() const;
   const RationalizeResult& result() const;
   const nlohmann::json& report() const;
+  /// After finish(): writes the record of a faces correction into the result (the studio keeps
+  /// the growth whose model chooseFacesCorrection() chose, as rationalize() does).
+  void addFacesCorrection(const FacesCorrection& c);
 
   struct Impl;
 

@@ -59,8 +59,17 @@ double tryScore(const ErrorMetrics& m, double interiorShare) {
 RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& options, Observer* observer) {
   Session session(input, options);
   // No snapshots: nobody reads them here, and each costs a copy of the model.
-  std::unique_ptr<Growth> growth = session.start(options, observer, false);
-  return growth->finish();
+  RationalizeResult first = session.start(options, observer, false)->finish();
+  // `faces` whose count missed: once more at the corrected b0, the closer count kept.
+  const std::unique_ptr<Session> again = session.facesCorrection(first);
+  const std::optional<RationalizeOptions> o = again ? facesCorrectionOptions(options, first) : std::nullopt;
+  if (!o) return first;
+  Observer* secondObserver = options.onFacesCorrection ? options.onFacesCorrection() : observer;
+  RationalizeResult second = again->start(*o, secondObserver, false)->finish();
+  const FacesCorrection c = chooseFacesCorrection(options, first, second);
+  RationalizeResult& kept = c.kept == 1 ? second : first;
+  addFacesCorrection(kept, c);
+  return std::move(kept);
 }
 
 }  // namespace zome

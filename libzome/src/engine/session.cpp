@@ -17,6 +17,7 @@
 #include "zome/checkpoint.hpp"
 #include "zome/error.hpp"
 #include "zome/faces_calibration.hpp"
+#include "zome/faces_correction.hpp"
 #include "zome/grower.hpp"
 #include "zome/inspect.hpp"
 #include "zome/io/atomic_file.hpp"
@@ -108,6 +109,19 @@ struct Session::Impl {
   // section-aligned turns of the tries (docs/symmetry.md); recomputed with the seed.
   std::optional<SymmetrySetup> symmetry;
 
+  // The working surface at b0 (its edge length follows b0).
+  void prepareSurface() {
+    SurfaceOptions so;
+    so.targetEdgeLength = b0 / 4;
+    so.allowRemesh = options.allowRemesh;
+    // No projection cache by world point: the engine's SurfaceCache keeps every projection by its
+    // exact lattice key, so that second cache hit 423 of 322 755 queries (bunny head, 500 faces)
+    // and cost a lock, a hash and an insert per projection (it changes speed, never results).
+    so.cacheEntries = 0;
+    surface = std::make_unique<Surface>(mesh(), so);
+    centreVertex = zome::nearestVertex(input, surface->harmonicCentre());  // an ORIGINAL vertex
+  }
+
   void requireIdle() const {
     if (unfinishedGrowths.load() > 0)
       throw OptionsError("a growth of this session is unfinished: finish or delete it before choosing another seed");
@@ -178,15 +192,7 @@ Session::Session(const TriMesh& input, const RationalizeOptions& options) : impl
     m.facesCalibration = calibrateFaces(mesh, m.area, options, m.b0, options.limits.cancel);
     m.b0 = m.facesCalibration->b0;
   }
-  SurfaceOptions so;
-  so.targetEdgeLength = m.b0 / 4;
-  so.allowRemesh = options.allowRemesh;
-  // No projection cache by world point: the engine's SurfaceCache keeps every projection by its
-  // exact lattice key, so that second cache hit 423 of 322 755 queries (bunny head, 500 faces)
-  // and cost a lock, a hash and an insert per projection (it changes speed, never results).
-  so.cacheEntries = 0;
-  m.surface = std::make_unique<Surface>(mesh, so);
-  m.centreVertex = nearestVertex(m.surface->harmonicCentre());
+  m.prepareSurface();
   if (options.seedVertex) {
     if (*options.seedVertex >= (long)input.n_vertices())
       throw OptionsError("seedVertex = " + std::to_string(*options.seedVertex) + " is out of range (the surface has " +
@@ -199,6 +205,30 @@ Session::Session(const TriMesh& input, const RationalizeOptions& options) : impl
   }
   m.applySeed();
   m.prepareSeconds = seconds(t0);
+}
+
+Session::Session(const Session& first, double b0) : impl_(std::make_unique<Impl>()) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Impl& f = *first.impl_;
+  Impl& m = *impl_;
+  m.input = f.input;
+  m.repair = f.repair;
+  m.options = f.options;
+  m.area = f.area;
+  m.b0 = b0;
+  m.facesCalibration = f.facesCalibration;  // how the first growth's b0 was chosen
+  m.prepareSurface();
+  m.seedKind = f.seedKind;
+  m.seedVertex = f.seedVertex;
+  m.seedPoint = f.seedPoint;
+  m.applySeed();
+  m.prepareSeconds = seconds(t0);
+}
+
+std::unique_ptr<Session> Session::facesCorrection(const RationalizeResult& first) const {
+  const std::optional<double> b0 = facesCorrectionB0(impl_->options, first, impl_->b0);
+  if (!b0) return nullptr;
+  return std::unique_ptr<Session>(new Session(*this, *b0));
 }
 
 Session::~Session() = default;
@@ -796,5 +826,9 @@ const RationalizeResult& Growth::result() const {
   return impl_->result;
 }
 const nlohmann::json& Growth::report() const { return result().report; }
+void Growth::addFacesCorrection(const FacesCorrection& c) {
+  if (!impl_->finished) throw OptionsError("the growth is not finished: call finish() first");
+  zome::addFacesCorrection(impl_->result, c);
+}
 
 }  // namespace zome
