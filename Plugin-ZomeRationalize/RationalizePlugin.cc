@@ -611,7 +611,7 @@ bool RationalizePlugin::finish(int modelId) {
   std::optional<zome::RationalizeOptions> o;
   if (zome::facesCorrectionB0(r->options, first, r->session->b0World()) &&
       runJob("Preparing the surface at the corrected scale",
-             [&](studio::Job&) { again = r->session->facesCorrection(first); }) &&
+             [&](studio::Job&) { again = r->session->facesCorrection(first, r->options); }) &&
       again)
     o = zome::facesCorrectionOptions(r->options, first);
   if (std::unique_ptr<Run> second = o ? startRun(r->surfaceId, again, *o) : nullptr) {

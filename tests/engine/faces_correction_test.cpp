@@ -96,11 +96,15 @@ TEST(FacesCorrection, OnlyAFinishedGrowthChosenByFacesIsGrownAgain) {
   const RationalizeResult grown = session.start(o, nullptr, false)->finish();
   ASSERT_NE(facesOf(grown), (long)kFaces);
   EXPECT_TRUE(facesCorrectionB0(o, grown, session.b0World()).has_value());
-  const std::unique_ptr<Session> again = session.facesCorrection(grown);
+  const std::unique_ptr<Session> again = session.facesCorrection(grown, o);
   ASSERT_NE(again, nullptr);
   EXPECT_DOUBLE_EQ(again->b0World(), *facesCorrectionB0(o, grown, session.b0World()));
   EXPECT_EQ(again->startPoint(), session.startPoint());  // the same seed
   EXPECT_EQ(again->area(), session.area());
+  // The run's options decide (a session keeps the tolerance it was prepared with).
+  RationalizeOptions off = o;
+  off.facesTolerance = 0;
+  EXPECT_EQ(session.facesCorrection(grown, off), nullptr);
 
   // Another scale request: the count is what that scale gives.
   RationalizeOptions scale = o;

@@ -100,11 +100,11 @@ public:
                                 bool liveSnapshot = true);
 
   /// `faces` only (faces_correction.hpp): the session of the second growth when `first`, a
-  /// finished run of this session, misses N by more than facesTolerance — the same input, options
-  /// and seed, its surface prepared at the corrected b0 — or nullptr when none is due. The caller
-  /// grows it with facesCorrectionOptions() and keeps what chooseFacesCorrection() says
-  /// (rationalize() and the studio do).
-  std::unique_ptr<Session> facesCorrection(const RationalizeResult& first) const;
+  /// finished run of this session with `options`, misses N by more than options.facesTolerance —
+  /// the same input, options and seed, its surface prepared at the corrected b0 — or nullptr when
+  /// none is due. The caller grows it with facesCorrectionOptions() and keeps what
+  /// chooseFacesCorrection() says (rationalize() and the studio do).
+  std::unique_ptr<Session> facesCorrection(const RationalizeResult& first, const RationalizeOptions& options) const;
 
   struct Impl;
 

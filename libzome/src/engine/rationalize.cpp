@@ -61,7 +61,7 @@ RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& op
   // No snapshots: nobody reads them here, and each costs a copy of the model.
   RationalizeResult first = session.start(options, observer, false)->finish();
   // `faces` whose count missed: once more at the corrected b0, the closer count kept.
-  const std::unique_ptr<Session> again = session.facesCorrection(first);
+  const std::unique_ptr<Session> again = session.facesCorrection(first, options);
   const std::optional<RationalizeOptions> o = again ? facesCorrectionOptions(options, first) : std::nullopt;
   if (!o) return first;
   Observer* secondObserver = options.onFacesCorrection ? options.onFacesCorrection() : observer;

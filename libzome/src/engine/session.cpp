@@ -225,8 +225,10 @@ Session::Session(const Session& first, double b0) : impl_(std::make_unique<Impl>
   m.prepareSeconds = seconds(t0);
 }
 
-std::unique_ptr<Session> Session::facesCorrection(const RationalizeResult& first) const {
-  const std::optional<double> b0 = facesCorrectionB0(impl_->options, first, impl_->b0);
+std::unique_ptr<Session> Session::facesCorrection(const RationalizeResult& first,
+                                                  const RationalizeOptions& options) const {
+  if (!sameScale(options)) throw OptionsError("facesCorrection: the options are not of this session's scale");
+  const std::optional<double> b0 = facesCorrectionB0(options, first, impl_->b0);
   if (!b0) return nullptr;
   return std::unique_ptr<Session>(new Session(*this, *b0));
 }
