@@ -629,7 +629,9 @@ bool RationalizePlugin::finish(int modelId) {
     } else {
       runs_[modelId] = std::move(firstRun);
     }
+    // The kept run shows and feeds the Debugger afresh (the other one's frames and trace were last).
     run(modelId)->shownVersion = -1;
+    run(modelId)->fedTry = -1;
   }
   showResult(modelId);
   emit scriptInfo(QString("zomerationalize.finish(%1)").arg(modelId));

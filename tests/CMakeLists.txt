@@ -61,7 +61,7 @@ if(TARGET zome-studio AND TARGET Plugin-ZomeRationalize)
   add_test(NAME studio.rationalize.debugger
            COMMAND $<TARGET_FILE:zome-studio> -b "${CMAKE_CURRENT_BINARY_DIR}/rationalize_debugger.ofs")
   add_test(NAME studio.rationalize.equality
-           COMMAND sh -c "'$<TARGET_FILE:zome>' rationalize '${ZOME_MESHES}/nefertiti_disk.off' --faces 60 --seed-vertex 11 -o '${OUT}/rationalize_equality_cli.zome.json' --quiet && '$<TARGET_FILE:zome>' rationalize '${ZOME_MESHES}/nefertiti_disk.off' --faces 60 --seed-vertex 11 --improve 1 -o '${OUT}/rationalize_equality_improved_cli.zome.json' --quiet && '$<TARGET_FILE:zome-studio>' -b '${CMAKE_CURRENT_BINARY_DIR}/rationalize_equality.ofs'")
+           COMMAND sh -c "'$<TARGET_FILE:zome>' rationalize '${ZOME_MESHES}/nefertiti_disk.off' --faces 60 --seed-vertex 11 -o '${OUT}/rationalize_equality_cli.zome.json' --quiet && '$<TARGET_FILE:zome>' rationalize '${ZOME_MESHES}/nefertiti_disk.off' --faces 60 --seed-vertex 11 --improve 1 -o '${OUT}/rationalize_equality_improved_cli.zome.json' --quiet && '$<TARGET_FILE:zome>' rationalize '${ZOME_MESHES}/nefertiti_disk.off' --faces 60 --seed-vertex 11 --faces-tolerance 0.01 -o '${OUT}/rationalize_equality_corrected_cli.zome.json' --quiet && '$<TARGET_FILE:zome-studio>' -b '${CMAKE_CURRENT_BINARY_DIR}/rationalize_equality.ofs'")
   # The Inspector lists the repairs of a narrow growth; their number is the CLI's for the same options.
   set(_narrow "maxDepth=4,maxBranching=1,maxNodeDistance=100,rimOverhang=100")
   add_test(NAME studio.rationalize.inspector

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <string>
 
@@ -121,27 +122,28 @@ TEST(ResumeCli, RepairsBeforeAndAfterTheStopAreReproduced) {
 }
 
 TEST(ResumeCli, AStopInTheSecondGrowthOfAFacesCorrectionIsResumedThere) {
-  // --faces 250 gives 229 faces, outside a 1 % tolerance: grown again at a smaller b0, to more
-  // faces and steps. A step limit between the first growth's steps and the second's stops the
-  // second one: its checkpoint is FILE.growth1.
-  const std::string faces = "--faces 250 --tries 1";
-  const std::string flags = faces + " --faces-tolerance 0.01";
-  const Outcome full = uninterrupted(kHemisphere, flags, "second");
-  ASSERT_TRUE(full.report.contains("facesCorrection")) << "--faces 250 hits 250: choose another";
-  ASSERT_EQ(full.report["facesCorrection"]["kept"], "second");
+  // --faces 300 gives about 230 faces on the hemisphere (the law is low on it): grown again at a
+  // smaller b0, to more faces and steps. A step limit between the first growth's steps and the
+  // second's stops the second one: its checkpoint is FILE.growth1.
+  const std::string faces = "--faces 300 --tries 1";
+  const Outcome full = uninterrupted(kHemisphere, faces, "second");
+  ASSERT_TRUE(full.report.contains("facesCorrection")) << "--faces 300 is within 10 %: choose another N";
   const Outcome once = uninterrupted(kHemisphere, faces + " --faces-tolerance 0", "second_once");
+  char b0[64];
+  std::snprintf(b0, sizeof b0, "%.17g", full.report["facesCorrection"]["b0"].get<double>());
+  const Outcome second = uninterrupted(kHemisphere, std::string("--tries 1 --scale ") + b0, "second_alone");
   const long firstSteps = once.report["engine"]["steps"].get<long>();
-  const long secondSteps = full.report["engine"]["steps"].get<long>();
+  const long secondSteps = second.report["engine"]["steps"].get<long>();
   ASSERT_GT(secondSteps, firstSteps + 1) << "the second growth is not the longer one: choose another N";
   const std::string ck = tmp("second.ckpt"), m = tmp("second_resumed.zome.json"), rp = tmp("second_resumed.json");
   std::remove(ck.c_str());
   std::remove((ck + ".growth1").c_str());
   const CliRun a = zome("rationalize " + shared(kHemisphere) + " -o " + q(m) + " --quiet --checkpoint " + q(ck) +
-                        " --max-steps " + std::to_string((firstSteps + secondSteps) / 2) + " " + flags);
+                        " --max-steps " + std::to_string((firstSteps + secondSteps) / 2) + " " + faces);
   EXPECT_EQ(a.exitCode, 5) << "a cut second growth is a stopped run\n" << a.out << a.err;
   EXPECT_TRUE(std::ifstream(ck + ".growth1").good());
   const CliRun b = zome("rationalize " + shared(kHemisphere) + " -o " + q(m) + " --report " + q(rp) +
-                        " --quiet --resume " + q(ck) + " " + flags);
+                        " --quiet --resume " + q(ck) + " " + faces);
   ASSERT_EQ(b.exitCode, 0) << b.out << b.err;
   expectSame(full, {slurpFile(m), readJson(rp)});
 }

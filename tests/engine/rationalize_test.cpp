@@ -31,6 +31,10 @@ TEST_P(DiskSurfaces, GrowsAValidModelCoveringTheSurface) {
   const bool cow = std::string(GetParam()) == "cow_head_disk.obj";
   opt.faces = cow ? 500 : 200;
   opt.tries = 2;  // as `zome rationalize` does by default
+  // At the law's b0: the second growth of a faces correction changes the scale, and with it what
+  // one sheet can cover at 200 faces (the lion head in the sanitizer build: 170 faces and 91.6 %,
+  // then 211 and 89.9 %); it has tests of its own (faces_correction_test.cpp).
+  opt.facesTolerance = 0;
   const RationalizeResult r = rationalize(input, opt);
   const CheckReport check = checkModel(r.model);
   EXPECT_TRUE(check.ok()) << check.toJson().dump();

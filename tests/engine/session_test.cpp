@@ -27,10 +27,14 @@ using test::readDisk;
 namespace {
 
 
+// One growth per run: a Session's growth is one; the second growth of a faces correction is
+// driven by rationalize() and the studio (tests/engine/faces_correction_test.cpp), so the runs
+// compared here (and the CLI's, with --faces-tolerance 0) leave it out.
 RationalizeOptions small(double faces, int tries = 1) {
   RationalizeOptions o;
   o.faces = faces;
   o.tries = tries;
+  o.facesTolerance = 0;
   return o;
 }
 
@@ -141,7 +145,7 @@ TEST(Session, StepwiseGrowthEqualsOneGoAndTheCli) {
   // The CLI writes the same model, byte for byte.
   const std::string file = (std::filesystem::temp_directory_path() / "session_cli.zome.json").string();
   const clitest::CliRun r =
-      clitest::runZome("rationalize '" + meshPath("nefertiti_disk.off") + "' -o '" + file + "' --faces 60 --tries 1 --quiet");
+      clitest::runZome("rationalize '" + meshPath("nefertiti_disk.off") + "' -o '" + file + "' --faces 60 --faces-tolerance 0 --tries 1 --quiet");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(clitest::slurpFile(file), io::modelToText(oneGo.model));
 }
@@ -303,10 +307,7 @@ TEST(Session, PausedStepsAndResumedGrowthEqualsOneGo) {
 // `zome rationalize` repairs the file: both grow the same model and report the same repairs.
 TEST(Session, RepairsANonDiskAsTheCliDoes) {
   const TriMesh input = readSurface(meshPath("head_3loops.off"));
-  // One growth on both sides: the CLI's faces correction (a second growth) is the studio's plugin's
-  // to drive, not Session's (tests/engine/faces_correction_test.cpp).
-  RationalizeOptions o = small(60);
-  o.facesTolerance = 0;
+  const RationalizeOptions o = small(60);
   Session s(input, o);
   ASSERT_NE(s.repairs(), nullptr) << "head_3loops.off has three boundary loops";
   EXPECT_FALSE(s.repairs()->prepared.steps.empty());

@@ -183,6 +183,9 @@ TEST(Trace, AddsUpToTheModelOnARealSurface) {
   RationalizeOptions opt;
   opt.faces = 40;
   opt.tries = 1;
+  // One growth: a faces correction's second growth needs a recorder of its own
+  // (onFacesCorrection, as in ObservingChangesNothing).
+  opt.facesTolerance = 0;
   TraceRecorder trace;
   const RationalizeResult r = rationalize(mesh, opt, &trace);
   checkTrace(trace.records(), r.model, r.stats);
