@@ -617,7 +617,7 @@ bool RationalizePlugin::finish(int modelId) {
   if (std::unique_ptr<Run> second = o ? startRun(r->surfaceId, again, *o) : nullptr) {
     emit log(LOGINFO, QString("zomerationalize: %1 faces of %2 asked: growing again at b0 = %3")
                           .arg(first.model.panels.size())
-                          .arg(o->faces > 0 ? o->faces : 500.0)
+                          .arg(o->targetFaces())
                           .arg(again->b0World()));
     std::unique_ptr<Run> firstRun = std::move(runs_[modelId]);
     runs_[modelId] = std::move(second);

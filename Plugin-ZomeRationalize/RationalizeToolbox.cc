@@ -190,7 +190,7 @@ void RationalizeToolbox::showOptions(const zome::RationalizeOptions& o) {
     else if (auto* d = qobject_cast<QDoubleSpinBox*>(editor)) d->setValue(v);
   }
   int kind = 0;
-  double value = o.faces > 0 ? o.faces : 500;
+  double value = o.targetFaces();
   if (o.scale > 0) kind = 1, value = o.scale;
   else if (o.heightMetres > 0) kind = 2, value = o.heightMetres;
   else if (o.widthMetres > 0) kind = 3, value = o.widthMetres;

@@ -90,6 +90,10 @@ struct RationalizeOptions {
 
   /// Throws OptionsError naming the field, the value and the allowed range (parameters.hpp).
   void validate() const;
+  /// Is b0 chosen by the panel count (no scale, height or width given)?
+  bool scaleFromFaces() const { return !(scale > 0 || heightMetres > 0 || widthMetres > 0); }
+  /// The panel count asked for: `faces`, or 500 when it is not given.
+  double targetFaces() const { return faces > 0 ? faces : 500.0; }
   /// The run-level parameters as written in reports and model files (beside grow.toJson()): the
   /// table's run parameters marked inJson, the seed and the real size when given.
   nlohmann::json toJson() const;

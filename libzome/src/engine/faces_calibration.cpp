@@ -36,7 +36,7 @@ FacesCalibration calibrateFaces(const TriMesh& mesh, double area, const Rational
                                 const std::atomic<bool>* cancel) {
   const auto t0 = std::chrono::steady_clock::now();
   FacesCalibration c;
-  c.targetFaces = options.faces > 0 ? options.faces : 500.0;
+  c.targetFaces = options.targetFaces();
   c.share = options.facesCalibration;
   c.lawB0 = c.b0 = lawB0;
   const long wanted = std::max(kMinCalibrationPanels, (long)std::ceil(options.facesCalibration * c.targetFaces));

@@ -13,8 +13,6 @@ namespace zome {
 
 namespace {
 
-bool scaleFromFaces(const RationalizeOptions& o) { return !(o.scale > 0 || o.heightMetres > 0 || o.widthMetres > 0); }
-double targetFaces(const RationalizeOptions& o) { return o.faces > 0 ? o.faces : 500.0; }
 long facesOf(const RationalizeResult& r) { return (long)r.model.panels.size(); }
 double runSeconds(const RationalizeResult& r) { return r.report.is_object() ? r.report.value("seconds", 0.0) : 0.0; }
 
@@ -33,9 +31,9 @@ nlohmann::json FacesCorrection::toJson(bool withTime) const {
 }
 
 std::optional<double> facesCorrectionB0(const RationalizeOptions& o, const RationalizeResult& first, double b0) {
-  if (!scaleFromFaces(o) || !(o.facesTolerance > 0)) return std::nullopt;
+  if (!o.scaleFromFaces() || !(o.facesTolerance > 0)) return std::nullopt;
   if (first.stats.stopReason != StopReason::Done) return std::nullopt;
-  const double n = targetFaces(o);
+  const double n = o.targetFaces();
   const long faces = facesOf(first);
   if (faces <= 0 || std::abs(faces - n) <= o.facesTolerance * n) return std::nullopt;
   // The count law's exponent: faces ∝ b0^−facesExponent near this scale.
@@ -72,7 +70,7 @@ std::optional<RationalizeOptions> facesCorrectionOptions(const RationalizeOption
 FacesCorrection chooseFacesCorrection(const RationalizeOptions& options, const RationalizeResult& first,
                                       const RationalizeResult& second) {
   FacesCorrection c;
-  c.targetFaces = targetFaces(options);
+  c.targetFaces = options.targetFaces();
   c.tolerance = options.facesTolerance;
   c.firstB0 = first.b0World;
   c.firstFaces = facesOf(first);

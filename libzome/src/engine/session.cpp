@@ -67,14 +67,13 @@ double resolveB0(const TriMesh& input, double area, const RationalizeOptions& o)
                        (axis == 1 ? "Y (for a real height)" : "X (for a real width)"));
     return io::b0WorldForPhysicalSize(extent, axis == 1 ? o.heightMetres : o.widthMetres);
   }
-  const double faces = o.faces > 0 ? o.faces : 500.0;
+  const double faces = o.targetFaces();
   // faces ≈ facesScale · (√area / b0)^facesExponent (measured on the shared disks, docs/engine.md).
   return std::sqrt(area) * std::pow(o.facesScale / faces, 1.0 / o.facesExponent);
 }
 
 // Is b0 chosen by the panel count law (and corrected by a calibration growth)?
-bool scaleFromFaces(const RationalizeOptions& o) { return !(o.scale > 0 || o.heightMetres > 0 || o.widthMetres > 0); }
-bool calibrated(const RationalizeOptions& o) { return scaleFromFaces(o) && o.facesCalibration > 0; }
+bool calibrated(const RationalizeOptions& o) { return o.scaleFromFaces() && o.facesCalibration > 0; }
 
 // The engine parameters a calibration growth depends on (all that change a model, and the rotation).
 nlohmann::json calibrationEngine(const GrowOptions& g) {
