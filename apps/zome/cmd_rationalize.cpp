@@ -49,11 +49,22 @@ public:
     if (quiet_) return;
     progress(e);
     if (tty_ && shown_) std::cerr << "\n";
-    if (reason != "done") std::cerr << "zome: growth stopped early (" << reason << "): writing the partial model\n";
+    if (reason == "done") return;
+    if (second_)
+      std::cerr << "zome: the faces correction's second growth stopped early (" << reason
+                << "): keeping the first model\n";
+    else
+      std::cerr << "zome: growth stopped early (" << reason << "): writing the partial model\n";
+  }
+  /// What follows is the second growth of a faces correction.
+  void secondGrowth() {
+    second_ = true;
+    last_ = -1e9;
   }
 
 private:
   bool quiet_, tty_;
+  bool second_ = false;
   bool shown_ = false;
   double last_ = -1e9;
 };
@@ -294,14 +305,15 @@ int runRationalize(int argc, char** argv) {
     opt.tryObserver = [&trace](int k) -> Observer* { return trace->recorder(k); };
   }
   ObserverFan observers({&progress, trace ? trace->recorder(0) : nullptr});
-  // A faces correction's second growth: its own trace files.
+  // A faces correction's second growth: its own trace files; the progress line says which growth.
   std::unique_ptr<ObserverFan> secondObservers;
-  if (trace)
-    opt.onFacesCorrection = [&]() -> Observer* {
-      trace->nextGrowth();
-      secondObservers = std::make_unique<ObserverFan>(std::vector<Observer*>{&progress, trace->recorder(0)});
-      return secondObservers.get();
-    };
+  opt.onFacesCorrection = [&]() -> Observer* {
+    progress.secondGrowth();
+    if (!trace) return &observers;
+    trace->nextGrowth();
+    secondObservers = std::make_unique<ObserverFan>(std::vector<Observer*>{&progress, trace->recorder(0)});
+    return secondObservers.get();
+  };
   gInterrupted.store(false);
   auto previous = std::signal(SIGINT, onInterrupt);
   RationalizeResult r;
