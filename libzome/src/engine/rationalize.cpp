@@ -57,11 +57,12 @@ double tryScore(const ErrorMetrics& m, double interiorShare) {
 }
 
 RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& options, Observer* observer) {
-  Session session(input, options);
+  auto session = std::make_unique<Session>(input, options);
   // No snapshots: nobody reads them here, and each costs a copy of the model.
-  RationalizeResult first = session.start(options, observer, false)->finish();
+  RationalizeResult first = session->start(options, observer, false)->finish();
   // `faces` whose count missed: once more at the corrected b0, the closer count kept.
-  const std::unique_ptr<Session> again = session.facesCorrection(first, options);
+  const std::unique_ptr<Session> again = session->facesCorrection(first, options);
+  session.reset();  // the second growth has a surface of its own: the peak memory stays one session's
   const std::optional<RationalizeOptions> o = again ? facesCorrectionOptions(options, first) : std::nullopt;
   if (!o) return first;
   Observer* secondObserver = options.onFacesCorrection ? options.onFacesCorrection() : observer;
