@@ -178,3 +178,25 @@ TEST(RationalizeCli, TraceLeavesTheModelByteIdentical) {
                 .exitCode,
             0);
 }
+
+// A faces correction grows twice: the trace written is the kept growth's (its fills are that
+// growth's steps), and neither growth's part files are left behind.
+TEST(RationalizeCli, TheTraceOfAFacesCorrectionIsTheKeptGrowths) {
+  const std::string m = tmp("corrected.zome.json"), rp = tmp("corrected.json"), trace = tmp("corrected.jsonl");
+  std::remove(trace.c_str());
+  // --faces 300 gives about 230 faces on the hemisphere: grown again; 2 % keeps any count but 300 out.
+  const CliRun r = zome("rationalize " + mesh("hemisphere_disk.obj") + " --faces 300 --faces-tolerance 0.02 --quiet -o \"" +
+                        m + "\" --report \"" + rp + "\" --trace \"" + trace + "\"");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  std::ifstream reportFile(rp);
+  const nlohmann::json report = nlohmann::json::parse(reportFile);
+  ASSERT_TRUE(report.contains("facesCorrection")) << "300 faces hit: choose another N";
+  std::ifstream in(trace);
+  std::string line;
+  long fills = 0;
+  while (std::getline(in, line))
+    if (nlohmann::json::parse(line)["type"] == "fill") ++fills;
+  EXPECT_EQ(fills, report["engine"]["steps"].get<long>());
+  for (const char* part : {".try0.part", ".try1.part", ".growth1.try0.part", ".growth1.try1.part"})
+    EXPECT_FALSE(std::ifstream(trace + part).good()) << part;
+}
