@@ -506,3 +506,68 @@ TEST(StudioWindow, DebuggerRowsAreTheTraceAndAClickedCandidateIsGhostedInTheView
   store.remove(m);
   store.remove(s);
 }
+
+// With a target face count, a model whose count misses it by more than facesTolerance (10 %) is
+// grown once more at a corrected b0, live in the same model object, and the closer count is kept,
+// as `zome rationalize` does (docs/engine.md, "Panel count"): the hemisphere at 300 faces, one try,
+// gives about 230 with the law's b0.
+TEST(StudioWindow, AMissedFaceCountIsGrownAgainLiveInTheSameModel) {
+  REQUIRE_DISPLAY();
+  studio::MainWindow& window = *host().window();
+  studio::ObjectStore& store = host().store();
+  const HemisphereAlone scene(window, store);
+  const int s = scene.surface;
+  ASSERT_GT(s, 0);
+  const double tries = call<double>("zomerationalize", "parameter", Q_ARG(QString, "tries"));
+  ASSERT_TRUE(call<bool>("zomerationalize", "setFaces", Q_ARG(int, 300)));
+  ASSERT_TRUE(call<bool>("zomerationalize", "setParameter", Q_ARG(QString, "tries"), Q_ARG(double, 1)));
+  // While it grows: the newest object's panel count; a fall to less than half of the most it had
+  // is the second growth starting over in the same object.
+  int model = -1, most = 0;
+  bool restarted = false;
+  QTimer poll;
+  poll.setInterval(10);
+  QObject::connect(&poll, &QTimer::timeout, [&] {
+    const int id = store.ids().back();
+    if (id <= s) return;
+    model = id;
+    const int n = modelPanels(id);
+    if (n > most) most = n;
+    else if (most > 100 && n < most / 2) restarted = true;
+  });
+  poll.start();
+  const int m = call<int>("zomerationalize", "grow", Q_ARG(int, s));
+  poll.stop();
+  call<bool>("zomerationalize", "setParameter", Q_ARG(QString, "tries"), Q_ARG(double, tries));
+  ASSERT_GT(m, s);
+  EXPECT_EQ(model, m) << "the second growth was shown in the same model object";
+  const nlohmann::json report =
+      nlohmann::json::parse(call<QString>("zomerationalize", "report", Q_ARG(int, m)).toStdString());
+  ASSERT_TRUE(report.contains("facesCorrection")) << report["faces"] << " faces: within 10 % of 300, choose another N";
+  const nlohmann::json& c = report["facesCorrection"];
+  EXPECT_TRUE(restarted) << "the second growth shown live: the count fell from " << most;
+  EXPECT_EQ(modelPanels(m), report["faces"].get<int>());
+  EXPECT_EQ(report["faces"], c["kept"] == "second" ? c["faces"] : c["firstFaces"]);
+  // The figures line gives both counts.
+  bool said = false;
+  for (QLabel* l : rationalizeTabs()->findChildren<QLabel*>())
+    said = said || l->text().contains(QString("%1 faces of 300 at first, grown again at b0").arg(c["firstFaces"].get<int>()));
+  EXPECT_TRUE(said) << "the figures line tells of the second growth";
+  std::printf("[gui] faces correction: %d then %d faces (kept the %s), shown live: %s\n", c["firstFaces"].get<int>(),
+              c["faces"].get<int>(), c["kept"].get<std::string>().c_str(), restarted ? "yes" : "no");
+
+  // The CLI grows the same model from the same options.
+  QTemporaryDir dir;
+  const QString cliModel = dir.filePath("cli.zome.json");
+  QProcess cli;
+  cli.start(ZOME_CLI, {"rationalize", ZOME_MESHES "/hemisphere_disk.obj", "--faces", "300", "--tries", "1", "-o",
+                       cliModel, "--quiet"});
+  ASSERT_TRUE(cli.waitForFinished(120000));
+  ASSERT_EQ(cli.exitCode(), 0) << cli.readAllStandardError().toStdString();
+  QFile f(cliModel);
+  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+  EXPECT_EQ(call<QString>("zomerationalize", "modelJson", Q_ARG(int, m)).toStdString(), f.readAll().toStdString());
+
+  store.remove(m);
+  store.remove(s);
+}
