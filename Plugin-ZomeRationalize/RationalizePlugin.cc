@@ -613,7 +613,7 @@ bool RationalizePlugin::finish(int modelId) {
       runJob("Preparing the surface at the corrected scale",
              [&](studio::Job&) { again = r->session->facesCorrection(first, r->options); }) &&
       again)
-    o = zome::facesCorrectionOptions(r->options, first);
+    o = zome::facesCorrectionOptions(r->options, first, again->b0World());
   if (std::unique_ptr<Run> second = o ? startRun(r->surfaceId, again, *o) : nullptr) {
     emit log(LOGINFO, QString("zomerationalize: %1 faces of %2 asked: growing again at b0 = %3")
                           .arg(first.model.panels.size())

@@ -122,17 +122,17 @@ TEST(FacesCorrection, OnlyAFinishedGrowthChosenByFacesIsGrownAgain) {
   kept.checkpoint.resumeFrom = "no such file.ckpt";
   kept.checkpoint.inputIdentity = "input";
   ASSERT_TRUE(facesCorrectionB0(kept, grown, session.b0World()).has_value());
-  const RationalizeOptions second = *facesCorrectionOptions(kept, grown);
+  const RationalizeOptions second = *facesCorrectionOptions(kept, grown, again->b0World());
   EXPECT_EQ(second.checkpoint.path, std::string("run.ckpt") + kSecondGrowthCheckpointSuffix);
   EXPECT_EQ(second.checkpoint.resumeFrom, "");
   EXPECT_NE(second.checkpoint.inputIdentity.find("faces correction, b0"), std::string::npos);
   // A spent time limit leaves no time for the second growth.
   RationalizeOptions timed = o;
   timed.limits.timeLimitSeconds = grown.report["seconds"].get<double>() / 2;
-  EXPECT_FALSE(facesCorrectionOptions(timed, grown).has_value());
+  EXPECT_FALSE(facesCorrectionOptions(timed, grown, again->b0World()).has_value());
   timed.limits.timeLimitSeconds = grown.report["seconds"].get<double>() + 100;
-  ASSERT_TRUE(facesCorrectionOptions(timed, grown).has_value());
-  EXPECT_NEAR(facesCorrectionOptions(timed, grown)->limits.timeLimitSeconds, 100, 1e-9);
+  ASSERT_TRUE(facesCorrectionOptions(timed, grown, again->b0World()).has_value());
+  EXPECT_NEAR(facesCorrectionOptions(timed, grown, again->b0World())->limits.timeLimitSeconds, 100, 1e-9);
 }
 
 TEST(FacesCorrection, APartialSecondGrowthNeverReplacesAWholeOne) {

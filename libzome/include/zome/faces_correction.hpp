@@ -42,12 +42,12 @@ struct FacesCorrection {
 /// limit, step limit, cancel). `first` is the finished run at `b0`.
 std::optional<double> facesCorrectionB0(const RationalizeOptions& options, const RationalizeResult& first, double b0);
 
-/// The options of the second growth: those of the first, with what is left of a time limit and a
-/// checkpoint of its own (the first's path + kSecondGrowthCheckpointSuffix, its identity naming
-/// the corrected b0; a resume continues that file when it exists). Nothing when the time limit is
-/// already spent.
+/// The options of the second growth, at the corrected b0 `b0` (the second session's): those of
+/// the first, with what is left of a time limit and a checkpoint of its own (the first's path +
+/// kSecondGrowthCheckpointSuffix, its identity naming b0; a resume continues that file when it
+/// exists). Nothing when the time limit is already spent.
 std::optional<RationalizeOptions> facesCorrectionOptions(const RationalizeOptions& options,
-                                                         const RationalizeResult& first);
+                                                         const RationalizeResult& first, double b0);
 
 /// Which of the two runs to keep, and the record of both.
 FacesCorrection chooseFacesCorrection(const RationalizeOptions& options, const RationalizeResult& first,

@@ -43,15 +43,14 @@ std::optional<double> facesCorrectionB0(const RationalizeOptions& o, const Ratio
 }
 
 std::optional<RationalizeOptions> facesCorrectionOptions(const RationalizeOptions& options,
-                                                         const RationalizeResult& first) {
+                                                         const RationalizeResult& first, double b0) {
   RationalizeOptions o = options;
   // A checkpoint holds one growth: the second keeps its own beside it (FILE.growth1), named by
   // the corrected b0 too, and a resume continues it once the first growth is replayed to its end.
   CheckpointOptions& ck = o.checkpoint;
-  const std::optional<double> b0 = facesCorrectionB0(options, first, first.b0World);
   if (!ck.path.empty()) {
     char text[64];
-    std::snprintf(text, sizeof text, "%a", b0.value_or(0.0));
+    std::snprintf(text, sizeof text, "%a", b0);
     ck.path += kSecondGrowthCheckpointSuffix;
     ck.inputIdentity += std::string(" (faces correction, b0 ") + text + ")";
   }

@@ -63,7 +63,7 @@ RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& op
   // `faces` whose count missed: once more at the corrected b0, the closer count kept.
   const std::unique_ptr<Session> again = session->facesCorrection(first, options);
   session.reset();  // the second growth has a surface of its own: the peak memory stays one session's
-  const std::optional<RationalizeOptions> o = again ? facesCorrectionOptions(options, first) : std::nullopt;
+  const std::optional<RationalizeOptions> o = again ? facesCorrectionOptions(options, first, again->b0World()) : std::nullopt;
   if (!o) return first;
   Observer* secondObserver = options.onFacesCorrection ? options.onFacesCorrection() : observer;
   RationalizeResult second = again->start(*o, secondObserver, false)->finish();

@@ -161,6 +161,31 @@ int modelPanels(int id) {
   return m ? (int)m->model.panels.size() : -1;
 }
 
+// One try at `faces` for the life of a test; the tries before are set again after it, also when
+// an assertion ends the test early.
+struct OneTryAtFaces {
+  explicit OneTryAtFaces(int faces) : tries(call<double>("zomerationalize", "parameter", Q_ARG(QString, "tries"))) {
+    ok = call<bool>("zomerationalize", "setFaces", Q_ARG(int, faces)) &&
+         call<bool>("zomerationalize", "setParameter", Q_ARG(QString, "tries"), Q_ARG(double, 1));
+  }
+  ~OneTryAtFaces() { call<bool>("zomerationalize", "setParameter", Q_ARG(QString, "tries"), Q_ARG(double, tries)); }
+  const double tries;
+  bool ok = false;
+};
+
+// The model file `zome rationalize IN -o M --quiet ARGS` writes (call through ASSERT_NO_FATAL_FAILURE).
+void cliModel(const QString& input, const QStringList& args, std::string* model) {
+  QTemporaryDir dir;
+  const QString path = dir.filePath("cli.zome.json");
+  QProcess cli;
+  cli.start(ZOME_CLI, QStringList{"rationalize", input, "-o", path, "--quiet"} + args);
+  ASSERT_TRUE(cli.waitForFinished(120000));
+  ASSERT_EQ(cli.exitCode(), 0) << cli.readAllStandardError().toStdString();
+  QFile f(path);
+  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+  *model = f.readAll().toStdString();
+}
+
 }  // namespace
 
 TEST(StudioWindow, ToolboxesAndPickModesOfThePluginsAreInTheWindow) {
@@ -331,16 +356,10 @@ TEST(StudioWindow, ClickPicksTheVertexUnderThePixelThenShortcutsGrowPauseStepRes
   }
 
   // The window's paused, stepped and resumed model equals the CLI's for the same seed and faces.
-  QTemporaryDir dir;
-  const QString cliModel = dir.filePath("cli.zome.json");
-  QProcess cli;
-  cli.start(ZOME_CLI, {"rationalize", ZOME_MESHES "/hemisphere_disk.obj", "--faces", "120", "--seed-vertex",
-                       QString::number(seed), "-o", cliModel, "--quiet"});
-  ASSERT_TRUE(cli.waitForFinished(120000));
-  ASSERT_EQ(cli.exitCode(), 0) << cli.readAllStandardError().toStdString();
-  QFile f(cliModel);
-  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
-  EXPECT_EQ(call<QString>("zomerationalize", "modelJson", Q_ARG(int, model)).toStdString(), f.readAll().toStdString());
+  std::string cli;
+  ASSERT_NO_FATAL_FAILURE(
+      cliModel(ZOME_MESHES "/hemisphere_disk.obj", {"--faces", "120", "--seed-vertex", QString::number(seed)}, &cli));
+  EXPECT_EQ(call<QString>("zomerationalize", "modelJson", Q_ARG(int, model)).toStdString(), cli);
   const QString report = call<QString>("zomerationalize", "report", Q_ARG(int, model));
   EXPECT_TRUE(report.contains(QString("\"seedVertex\": %1").arg(seed))) << "grown from the clicked seed";
 }
@@ -402,13 +421,11 @@ TEST(StudioWindow, DebuggerRowsAreTheTraceAndAClickedCandidateIsGhostedInTheView
   const HemisphereAlone scene(window, store);
   const int s = scene.surface;
   ASSERT_GT(s, 0);
-  const double tries = call<double>("zomerationalize", "parameter", Q_ARG(QString, "tries"));
-  ASSERT_TRUE(call<bool>("zomerationalize", "setFaces", Q_ARG(int, 60)));
-  ASSERT_TRUE(call<bool>("zomerationalize", "setParameter", Q_ARG(QString, "tries"), Q_ARG(double, 1)));
+  const OneTryAtFaces options(60);
+  ASSERT_TRUE(options.ok);
   ASSERT_TRUE(call<bool>("zomerationalize", "setTrace", Q_ARG(bool, true)));
   const int m = call<int>("zomerationalize", "grow", Q_ARG(int, s));
   call<bool>("zomerationalize", "setTrace", Q_ARG(bool, false));
-  call<bool>("zomerationalize", "setParameter", Q_ARG(QString, "tries"), Q_ARG(double, tries));
   ASSERT_GT(m, s);
   ASSERT_EQ(call<int>("zomerationalize", "debugModel"), m);
 
@@ -521,9 +538,8 @@ TEST(StudioWindow, AMissedFaceCountIsGrownAgainLiveInTheSameModel) {
   const HemisphereAlone scene(window, store);
   const int s = scene.surface;
   ASSERT_GT(s, 0);
-  const double tries = call<double>("zomerationalize", "parameter", Q_ARG(QString, "tries"));
-  ASSERT_TRUE(call<bool>("zomerationalize", "setFaces", Q_ARG(int, 300)));
-  ASSERT_TRUE(call<bool>("zomerationalize", "setParameter", Q_ARG(QString, "tries"), Q_ARG(double, 1)));
+  const OneTryAtFaces options(300);
+  ASSERT_TRUE(options.ok);
   // While it grows: the newest object's panel count; a fall to less than half of the most it had
   // is the second growth starting over in the same object.
   int model = -1, most = 0;
@@ -541,7 +557,6 @@ TEST(StudioWindow, AMissedFaceCountIsGrownAgainLiveInTheSameModel) {
   poll.start();
   const int m = call<int>("zomerationalize", "grow", Q_ARG(int, s));
   poll.stop();
-  call<bool>("zomerationalize", "setParameter", Q_ARG(QString, "tries"), Q_ARG(double, tries));
   ASSERT_GT(m, s);
   EXPECT_EQ(model, m) << "the second growth was shown in the same model object";
   const nlohmann::json report =
@@ -560,16 +575,9 @@ TEST(StudioWindow, AMissedFaceCountIsGrownAgainLiveInTheSameModel) {
               c["faces"].get<int>(), c["kept"].get<std::string>().c_str(), restarted ? "yes" : "no");
 
   // The CLI grows the same model from the same options.
-  QTemporaryDir dir;
-  const QString cliModel = dir.filePath("cli.zome.json");
-  QProcess cli;
-  cli.start(ZOME_CLI, {"rationalize", ZOME_MESHES "/hemisphere_disk.obj", "--faces", "300", "--tries", "1", "-o",
-                       cliModel, "--quiet"});
-  ASSERT_TRUE(cli.waitForFinished(120000));
-  ASSERT_EQ(cli.exitCode(), 0) << cli.readAllStandardError().toStdString();
-  QFile f(cliModel);
-  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
-  EXPECT_EQ(call<QString>("zomerationalize", "modelJson", Q_ARG(int, m)).toStdString(), f.readAll().toStdString());
+  std::string cli;
+  ASSERT_NO_FATAL_FAILURE(cliModel(ZOME_MESHES "/hemisphere_disk.obj", {"--faces", "300", "--tries", "1"}, &cli));
+  EXPECT_EQ(call<QString>("zomerationalize", "modelJson", Q_ARG(int, m)).toStdString(), cli);
 
   store.remove(m);
   store.remove(s);
