@@ -604,32 +604,37 @@ bool RationalizePlugin::finish(int modelId) {
   Run* r = run(modelId);
   if (!r) return fail(QString("no growth with model id %1").arg(modelId)), false;
   if (!growLive(modelId)) return false;
-  // `faces` whose count missed: grown once more at the corrected b0, live too, and the closer
-  // count kept (libzome decides, as in `zome rationalize`: faces_correction.hpp).
-  const zome::RationalizeResult& first = r->growth->result();
-  std::shared_ptr<zome::Session> again;
-  std::optional<zome::RationalizeOptions> o;
-  if (zome::facesCorrectionB0(r->options, first, r->session->b0World()) &&
-      runJob("Preparing the surface at the corrected scale",
-             [&](studio::Job&) { again = r->session->facesCorrection(first, r->options); }) &&
-      again)
-    o = zome::facesCorrectionOptions(r->options, first, again->b0World());
-  if (std::unique_ptr<Run> second = o ? startRun(r->surfaceId, again, *o) : nullptr) {
+  // `faces` whose count missed: grown again at a corrected b0, live too, and the closest count
+  // kept (libzome decides, as in `zome rationalize`: faces_correction.hpp).
+  zome::FacesCorrection c = zome::startFacesCorrection(r->options, r->growth->result());
+  std::unique_ptr<Run> keptRun;  // while a further run grows in runs_[modelId], the best so far
+  bool grewAgain = false;
+  for (;;) {
+    Run* last = run(modelId);
+    std::shared_ptr<zome::Session> again;
+    std::optional<zome::RationalizeOptions> o;
+    if (zome::nextFacesB0(last->options, c) &&
+        runJob("Preparing the surface at the corrected scale",
+               [&](studio::Job&) { again = last->session->facesCorrection(c, last->options); }) &&
+        again)
+      o = zome::facesCorrectionOptions(last->options, c, again->b0World());
+    std::unique_ptr<Run> next = o ? startRun(last->surfaceId, again, *o) : nullptr;
+    if (!next) break;
     emit log(LOGINFO, QString("zomerationalize: %1 faces of %2 asked: growing again at b0 = %3")
-                          .arg(first.model.panels.size())
+                          .arg(last->growth->result().model.panels.size())
                           .arg(o->targetFaces())
                           .arg(again->b0World()));
-    std::unique_ptr<Run> firstRun = std::move(runs_[modelId]);
-    runs_[modelId] = std::move(second);
-    if (growLive(modelId)) {
-      const zome::FacesCorrection c =
-          zome::chooseFacesCorrection(firstRun->options, firstRun->growth->result(), run(modelId)->growth->result());
-      if (c.kept == 0) runs_[modelId] = std::move(firstRun);
-      run(modelId)->growth->addFacesCorrection(c);
-    } else {
-      runs_[modelId] = std::move(firstRun);
-    }
-    // The kept run shows and feeds the Debugger afresh (the other one's frames and trace were last).
+    std::unique_ptr<Run> previous = std::move(runs_[modelId]);
+    if (!keptRun) keptRun = std::move(previous);  // else the previous run was not the best: dropped
+    runs_[modelId] = std::move(next);
+    grewAgain = true;
+    if (!growLive(modelId)) break;  // failed: the best finished run stays
+    if (c.add(run(modelId)->growth->result())) keptRun.reset();  // the new run is the best so far
+  }
+  if (keptRun) runs_[modelId] = std::move(keptRun);
+  if (c.growths.size() > 1) run(modelId)->growth->addFacesCorrection(c);
+  if (grewAgain) {
+    // The kept run shows and feeds the Debugger afresh (another one's frames and trace were last).
     run(modelId)->shownVersion = -1;
     run(modelId)->fedTry = -1;
   }
@@ -783,14 +788,18 @@ void RationalizePlugin::showResult(int modelId) {
           .arg(QString(zome::stopReasonName(res.stats.stopReason)))
           .arg(res.chosenTry)
           .arg(r->growth->tries());
-  if (const auto& c = res.facesCorrection)
-    figures += QString("; %1 faces of %2 at first, grown again at b0 %3 instead of %4: %5 faces, kept the %6")
-                   .arg(c->firstFaces)
+  if (const auto& c = res.facesCorrection) {
+    figures += QString("; %1 faces of %2 at first (b0 %3)")
+                   .arg(c->first().faces)
                    .arg(c->targetFaces)
-                   .arg(c->b0, 0, 'g', 4)
-                   .arg(c->firstB0, 0, 'g', 4)
-                   .arg(c->faces)
-                   .arg(c->kept == 1 ? "second" : "first");
+                   .arg(c->first().b0, 0, 'g', 4);
+    for (size_t k = 1; k < c->growths.size(); ++k)
+      figures += QString(", %1 at b0 %2: %3 faces")
+                     .arg(k == 1 ? "grown again" : "then")
+                     .arg(c->growths[k].b0, 0, 'g', 4)
+                     .arg(c->growths[k].faces);
+    figures += QString(", kept the %1").arg(QString::fromStdString(rep["facesCorrection"]["kept"].get<std::string>()));
+  }
   const zome::GrowStats::Improvement& im = res.stats.improvement;
   if (im.attempts > 0)
     figures += QString("; local improvement kept %1 of %2 attempts, holes %3 → %4, panel cost %5 → %6")

@@ -60,6 +60,8 @@ if(TARGET zome-studio AND TARGET Plugin-ZomeRationalize)
            COMMAND $<TARGET_FILE:zome-studio> -b "${CMAKE_CURRENT_BINARY_DIR}/rationalize_slots.ofs")
   add_test(NAME studio.rationalize.debugger
            COMMAND $<TARGET_FILE:zome-studio> -b "${CMAKE_CURRENT_BINARY_DIR}/rationalize_debugger.ofs")
+  # The corrected case (--faces-tolerance 0.01) grows three times and keeps the third: the
+  # studio's loop over the growths against the CLI's.
   add_test(NAME studio.rationalize.equality
            COMMAND sh -c "'$<TARGET_FILE:zome>' rationalize '${ZOME_MESHES}/nefertiti_disk.off' --faces 60 --seed-vertex 11 -o '${OUT}/rationalize_equality_cli.zome.json' --quiet && '$<TARGET_FILE:zome>' rationalize '${ZOME_MESHES}/nefertiti_disk.off' --faces 60 --seed-vertex 11 --improve 1 -o '${OUT}/rationalize_equality_improved_cli.zome.json' --quiet && '$<TARGET_FILE:zome>' rationalize '${ZOME_MESHES}/nefertiti_disk.off' --faces 60 --seed-vertex 11 --faces-tolerance 0.01 -o '${OUT}/rationalize_equality_corrected_cli.zome.json' --quiet && '$<TARGET_FILE:zome-studio>' -b '${CMAKE_CURRENT_BINARY_DIR}/rationalize_equality.ofs'")
   # The Inspector lists the repairs of a narrow growth; their number is the CLI's for the same options.

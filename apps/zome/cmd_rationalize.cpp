@@ -50,21 +50,21 @@ public:
     progress(e);
     if (tty_ && shown_) std::cerr << "\n";
     if (reason == "done") return;
-    if (second_)
-      std::cerr << "zome: the faces correction's second growth stopped early (" << reason
-                << "): keeping the first model\n";
+    if (growth_ > 0)
+      std::cerr << "zome: growth " << growth_ + 1 << " of the faces correction stopped early (" << reason
+                << "): keeping the closest whole model\n";
     else
       std::cerr << "zome: growth stopped early (" << reason << "): writing the partial model\n";
   }
-  /// What follows is the second growth of a faces correction.
-  void secondGrowth() {
-    second_ = true;
+  /// What follows is the next growth of a faces correction.
+  void nextGrowth() {
+    ++growth_;
     last_ = -1e9;
   }
 
 private:
   bool quiet_, tty_;
-  bool second_ = false;
+  int growth_ = 0;  // 0: the first growth
   bool shown_ = false;
   double last_ = -1e9;
 };
@@ -305,14 +305,14 @@ int runRationalize(int argc, char** argv) {
     opt.tryObserver = [&trace](int k) -> Observer* { return trace->recorder(k); };
   }
   ObserverFan observers({&progress, trace ? trace->recorder(0) : nullptr});
-  // A faces correction's second growth: its own trace files; the progress line says which growth.
-  std::unique_ptr<ObserverFan> secondObservers;
+  // A faces correction's further growths: trace files of their own; the progress line says which.
+  std::unique_ptr<ObserverFan> laterObservers;
   opt.onFacesCorrection = [&]() -> Observer* {
-    progress.secondGrowth();
+    progress.nextGrowth();
     if (!trace) return &observers;
     trace->nextGrowth();
-    secondObservers = std::make_unique<ObserverFan>(std::vector<Observer*>{&progress, trace->recorder(0)});
-    return secondObservers.get();
+    laterObservers = std::make_unique<ObserverFan>(std::vector<Observer*>{&progress, trace->recorder(0)});
+    return laterObservers.get();
   };
   gInterrupted.store(false);
   auto previous = std::signal(SIGINT, onInterrupt);
@@ -359,12 +359,17 @@ int runRationalize(int argc, char** argv) {
                 r.stats.stopReason == StopReason::Done ? "" : (std::string(" (stopped: ") + stopReasonName(r.stats.stopReason) + ")").c_str());
   std::cout << line;
   if (const auto& c = r.facesCorrection) {
-    std::snprintf(line, sizeof line,
-                  "faces: the first growth gave %ld (%+.1f %% of %g), grown again at b0 = %.4g instead of %.4g: %ld "
-                  "faces%s; kept the %s\n",
-                  c->firstFaces, 100.0 * (c->firstFaces / c->targetFaces - 1), c->targetFaces, c->b0, c->firstB0,
-                  c->faces, c->secondFinished ? "" : " (stopped early)", c->kept == 1 ? "second" : "first");
+    const FacesGrowth& f = c->first();
+    std::snprintf(line, sizeof line, "faces: the first growth gave %ld (%+.1f %% of %g) at b0 = %.4g", f.faces,
+                  100.0 * (f.faces / c->targetFaces - 1), c->targetFaces, f.b0);
     std::cout << line;
+    for (size_t k = 1; k < c->growths.size(); ++k) {
+      const FacesGrowth& g = c->growths[k];
+      std::snprintf(line, sizeof line, "%s at b0 = %.4g: %ld (%+.1f %%)%s", k == 1 ? ", grown again" : ", then",
+                    g.b0, g.faces, 100.0 * (g.faces / c->targetFaces - 1), g.finished ? "" : " (stopped early)");
+      std::cout << line;
+    }
+    std::cout << "; kept the " << r.report["facesCorrection"]["kept"].get<std::string>() << "\n";
   }
   if (opt.grow.improveRounds > 0) {
     const GrowStats::Improvement& im = r.stats.improvement;
@@ -395,8 +400,8 @@ int runRationalize(int argc, char** argv) {
             << io::formatMillimetres(size.heightMm()) << " high x " << io::formatMillimetres(size.depthMm())
             << " deep (ball centres; b0 = " << io::formatMillimetres(size.b0Mm) << ")\n";
   // A partial model is valid but unfinished: a batch script must be able to tell it from a finished
-  // one. So is a faces correction whose second growth was stopped (a resume would grow it on).
-  const bool cut = r.facesCorrection && !r.facesCorrection->secondFinished;
+  // one. So is a faces correction whose last growth was stopped (a resume would grow it on).
+  const bool cut = r.facesCorrection && !r.facesCorrection->allFinished();
   return r.stats.stopReason == StopReason::Done && !cut ? kOk : kStopped;
 }
 

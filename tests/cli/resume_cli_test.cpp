@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -35,8 +36,10 @@ nlohmann::json withoutTimings(nlohmann::json r) {
   r.erase("growSeconds");
   r["check"].erase("seconds");
   if (r.contains("facesCalibration")) r["facesCalibration"].erase("seconds");
-  if (r.contains("facesCorrection"))
+  if (r.contains("facesCorrection")) {
     for (const char* k : {"firstSeconds", "secondSeconds"}) r["facesCorrection"].erase(k);
+    for (auto& g : r["facesCorrection"]["growths"]) g.erase("seconds");
+  }
   for (const char* k : {"seconds", "projections", "costEvaluations"}) r["engine"].erase(k);
   return r;
 }
@@ -143,6 +146,39 @@ TEST(ResumeCli, AStopInTheSecondGrowthOfAFacesCorrectionIsResumedThere) {
   EXPECT_EQ(a.exitCode, 5) << "a cut second growth is a stopped run\n" << a.out << a.err;
   EXPECT_TRUE(std::ifstream(ck + ".growth1").good());
   const CliRun b = zome("rationalize " + shared(kHemisphere) + " -o " + q(m) + " --report " + q(rp) +
+                        " --quiet --resume " + q(ck) + " " + faces);
+  ASSERT_EQ(b.exitCode, 0) << b.out << b.err;
+  expectSame(full, {slurpFile(m), readJson(rp)});
+}
+
+TEST(ResumeCli, AStopInTheThirdGrowthIsResumedThere) {
+  // A tolerance of 1 % on nefertiti at 60 faces: the first two growths miss it, so there is a
+  // third (kMaxFacesGrowths). A step limit above the first two growths' steps and below the
+  // third's stops the third one only: its checkpoint is FILE.growth2.
+  const std::string kNefertiti = "nefertiti_disk.off";
+  const std::string faces = "--faces 60 --tries 1 --faces-tolerance 0.01";
+  const Outcome full = uninterrupted(kNefertiti, faces, "third");
+  ASSERT_TRUE(full.report.contains("facesCorrection"));
+  const nlohmann::json& growths = full.report["facesCorrection"]["growths"];
+  ASSERT_EQ(growths.size(), 3u) << "a count within 1 % of 60: choose another N";
+  std::vector<long> steps;
+  for (size_t k = 0; k < growths.size(); ++k) {
+    char b0[64];
+    std::snprintf(b0, sizeof b0, "%.17g", growths[k]["b0"].get<double>());
+    const Outcome alone =
+        uninterrupted(kNefertiti, std::string("--tries 1 --scale ") + b0, "third_alone" + std::to_string(k));
+    EXPECT_EQ(alone.report["faces"], growths[k]["faces"]) << "growth " << k << " is the model of its scale";
+    steps.push_back(alone.report["engine"]["steps"].get<long>());
+  }
+  const long before = std::max(steps[0], steps[1]);
+  ASSERT_GT(steps[2], before + 1) << "the third growth is not the longest: choose another N";
+  const std::string ck = tmp("third.ckpt"), m = tmp("third_resumed.zome.json"), rp = tmp("third_resumed.json");
+  for (const std::string& f : {ck, ck + ".growth1", ck + ".growth2"}) std::remove(f.c_str());
+  const CliRun a = zome("rationalize " + shared(kNefertiti) + " -o " + q(m) + " --quiet --checkpoint " + q(ck) +
+                        " --max-steps " + std::to_string((before + steps[2]) / 2) + " " + faces);
+  EXPECT_EQ(a.exitCode, 5) << "a cut third growth is a stopped run\n" << a.out << a.err;
+  EXPECT_TRUE(std::ifstream(ck + ".growth2").good());
+  const CliRun b = zome("rationalize " + shared(kNefertiti) + " -o " + q(m) + " --report " + q(rp) +
                         " --quiet --resume " + q(ck) + " " + faces);
   ASSERT_EQ(b.exitCode, 0) << b.out << b.err;
   expectSame(full, {slurpFile(m), readJson(rp)});

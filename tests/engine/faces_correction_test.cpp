@@ -1,7 +1,8 @@
 // `--faces N` (faces_correction.hpp): a model whose count misses N by more than facesTolerance is
-// grown once more at b0 · (faces / N)^(1 / facesExponent); the closer count is kept; the second
-// model is the one `--scale` grows at the corrected b0; within the tolerance, for other scale
-// requests and for runs stopped early nothing is grown again.
+// grown again at b0 · (faces / N)^(1 / facesExponent), then (if that misses too) along the line
+// through both counts; the closest count is kept; each model is the one `--scale` grows at its b0;
+// within the tolerance, for other scale requests and for runs stopped early nothing is grown again.
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -30,6 +31,13 @@ RationalizeOptions facesRun(double tolerance) {
 
 long facesOf(const RationalizeResult& r) { return (long)r.model.panels.size(); }
 
+RationalizeResult byScale(const TriMesh& disk, double b0) {
+  RationalizeOptions o;
+  o.scale = b0;
+  o.tries = 1;
+  return rationalize(disk, o);
+}
+
 bool sameModel(const RationalizeResult& a, const RationalizeResult& b) {
   return a.model.nodes == b.model.nodes && a.model.panels == b.model.panels &&
          a.model.transform.scale == b.model.transform.scale;
@@ -51,31 +59,102 @@ TEST(FacesCorrection, AMissedCountIsGrownAgainAtTheCorrectedB0AndTheCloserCountK
   const FacesCorrection& c = *r.facesCorrection;
   EXPECT_EQ(c.targetFaces, kFaces);
   EXPECT_EQ(c.tolerance, tolerance);
-  EXPECT_EQ(c.firstFaces, first);
-  EXPECT_EQ(c.firstB0, off.b0World);
-  EXPECT_DOUBLE_EQ(c.b0, off.b0World * std::pow(first / kFaces, 1 / 1.85));
-  EXPECT_TRUE(c.secondFinished);
+  ASSERT_GE(c.growths.size(), 2u);
+  EXPECT_EQ(c.first().faces, first);
+  EXPECT_EQ(c.first().b0, off.b0World);
+  EXPECT_DOUBLE_EQ(c.growths[1].b0, off.b0World * std::pow(first / kFaces, 1 / 1.85));
+  EXPECT_TRUE(c.allFinished());
 
   // The second growth is the model --scale grows at the corrected b0.
-  RationalizeOptions byScale;
-  byScale.scale = c.b0;
-  byScale.tries = 1;
-  const RationalizeResult second = rationalize(disk, byScale);
+  const RationalizeResult second = byScale(disk, c.growths[1].b0);
   EXPECT_FALSE(second.facesCorrection.has_value());
-  EXPECT_EQ(c.faces, facesOf(second));
-  const bool closer = std::abs(c.faces - kFaces) < std::abs(first - kFaces);
-  EXPECT_EQ(c.kept, closer ? 1 : 0);
-  EXPECT_TRUE(sameModel(r, closer ? second : off));
-  EXPECT_EQ(r.b0World, closer ? c.b0 : c.firstB0);
+  EXPECT_EQ(c.growths[1].faces, facesOf(second));
+  const bool closer = std::abs(c.growths[1].faces - kFaces) < std::abs(first - kFaces);
+  if (c.growths.size() == 2) {
+    EXPECT_EQ(c.kept, closer ? 1 : 0);
+    EXPECT_TRUE(sameModel(r, closer ? second : off));
+  }
+  EXPECT_EQ(r.b0World, c.growths[c.kept].b0);
+  EXPECT_EQ(facesOf(r), c.growths[c.kept].faces);
 
-  // Recorded in the report (with the time of both runs) and in the model file (without).
+  // Recorded in the report (with the time of every run) and in the model file (without).
   ASSERT_TRUE(r.report.contains("facesCorrection"));
-  EXPECT_EQ(r.report["facesCorrection"]["kept"], closer ? "second" : "first");
-  EXPECT_EQ(r.report["facesCorrection"]["firstFaces"].get<long>(), first);
-  EXPECT_DOUBLE_EQ(r.report["seconds"].get<double>(), c.firstSeconds + c.secondSeconds);
+  const nlohmann::json& j = r.report["facesCorrection"];
+  EXPECT_EQ(j["kept"], c.kept == 0 ? "first" : c.kept == 1 ? "second" : "third");
+  EXPECT_EQ(j["firstFaces"].get<long>(), first);
+  EXPECT_EQ(j["faces"].get<long>(), c.growths[1].faces);
+  EXPECT_EQ(j["growths"].size(), c.growths.size());
+  double seconds = 0;
+  for (const FacesGrowth& g : c.growths) seconds += g.seconds;
+  EXPECT_DOUBLE_EQ(r.report["seconds"].get<double>(), seconds);
   ASSERT_TRUE(r.model.extra.contains("facesCorrection"));
   EXPECT_FALSE(r.model.extra["facesCorrection"].contains("firstSeconds"));
+  EXPECT_FALSE(r.model.extra["facesCorrection"]["growths"][0].contains("seconds"));
   EXPECT_EQ(r.model.extra["parameters"]["facesTolerance"].get<double>(), tolerance);
+}
+
+// A second growth that misses too: a third along the line through both counts, the closest of
+// the three kept. A tolerance no count but N meets makes every run grow three times.
+TEST(FacesCorrection, ASecondMissIsGrownOnceMoreAlongTheLineThroughBothCounts) {
+  const TriMesh disk = readDisk("hemisphere_disk.obj");
+  const RationalizeResult r = rationalize(disk, facesRun(1e-9));
+  ASSERT_TRUE(r.facesCorrection.has_value());
+  const FacesCorrection& c = *r.facesCorrection;
+  ASSERT_EQ(c.growths.size(), (size_t)kMaxFacesGrowths) << "a count hit N exactly: choose another N";
+  const FacesGrowth &a = c.growths[0], &b = c.growths[1], &third = c.growths[2];
+  // The line through the first two counts in log b0 / log faces, its slope held within [1, 4],
+  // from the closer of the two.
+  const double slope = std::clamp(std::log((double)a.faces / b.faces) / std::log(b.b0 / a.b0), 1.0, 4.0);
+  const FacesGrowth& closer = std::abs(b.faces - kFaces) < std::abs(a.faces - kFaces) ? b : a;
+  EXPECT_NEAR(third.b0, closer.b0 * std::pow(closer.faces / kFaces, 1 / slope), 1e-12 * closer.b0);
+  // Each model is the one its scale grows; the closest count is kept (the earlier on a tie).
+  const RationalizeResult grown = byScale(disk, third.b0);
+  EXPECT_EQ(third.faces, facesOf(grown));
+  int best = 0;
+  for (int k = 1; k < (int)c.growths.size(); ++k)
+    if (std::abs(c.growths[k].faces - kFaces) < std::abs(c.growths[best].faces - kFaces)) best = k;
+  EXPECT_EQ(c.kept, best);
+  EXPECT_EQ(r.b0World, c.growths[best].b0);
+  if (best == 2) {
+    EXPECT_TRUE(sameModel(r, grown));
+  }
+  EXPECT_EQ(r.report["facesCorrection"]["growths"].size(), 3u);
+  EXPECT_FALSE(nextFacesB0(facesRun(1e-9), c).has_value()) << "three growths at most";
+}
+
+TEST(FacesCorrection, TheThirdB0FollowsTheTwoCountsWithinTheSlopeBounds) {
+  const RationalizeOptions o = facesRun(0.1);
+  FacesCorrection c;
+  c.targetFaces = kFaces;
+  c.tolerance = 0.1;
+  c.growths = {{1.0, 80, true, 0}};
+  // One growth: the law's exponent.
+  ASSERT_TRUE(nextFacesB0(o, c).has_value());
+  EXPECT_DOUBLE_EQ(*nextFacesB0(o, c), std::pow(0.8, 1 / 1.85));
+  // Two that bracket N: between them, on the line through both (slope 2 here).
+  c.growths.push_back({0.8, 125, true, 0});
+  c.kept = 0;  // |80 − 100| < |125 − 100|
+  const double slope = std::log(125.0 / 80) / std::log(1 / 0.8);
+  ASSERT_NEAR(slope, 2, 1e-12);
+  EXPECT_NEAR(*nextFacesB0(o, c), std::pow(0.8, 1 / slope), 1e-12);
+  EXPECT_LT(*nextFacesB0(o, c), 1.0);
+  EXPECT_GT(*nextFacesB0(o, c), 0.8);
+  // A count that rose with b0 (chaos): the slope is held at 1, from the closer count.
+  c.growths[1] = {0.9, 70, true, 0};
+  EXPECT_NEAR(*nextFacesB0(o, c), 1.0 * std::pow(0.8, 1.0), 1e-12);
+  // A very steep line: held at 4.
+  c.growths[1] = {0.99, 120, true, 0};
+  EXPECT_NEAR(*nextFacesB0(o, c), std::pow(0.8, 1 / 4.0), 1e-12);
+  // The kept count within the tolerance, a last growth stopped early, three growths: nothing.
+  c.growths[1] = {0.9, 95, true, 0};
+  c.kept = 1;
+  EXPECT_FALSE(nextFacesB0(o, c).has_value());
+  c.growths[1] = {0.9, 85, false, 0};
+  c.kept = 0;
+  EXPECT_FALSE(nextFacesB0(o, c).has_value());
+  c.growths[1].finished = true;
+  c.growths.push_back({0.95, 88, true, 0});
+  EXPECT_FALSE(nextFacesB0(o, c).has_value());
 }
 
 TEST(FacesCorrection, NothingIsGrownAgainWithinTheTolerance) {
@@ -95,57 +174,77 @@ TEST(FacesCorrection, OnlyAFinishedGrowthChosenByFacesIsGrownAgain) {
   Session session(disk, o);
   const RationalizeResult grown = session.start(o, nullptr, false)->finish();
   ASSERT_NE(facesOf(grown), (long)kFaces);
-  EXPECT_TRUE(facesCorrectionB0(o, grown, session.b0World()).has_value());
-  const std::unique_ptr<Session> again = session.facesCorrection(grown, o);
+  const FacesCorrection c = startFacesCorrection(o, grown);
+  ASSERT_EQ(c.growths.size(), 1u);
+  EXPECT_EQ(c.first().b0, session.b0World());
+  EXPECT_TRUE(nextFacesB0(o, c).has_value());
+  const std::unique_ptr<Session> again = session.facesCorrection(c, o);
   ASSERT_NE(again, nullptr);
-  EXPECT_DOUBLE_EQ(again->b0World(), *facesCorrectionB0(o, grown, session.b0World()));
+  EXPECT_DOUBLE_EQ(again->b0World(), *nextFacesB0(o, c));
   EXPECT_EQ(again->startPoint(), session.startPoint());  // the same seed
   EXPECT_EQ(again->area(), session.area());
   // The run's options decide (a session keeps the tolerance it was prepared with).
   RationalizeOptions off = o;
   off.facesTolerance = 0;
-  EXPECT_EQ(session.facesCorrection(grown, off), nullptr);
+  EXPECT_EQ(session.facesCorrection(c, off), nullptr);
 
   // Another scale request: the count is what that scale gives.
   RationalizeOptions scale = o;
   scale.faces = 0;
   scale.scale = session.b0World();
-  EXPECT_FALSE(facesCorrectionB0(scale, grown, session.b0World()).has_value());
+  EXPECT_FALSE(nextFacesB0(scale, c).has_value());
   // Stopped early (here by a step limit): a partial model says nothing of the count.
   RationalizeResult partial = grown;
   partial.stats.stopReason = StopReason::StepLimit;
-  EXPECT_FALSE(facesCorrectionB0(o, partial, session.b0World()).has_value());
-  // With a checkpoint the second growth keeps its own, named by the corrected b0, and a resume
-  // continues it only where it exists.
+  EXPECT_FALSE(nextFacesB0(o, startFacesCorrection(o, partial)).has_value());
+  // With a checkpoint each further growth keeps its own, named by its b0, and a resume continues
+  // it only where it exists.
   RationalizeOptions kept = o;
   kept.checkpoint.path = "run.ckpt";
   kept.checkpoint.resumeFrom = "no such file.ckpt";
   kept.checkpoint.inputIdentity = "input";
-  ASSERT_TRUE(facesCorrectionB0(kept, grown, session.b0World()).has_value());
-  const RationalizeOptions second = *facesCorrectionOptions(kept, grown, again->b0World());
-  EXPECT_EQ(second.checkpoint.path, std::string("run.ckpt") + kSecondGrowthCheckpointSuffix);
+  const RationalizeOptions second = *facesCorrectionOptions(kept, c, again->b0World());
+  EXPECT_EQ(second.checkpoint.path, "run.ckpt.growth1");
   EXPECT_EQ(second.checkpoint.resumeFrom, "");
   EXPECT_NE(second.checkpoint.inputIdentity.find("faces correction, b0"), std::string::npos);
-  // A spent time limit leaves no time for the second growth.
+  FacesCorrection two = c;
+  two.growths.push_back({again->b0World(), facesOf(grown) + 1, true, 0});
+  const RationalizeOptions third = *facesCorrectionOptions(kept, two, 0.5);
+  EXPECT_EQ(third.checkpoint.path, "run.ckpt.growth2");
+  EXPECT_NE(third.checkpoint.inputIdentity.find("faces correction 2, b0"), std::string::npos);
+  // A spent time limit leaves no time for another growth; what is left is shared.
   RationalizeOptions timed = o;
   timed.limits.timeLimitSeconds = grown.report["seconds"].get<double>() / 2;
-  EXPECT_FALSE(facesCorrectionOptions(timed, grown, again->b0World()).has_value());
+  EXPECT_FALSE(facesCorrectionOptions(timed, c, again->b0World()).has_value());
   timed.limits.timeLimitSeconds = grown.report["seconds"].get<double>() + 100;
-  ASSERT_TRUE(facesCorrectionOptions(timed, grown, again->b0World()).has_value());
-  EXPECT_NEAR(facesCorrectionOptions(timed, grown, again->b0World())->limits.timeLimitSeconds, 100, 1e-9);
+  ASSERT_TRUE(facesCorrectionOptions(timed, c, again->b0World()).has_value());
+  EXPECT_NEAR(facesCorrectionOptions(timed, c, again->b0World())->limits.timeLimitSeconds, 100, 1e-9);
+  two.growths[1].seconds = 40;
+  EXPECT_NEAR(facesCorrectionOptions(timed, two, 0.5)->limits.timeLimitSeconds, 60, 1e-9);
 }
 
-TEST(FacesCorrection, APartialSecondGrowthNeverReplacesAWholeOne) {
-  const TriMesh disk = readDisk("hemisphere_disk.obj");
+TEST(FacesCorrection, APartialGrowthNeverReplacesAWholeOne) {
   const RationalizeOptions o = facesRun(0.01);
-  RationalizeResult first, second;
+  RationalizeResult first, next;
   first.model.panels.resize(150);
   first.stats.stopReason = StopReason::Done;
-  second.model.panels.resize(101);
-  second.stats.stopReason = StopReason::TimeLimit;
-  EXPECT_EQ(chooseFacesCorrection(o, first, second).kept, 0);
-  second.stats.stopReason = StopReason::Done;
-  EXPECT_EQ(chooseFacesCorrection(o, first, second).kept, 1);
-  second.model.panels.resize(50);  // as far off as the first: a tie keeps the first
-  EXPECT_EQ(chooseFacesCorrection(o, first, second).kept, 0);
+  next.model.panels.resize(101);
+  next.stats.stopReason = StopReason::TimeLimit;
+  FacesCorrection c = startFacesCorrection(o, first);
+  EXPECT_FALSE(c.add(next));
+  EXPECT_EQ(c.kept, 0);
+  EXPECT_FALSE(c.allFinished());
+  next.stats.stopReason = StopReason::Done;
+  c = startFacesCorrection(o, first);
+  EXPECT_TRUE(c.add(next));
+  EXPECT_EQ(c.kept, 1);
+  EXPECT_TRUE(c.allFinished());
+  next.model.panels.resize(50);  // as far off as the first: a tie keeps the earlier
+  c = startFacesCorrection(o, first);
+  EXPECT_FALSE(c.add(next));
+  EXPECT_EQ(c.kept, 0);
+  next.model.panels.resize(99);  // a third, closer than both
+  EXPECT_TRUE(c.add(next));
+  EXPECT_EQ(c.kept, 2);
+  EXPECT_EQ(c.toJson(false)["kept"], "third");
 }

@@ -1,16 +1,18 @@
 #pragma once
 /// @file faces_correction.hpp
-/// `--faces N`: a second growth when the grown model's count misses N by more than
+/// `--faces N`: more growths when the grown model's count misses N by more than
 /// `facesTolerance` (docs/engine.md, "Panel count").
 ///
 /// The count is not a smooth function of b0 (one fill decides whether the front passes a
 /// feature), and no estimate made before or early in the growth brings every surface within
 /// ±10 % (the law and the calibration growth scatter by ±12 % and more). The grown model's own
-/// count does: b0 · (faces / N)^(1 / facesExponent) is grown once more and the model whose count
-/// is closer to N is kept (the first on a tie or when the second did not finish). The second
-/// model is the one `--scale b0` grows at the corrected b0; both are deterministic, so the
-/// choice does not depend on `--threads`.
+/// count does: the model is grown again at a corrected b0, at most kMaxFacesGrowths growths in
+/// all, until a count is within the tolerance, and the model whose count is closest to N is kept
+/// (the earlier on a tie; never one that did not finish). Each model is the one `--scale b0` grows
+/// at its b0; all are deterministic, so the choice does not depend on `--threads`.
 #include <optional>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -19,42 +21,61 @@ namespace zome {
 struct RationalizeOptions;
 struct RationalizeResult;
 
-/// The second growth's checkpoint is the first's file name with this appended.
-constexpr const char* kSecondGrowthCheckpointSuffix = ".growth1";
+/// At most this many growths in all (the first and two corrections). The second misses too on
+/// one benchmark row (the cow head at 500 faces, one try: 442, then 575); a third, aimed by the
+/// two counts, lands it (525).
+constexpr int kMaxFacesGrowths = 3;
 
-/// How the second growth went (the report's and the model file's "facesCorrection").
+/// The checkpoint of growth k >= 1 is the first's file name with this appended (".growth1", …).
+std::string facesGrowthCheckpointSuffix(int k);
+
+/// One growth of a faces correction.
+struct FacesGrowth {
+  double b0 = 0;          ///< world units
+  long faces = 0;         ///< its panels
+  bool finished = false;  ///< grew to its end (no time limit, step limit or cancel stopped it)
+  double seconds = 0;     ///< wall clock of the whole run (report only)
+};
+
+/// How the growths went (the report's and the model file's "facesCorrection").
 struct FacesCorrection {
   double targetFaces = 0;  ///< N
   double tolerance = 0;    ///< RationalizeOptions::facesTolerance
-  double firstB0 = 0;      ///< b0 of the first growth (world units)
-  long firstFaces = 0;     ///< its panels
-  double b0 = 0;           ///< the corrected b0 of the second growth
-  long faces = 0;          ///< its panels
-  bool secondFinished = false;  ///< the second growth grew to its end (no time limit or cancel stopped it)
-  int kept = 0;            ///< 0: the first model, 1: the second
-  double firstSeconds = 0, secondSeconds = 0;  ///< wall clock of each whole run (report only)
-  /// The figures above; the seconds only when `withTime` (model files carry no timings).
+  std::vector<FacesGrowth> growths;  ///< in the order grown; [0] is the first
+  int kept = 0;            ///< index into growths of the model kept
+
+  const FacesGrowth& first() const { return growths.front(); }
+  const FacesGrowth& last() const { return growths.back(); }
+  /// Every growth grew to its end (a run whose last growth was stopped is resumable: exit 5).
+  bool allFinished() const;
+  /// Adds the run of the next growth; returns true when its model is now the one kept.
+  bool add(const RationalizeResult& next);
+  /// The figures above; the seconds only when `withTime` (model files carry no timings). The
+  /// keys of the first two growths (firstB0, firstFaces, b0, faces, secondFinished) stay as they
+  /// were before the third growth; "growths" lists them all, "kept" names one ("first", …).
   nlohmann::json toJson(bool withTime) const;
 };
 
-/// The b0 to grow again with, or nothing when no second growth is due: the scale was not chosen by
-/// `faces`, facesTolerance is 0, the count is within it, the run stopped before its end (time
-/// limit, step limit, cancel). `first` is the finished run at `b0`.
-std::optional<double> facesCorrectionB0(const RationalizeOptions& options, const RationalizeResult& first, double b0);
+/// The record of a run's first growth (`first`, a run with `options`).
+FacesCorrection startFacesCorrection(const RationalizeOptions& options, const RationalizeResult& first);
 
-/// The options of the second growth, at the corrected b0 `b0` (the second session's): those of
-/// the first, with what is left of a time limit and a checkpoint of its own (the first's path +
-/// kSecondGrowthCheckpointSuffix, its identity naming b0; a resume continues that file when it
+/// The b0 to grow again with, or nothing when no further growth is due: the scale was not chosen
+/// by `faces`, facesTolerance is 0, the kept count is within it, the last growth stopped before
+/// its end (time limit, step limit, cancel), or kMaxFacesGrowths growths were made. After one
+/// growth: b0 · (faces / N)^(1 / facesExponent). After two: along the line through both counts in
+/// log b0 / log faces, its slope held within [1, 4] (measured local slopes: 1.1 to 4; a steeper
+/// or rising line is chaos, not a trend).
+std::optional<double> nextFacesB0(const RationalizeOptions& options, const FacesCorrection& sofar);
+
+/// The options of the next growth, at b0 `b0` (its session's): those of the first, with what is
+/// left of a time limit and a checkpoint of its own (the first's path +
+/// facesGrowthCheckpointSuffix(k), its identity naming b0; a resume continues that file when it
 /// exists). Nothing when the time limit is already spent.
 std::optional<RationalizeOptions> facesCorrectionOptions(const RationalizeOptions& options,
-                                                         const RationalizeResult& first, double b0);
+                                                         const FacesCorrection& sofar, double b0);
 
-/// Which of the two runs to keep, and the record of both.
-FacesCorrection chooseFacesCorrection(const RationalizeOptions& options, const RationalizeResult& first,
-                                      const RationalizeResult& second);
-
-/// Writes the record into a result: `facesCorrection`, the report (and its "seconds": the two
-/// runs together) and the model's extra.
+/// Writes the record into a result: `facesCorrection`, the report (and its "seconds": all runs
+/// together) and the model's extra.
 void addFacesCorrection(RationalizeResult& result, const FacesCorrection& c);
 
 }  // namespace zome

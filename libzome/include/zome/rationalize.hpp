@@ -47,9 +47,10 @@ struct RationalizeOptions {
   /// 0 = the law alone. 0..0.5, default 0: measured, 0.2 brings the 500-face rows closer but the
   /// 1500-face rows no closer, for about +28 % CPU (docs/engine.md, "Panel count").
   double facesCalibration = 0;
-  /// `faces` only: when the grown model's count misses N by more than this share, grow once more
-  /// at b0 · (faces / N)^(1 / facesExponent) and keep the model whose count is closer
-  /// (faces_correction.hpp). 0 = off. 0..1, default 0.1: the issue's ±10 %.
+  /// `faces` only: when the grown model's count misses N by more than this share, grow again at a
+  /// corrected b0 (first b0 · (faces / N)^(1 / facesExponent); at most 3 growths in all) and keep
+  /// the model whose count is closest (faces_correction.hpp). 0 = off. 0..1, default 0.1: the
+  /// issue's ±10 %.
   double facesTolerance = 0.1;
   /// Start at this vertex of the input (0-based), or ...
   std::optional<long> seedVertex;
@@ -68,10 +69,10 @@ struct RationalizeOptions {
   /// thread; may return nullptr). Try 0 is observed by the run's own observer. A trace per try
   /// this way lets the caller keep the one of the try returned (RationalizeResult::chosenTry).
   std::function<Observer*(int k)> tryObserver;
-  /// rationalize() only: called (from its thread) before the second growth of a faces correction
-  /// starts; returns the observer of that growth's try 0 (tryObserver is asked again for the
-  /// others), so that a caller can keep a trace per growth (the CLI does). Not set: the run's
-  /// observer sees both growths.
+  /// rationalize() only: called (from its thread) before each further growth of a faces
+  /// correction starts; returns the observer of that growth's try 0 (tryObserver is asked again
+  /// for the others), so that a caller can keep a trace per growth (the CLI does). Not set: the
+  /// run's observer sees every growth.
   std::function<Observer*()> onFacesCorrection;
   /// Remesh a working copy where the input is coarse or irregular. Default true.
   bool allowRemesh = true;
@@ -106,7 +107,7 @@ struct RationalizeResult {
   double b0World = 0;
   /// `faces` with facesCalibration > 0: how b0 was chosen (also the report's "facesCalibration").
   std::optional<FacesCalibration> facesCalibration;
-  /// `faces` with a count outside facesTolerance: the second growth (also the report's "facesCorrection").
+  /// `faces` with a count outside facesTolerance: the growths made (also the report's "facesCorrection").
   std::optional<FacesCorrection> facesCorrection;
   int chosenTry = 0;  ///< the try whose model this is (0 = the observed one)
   /// faces, triangles, quads, quad:tri, struts per colour and length, %red/%blue/%yellow, fixes,
@@ -115,9 +116,9 @@ struct RationalizeResult {
 };
 
 /// Runs the pipeline: a Session (session.hpp) prepared from `input` and `options`, one growth run
-/// to the end, as `zome rationalize` does; with `faces`, a second growth at a corrected b0 when the
-/// count misses by more than facesTolerance (faces_correction.hpp; the observer sees it start anew). A time limit or cancellation still returns a valid
-/// (partial) model.
+/// to the end, as `zome rationalize` does; with `faces`, further growths at a corrected b0 while the
+/// count misses by more than facesTolerance (faces_correction.hpp; the observer sees each start
+/// anew). A time limit or cancellation still returns a valid (partial) model.
 /// @throws InputError if `input` is not a usable disk, OptionsError for bad options.
 RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& options, Observer* observer = nullptr);
 

@@ -99,12 +99,12 @@ public:
   std::unique_ptr<Growth> start(const RationalizeOptions& options, Observer* observer = nullptr,
                                 bool liveSnapshot = true);
 
-  /// `faces` only (faces_correction.hpp): the session of the second growth when `first`, a
-  /// finished run of this session with `options`, misses N by more than options.facesTolerance —
-  /// the same input, options and seed, its surface prepared at the corrected b0 — or nullptr when
-  /// none is due. The caller grows it with facesCorrectionOptions() and keeps what
-  /// chooseFacesCorrection() says (rationalize() and the studio do).
-  std::unique_ptr<Session> facesCorrection(const RationalizeResult& first, const RationalizeOptions& options) const;
+  /// `faces` only (faces_correction.hpp): the session of the next growth when the growths so far
+  /// (this session's last, with `options`) miss N by more than options.facesTolerance — the same
+  /// input, options and seed, its surface prepared at nextFacesB0() — or nullptr when none is
+  /// due. The caller grows it with facesCorrectionOptions() and adds the run to `sofar`, which
+  /// says which model to keep (rationalize() and the studio do).
+  std::unique_ptr<Session> facesCorrection(const FacesCorrection& sofar, const RationalizeOptions& options) const;
 
   struct Impl;
 
@@ -171,7 +171,7 @@ public:
   const RationalizeResult& result() const;
   const nlohmann::json& report() const;
   /// After finish(): writes the record of a faces correction into the result (the studio keeps
-  /// the growth whose model chooseFacesCorrection() chose, as rationalize() does).
+  /// the growth whose model FacesCorrection::kept names, as rationalize() does).
   void addFacesCorrection(const FacesCorrection& c);
 
   struct Impl;

@@ -16,77 +16,124 @@ namespace {
 long facesOf(const RationalizeResult& r) { return (long)r.model.panels.size(); }
 double runSeconds(const RationalizeResult& r) { return r.report.is_object() ? r.report.value("seconds", 0.0) : 0.0; }
 
+FacesGrowth growthOf(const RationalizeResult& r) {
+  return {r.b0World, facesOf(r), r.stats.stopReason == StopReason::Done, runSeconds(r)};
+}
+
+const char* ordinal(int k) {
+  static const char* const names[] = {"first", "second", "third"};
+  static_assert(sizeof names / sizeof names[0] == kMaxFacesGrowths, "one name per growth");
+  return k >= 0 && k < kMaxFacesGrowths ? names[k] : "?";
+}
+
+// The local slope of count against b0 (log-log) is held within these (measured on the corrected
+// benchmark rows: 1.1 to 4).
+constexpr double kMinSlope = 1, kMaxSlope = 4;
+
 }  // namespace
 
+std::string facesGrowthCheckpointSuffix(int k) { return ".growth" + std::to_string(k); }
+
+bool FacesCorrection::allFinished() const {
+  return std::all_of(growths.begin(), growths.end(), [](const FacesGrowth& g) { return g.finished; });
+}
+
+bool FacesCorrection::add(const RationalizeResult& next) {
+  growths.push_back(growthOf(next));
+  const FacesGrowth& g = growths.back();
+  // A partial model (a limit stopped the growth) never replaces a whole one; a tie keeps the earlier.
+  if (!g.finished || !(std::abs(g.faces - targetFaces) < std::abs(growths[kept].faces - targetFaces))) return false;
+  kept = (int)growths.size() - 1;
+  return true;
+}
+
 nlohmann::json FacesCorrection::toJson(bool withTime) const {
-  nlohmann::json j = {{"targetFaces", targetFaces}, {"tolerance", tolerance},
-                      {"firstB0", firstB0},         {"firstFaces", firstFaces},
-                      {"b0", b0},                   {"faces", faces},
-                      {"secondFinished", secondFinished}, {"kept", kept == 0 ? "first" : "second"}};
-  if (withTime) {
-    j["firstSeconds"] = firstSeconds;
-    j["secondSeconds"] = secondSeconds;
+  nlohmann::json j = {{"targetFaces", targetFaces}, {"tolerance", tolerance}, {"kept", ordinal(kept)}};
+  if (!growths.empty()) {
+    j["firstB0"] = growths[0].b0;
+    j["firstFaces"] = growths[0].faces;
+    if (withTime) j["firstSeconds"] = growths[0].seconds;
   }
+  if (growths.size() > 1) {
+    j["b0"] = growths[1].b0;
+    j["faces"] = growths[1].faces;
+    j["secondFinished"] = growths[1].finished;
+    if (withTime) j["secondSeconds"] = growths[1].seconds;
+  }
+  nlohmann::json list = nlohmann::json::array();
+  for (const FacesGrowth& g : growths) {
+    nlohmann::json e = {{"b0", g.b0}, {"faces", g.faces}, {"finished", g.finished}};
+    if (withTime) e["seconds"] = g.seconds;
+    list.push_back(e);
+  }
+  j["growths"] = list;
   return j;
 }
 
-std::optional<double> facesCorrectionB0(const RationalizeOptions& o, const RationalizeResult& first, double b0) {
-  if (!o.scaleFromFaces() || !(o.facesTolerance > 0)) return std::nullopt;
-  if (first.stats.stopReason != StopReason::Done) return std::nullopt;
+FacesCorrection startFacesCorrection(const RationalizeOptions& options, const RationalizeResult& first) {
+  FacesCorrection c;
+  c.targetFaces = options.targetFaces();
+  c.tolerance = options.facesTolerance;
+  c.growths.push_back(growthOf(first));
+  return c;
+}
+
+std::optional<double> nextFacesB0(const RationalizeOptions& o, const FacesCorrection& sofar) {
+  if (!o.scaleFromFaces() || !(o.facesTolerance > 0) || sofar.growths.empty()) return std::nullopt;
+  if ((int)sofar.growths.size() >= kMaxFacesGrowths || !sofar.last().finished) return std::nullopt;
   const double n = o.targetFaces();
-  const long faces = facesOf(first);
-  if (faces <= 0 || std::abs(faces - n) <= o.facesTolerance * n) return std::nullopt;
-  // The count law's exponent: faces ∝ b0^−facesExponent near this scale.
-  const double corrected = b0 * std::pow(faces / n, 1.0 / o.facesExponent);
+  const FacesGrowth& best = sofar.growths[sofar.kept];
+  if (best.faces <= 0 || std::abs(best.faces - n) <= o.facesTolerance * n) return std::nullopt;
+  // faces ∝ b0^−slope near this scale: the law's exponent, or the line through the last two counts.
+  double slope = o.facesExponent;
+  if (sofar.growths.size() >= 2) {
+    const FacesGrowth& a = sofar.growths[sofar.growths.size() - 2];
+    const FacesGrowth& b = sofar.last();
+    const double s = std::log((double)a.faces / b.faces) / std::log(b.b0 / a.b0);
+    slope = std::isfinite(s) ? std::clamp(s, kMinSlope, kMaxSlope) : o.facesExponent;
+  }
+  const double corrected = best.b0 * std::pow(best.faces / n, 1.0 / slope);
   if (!(corrected > 0) || !std::isfinite(corrected)) return std::nullopt;
+  for (const FacesGrowth& g : sofar.growths)
+    if (g.b0 == corrected) return std::nullopt;  // nothing new to learn
   return corrected;
 }
 
 std::optional<RationalizeOptions> facesCorrectionOptions(const RationalizeOptions& options,
-                                                         const RationalizeResult& first, double b0) {
+                                                         const FacesCorrection& sofar, double b0) {
   RationalizeOptions o = options;
-  // A checkpoint holds one growth: the second keeps its own beside it (FILE.growth1), named by
-  // the corrected b0 too, and a resume continues it once the first growth is replayed to its end.
+  const int k = (int)sofar.growths.size();
+  // A checkpoint holds one growth: each further one keeps its own beside it (FILE.growthK), named
+  // by its b0 too, and a resume continues it once the growths before are replayed to their end.
   CheckpointOptions& ck = o.checkpoint;
   if (!ck.path.empty()) {
     char text[64];
     std::snprintf(text, sizeof text, "%a", b0);
-    ck.path += kSecondGrowthCheckpointSuffix;
-    ck.inputIdentity += std::string(" (faces correction, b0 ") + text + ")";
+    ck.path += facesGrowthCheckpointSuffix(k);
+    // (The second growth's words are those of the checkpoints written before the third existed.)
+    const std::string which = k == 1 ? std::string() : " " + std::to_string(k);
+    ck.inputIdentity += " (faces correction" + which + ", b0 " + text + ")";
   }
   if (!ck.resumeFrom.empty()) {
-    const std::string second = ck.resumeFrom + kSecondGrowthCheckpointSuffix;
-    ck.resumeFrom = std::ifstream(second).good() ? second : std::string();
+    const std::string mine = ck.resumeFrom + facesGrowthCheckpointSuffix(k);
+    ck.resumeFrom = std::ifstream(mine).good() ? mine : std::string();
   }
   if (o.limits.timeLimitSeconds > 0) {
-    const double left = o.limits.timeLimitSeconds - runSeconds(first);
+    double spent = 0;
+    for (const FacesGrowth& g : sofar.growths) spent += g.seconds;
+    const double left = o.limits.timeLimitSeconds - spent;
     if (!(left > 0)) return std::nullopt;
     o.limits.timeLimitSeconds = left;
   }
   return o;
 }
 
-FacesCorrection chooseFacesCorrection(const RationalizeOptions& options, const RationalizeResult& first,
-                                      const RationalizeResult& second) {
-  FacesCorrection c;
-  c.targetFaces = options.targetFaces();
-  c.tolerance = options.facesTolerance;
-  c.firstB0 = first.b0World;
-  c.firstFaces = facesOf(first);
-  c.b0 = second.b0World;
-  c.faces = facesOf(second);
-  c.secondFinished = second.stats.stopReason == StopReason::Done;
-  c.firstSeconds = runSeconds(first);
-  c.secondSeconds = runSeconds(second);
-  // A partial model (a time limit stopped the second growth) never replaces a whole one.
-  c.kept = c.secondFinished && std::abs(c.faces - c.targetFaces) < std::abs(c.firstFaces - c.targetFaces) ? 1 : 0;
-  return c;
-}
-
 void addFacesCorrection(RationalizeResult& result, const FacesCorrection& c) {
   result.facesCorrection = c;
   result.report["facesCorrection"] = c.toJson(true);
-  result.report["seconds"] = c.firstSeconds + c.secondSeconds;
+  double seconds = 0;
+  for (const FacesGrowth& g : c.growths) seconds += g.seconds;
+  result.report["seconds"] = seconds;
   result.model.extra["facesCorrection"] = c.toJson(false);
 }
 

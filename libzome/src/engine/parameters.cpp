@@ -131,8 +131,8 @@ const Row kRows[] = {
      "with --faces: share of the panels grown first to correct b0 for the surface (0 = the count law alone)",
      "--faces-calibration", false},
     {ZOME_RUN(facesTolerance, facesTolerance), K::Double, 0, 1, false, "off", "share",
-     "with --faces: when the model's count misses it by more than this share, grow once more at b0 * (faces / "
-     "N)^(1 / facesExponent) and keep the closer count",
+     "with --faces: when the model's count misses it by more than this share, grow again at a corrected b0 "
+     "(at most 3 growths) and keep the closest count",
      "--faces-tolerance", true},
     {ZOME_RUN(tries, tries), K::Int, 1, 16, false, nullptr, "",
      "growths under different node orientations, in parallel; the best is kept", "--tries", true},

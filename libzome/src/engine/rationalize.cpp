@@ -59,18 +59,19 @@ double tryScore(const ErrorMetrics& m, double interiorShare) {
 RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& options, Observer* observer) {
   auto session = std::make_unique<Session>(input, options);
   // No snapshots: nobody reads them here, and each costs a copy of the model.
-  RationalizeResult first = session->start(options, observer, false)->finish();
-  // `faces` whose count missed: once more at the corrected b0, the closer count kept.
-  const std::unique_ptr<Session> again = session->facesCorrection(first, options);
-  session.reset();  // the second growth has a surface of its own: the peak memory stays one session's
-  const std::optional<RationalizeOptions> o = again ? facesCorrectionOptions(options, first, again->b0World()) : std::nullopt;
-  if (!o) return first;
-  Observer* secondObserver = options.onFacesCorrection ? options.onFacesCorrection() : observer;
-  RationalizeResult second = again->start(*o, secondObserver, false)->finish();
-  const FacesCorrection c = chooseFacesCorrection(options, first, second);
-  RationalizeResult& kept = c.kept == 1 ? second : first;
-  addFacesCorrection(kept, c);
-  return std::move(kept);
+  RationalizeResult kept = session->start(options, observer, false)->finish();
+  // `faces` whose count missed: again at a corrected b0, the closest count kept.
+  FacesCorrection c = startFacesCorrection(options, kept);
+  while (std::unique_ptr<Session> again = session->facesCorrection(c, options)) {
+    session = std::move(again);  // each growth has a surface of its own: the peak memory stays one session's
+    const std::optional<RationalizeOptions> o = facesCorrectionOptions(options, c, session->b0World());
+    if (!o) break;
+    Observer* next = options.onFacesCorrection ? options.onFacesCorrection() : observer;
+    RationalizeResult r = session->start(*o, next, false)->finish();
+    if (c.add(r)) kept = std::move(r);
+  }
+  if (c.growths.size() > 1) addFacesCorrection(kept, c);
+  return kept;
 }
 
 }  // namespace zome

@@ -224,10 +224,10 @@ Session::Session(const Session& first, double b0) : impl_(std::make_unique<Impl>
   m.prepareSeconds = seconds(t0);
 }
 
-std::unique_ptr<Session> Session::facesCorrection(const RationalizeResult& first,
+std::unique_ptr<Session> Session::facesCorrection(const FacesCorrection& sofar,
                                                   const RationalizeOptions& options) const {
   if (!sameScale(options)) throw OptionsError("facesCorrection: the options are not of this session's scale");
-  const std::optional<double> b0 = facesCorrectionB0(options, first, impl_->b0);
+  const std::optional<double> b0 = nextFacesB0(options, sofar);
   if (!b0) return nullptr;
   return std::unique_ptr<Session>(new Session(*this, *b0));
 }

@@ -6,6 +6,7 @@
 // GCC 12 reports a false "may be used uninitialized" inside OpenMesh's property vectors (as in
 // session.cpp); the pragma precedes every include.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -20,6 +21,7 @@
 #include <QMenuBar>
 #include <QProcess>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTabWidget>
 #include <QTemporaryDir>
@@ -528,7 +530,7 @@ TEST(StudioWindow, DebuggerRowsAreTheTraceAndAClickedCandidateIsGhostedInTheView
 }
 
 // With a target face count, a model whose count misses it by more than facesTolerance (10 %) is
-// grown once more at a corrected b0, live in the same model object, and the closer count is kept,
+// grown again at a corrected b0, live in the same model object, and the closest count is kept,
 // as `zome rationalize` does (docs/engine.md, "Panel count"): the hemisphere at 300 faces, one try,
 // gives about 230 with the law's b0.
 TEST(StudioWindow, AMissedFaceCountIsGrownAgainLiveInTheSameModel) {
@@ -565,14 +567,22 @@ TEST(StudioWindow, AMissedFaceCountIsGrownAgainLiveInTheSameModel) {
   const nlohmann::json& c = report["facesCorrection"];
   EXPECT_TRUE(restarted) << "the second growth shown live: the count fell from " << most;
   EXPECT_EQ(modelPanels(m), report["faces"].get<int>());
-  EXPECT_EQ(report["faces"], c["kept"] == "second" ? c["faces"] : c["firstFaces"]);
-  // The figures line gives both counts.
+  const std::vector<std::string> ordinals = {"first", "second", "third"};
+  const auto kept = std::find(ordinals.begin(), ordinals.end(), c["kept"].get<std::string>());
+  ASSERT_NE(kept, ordinals.end());
+  ASSERT_LT(size_t(kept - ordinals.begin()), c["growths"].size());
+  EXPECT_EQ(report["faces"], c["growths"][kept - ordinals.begin()]["faces"]);
+  // The figures line gives every count.
+  QString counts = QString("%1 faces of 300 at first").arg(c["firstFaces"].get<int>());
+  for (size_t k = 1; k < c["growths"].size(); ++k)
+    counts += QString(".*: %1 faces").arg(c["growths"][k]["faces"].get<int>());
+  const QRegularExpression told(counts);
   bool said = false;
-  for (QLabel* l : rationalizeTabs()->findChildren<QLabel*>())
-    said = said || l->text().contains(QString("%1 faces of 300 at first, grown again at b0").arg(c["firstFaces"].get<int>()));
-  EXPECT_TRUE(said) << "the figures line tells of the second growth";
-  std::printf("[gui] faces correction: %d then %d faces (kept the %s), shown live: %s\n", c["firstFaces"].get<int>(),
-              c["faces"].get<int>(), c["kept"].get<std::string>().c_str(), restarted ? "yes" : "no");
+  for (QLabel* l : rationalizeTabs()->findChildren<QLabel*>()) said = said || told.match(l->text()).hasMatch();
+  EXPECT_TRUE(said) << "the figures line tells of every growth: " << counts.toStdString();
+  std::printf("[gui] faces correction: %d then %d faces (%zu growths, kept the %s), shown live: %s\n",
+              c["firstFaces"].get<int>(), c["faces"].get<int>(), c["growths"].size(),
+              c["kept"].get<std::string>().c_str(), restarted ? "yes" : "no");
 
   // The CLI grows the same model from the same options.
   std::string cli;
