@@ -145,6 +145,13 @@ TEST(FacesCorrection, TheThirdB0FollowsTheTwoCountsWithinTheSlopeBounds) {
   // A very steep line: held at 4.
   c.growths[1] = {0.99, 120, true, 0};
   EXPECT_NEAR(*nextFacesB0(o, c), std::pow(0.8, 1 / 4.0), 1e-12);
+  // A count far off (a growth stopped at a feature): b0 changes by at most a factor 2.
+  c.growths = {{1.0, 5, true, 0}};
+  c.kept = 0;
+  EXPECT_DOUBLE_EQ(*nextFacesB0(o, c), 0.5);
+  c.growths = {{1.0, 5000, true, 0}};
+  EXPECT_DOUBLE_EQ(*nextFacesB0(o, c), 2.0);
+  c.growths = {{1.0, 80, true, 0}, {0.9, 85, true, 0}};
   // The kept count within the tolerance, a last growth stopped early, three growths: nothing.
   c.growths[1] = {0.9, 95, true, 0};
   c.kept = 1;

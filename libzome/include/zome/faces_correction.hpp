@@ -64,7 +64,8 @@ FacesCorrection startFacesCorrection(const RationalizeOptions& options, const Ra
 /// its end (time limit, step limit, cancel), or kMaxFacesGrowths growths were made. After one
 /// growth: b0 · (faces / N)^(1 / facesExponent). After two: along the line through both counts in
 /// log b0 / log faces, its slope held within [1, 4] (measured local slopes: 1.1 to 4; a steeper
-/// or rising line is chaos, not a trend).
+/// or rising line is chaos, not a trend). One step changes b0 by at most a factor 2 either way
+/// (a count far off is a growth stopped at a feature, not a wrong scale).
 std::optional<double> nextFacesB0(const RationalizeOptions& options, const FacesCorrection& sofar);
 
 /// The options of the next growth, at b0 `b0` (its session's): those of the first, with what is

@@ -29,6 +29,11 @@ const char* ordinal(int k) {
 // The local slope of count against b0 (log-log) is held within these (measured on the corrected
 // benchmark rows: 1.1 to 4).
 constexpr double kMinSlope = 1, kMaxSlope = 4;
+// One correction changes b0 by at most this factor either way. The law misses by −27 … +28 % on
+// the benchmark (a b0 change of about ±15 %); a count far off says the growth stopped at a feature
+// (a thin neck, a slit), not that the scale is wrong, and a b0 a tenth as large would grow a
+// hundred times the panels over the whole surface.
+constexpr double kMaxB0Step = 2;
 
 }  // namespace
 
@@ -92,7 +97,7 @@ std::optional<double> nextFacesB0(const RationalizeOptions& o, const FacesCorrec
     const double s = std::log((double)a.faces / b.faces) / std::log(b.b0 / a.b0);
     slope = std::isfinite(s) ? std::clamp(s, kMinSlope, kMaxSlope) : o.facesExponent;
   }
-  const double corrected = best.b0 * std::pow(best.faces / n, 1.0 / slope);
+  const double corrected = best.b0 * std::clamp(std::pow(best.faces / n, 1.0 / slope), 1 / kMaxB0Step, kMaxB0Step);
   if (!(corrected > 0) || !std::isfinite(corrected)) return std::nullopt;
   for (const FacesGrowth& g : sofar.growths)
     if (g.b0 == corrected) return std::nullopt;  // nothing new to learn

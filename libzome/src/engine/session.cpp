@@ -229,6 +229,10 @@ std::unique_ptr<Session> Session::facesCorrection(const FacesCorrection& sofar,
   if (!sameScale(options)) throw OptionsError("facesCorrection: the options are not of this session's scale");
   const std::optional<double> b0 = nextFacesB0(options, sofar);
   if (!b0) return nullptr;
+  // Not past the panel limit the first session was held to (a count far too low asks for a much
+  // smaller b0: the first growth stopped at a feature, and the whole surface would be too many).
+  const double expectedFaces = options.facesScale * std::pow(std::sqrt(impl_->area) / *b0, options.facesExponent);
+  if (!(expectedFaces <= (double)options.grow.maxPanels)) return nullptr;
   return std::unique_ptr<Session>(new Session(*this, *b0));
 }
 
