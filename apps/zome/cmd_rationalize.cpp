@@ -109,21 +109,21 @@ void applySettings(const std::string& list, GrowOptions& grow) {
 
 // --trace T.jsonl: one recorder per try, each streaming to its own part file; the chosen try's
 // file becomes T.jsonl (the trace must describe the model that is written), the others go. A
-// faces correction grows a second time: nextGrowth() gives it part files of its own, and the
+// faces correction grows again: nextGrowth() gives each growth part files of its own, and the
 // kept growth's chosen try becomes the file.
 class TraceFiles {
 public:
-  TraceFiles(const std::string& path, int tries) : path_(path), tries_(tries) { open(); }
+  TraceFiles(const std::string& path, int tries) : path_(path) { open(tries); }
   ~TraceFiles() { discard(); }
-  TraceRecorder* recorder(int k) { return recorders_[recorders_.size() - tries_ + k].get(); }
-  void nextGrowth() {
-    for (size_t i = recorders_.size() - tries_; i < recorders_.size(); ++i) recorders_[i]->flush();
-    ++growth_;
-    open();
+  /// Try k of the growth opened last.
+  TraceRecorder* recorder(int k) { return recorders_[firstOfGrowth_.back() + k].get(); }
+  void nextGrowth(int tries) {
+    for (size_t i = firstOfGrowth_.back(); i < recorders_.size(); ++i) recorders_[i]->flush();
+    open(tries);
   }
   /// Keeps the trace of try `chosen` of growth `growth`; throws InputError if a file could not be written.
   void keep(int growth, int chosen) {
-    const size_t keptIndex = (size_t)growth * tries_ + chosen;
+    const size_t keptIndex = firstOfGrowth_.at(growth) + chosen;
     for (size_t i = 0; i < files_.size(); ++i) {
       recorders_[i]->flush();
       files_[i]->close();
@@ -136,10 +136,12 @@ public:
   }
 
 private:
-  void open() {
-    for (int k = 0; k < tries_; ++k) {
-      parts_.push_back(path_ + (growth_ > 0 ? ".growth" + std::to_string(growth_) : std::string()) +
-                       (tries_ == 1 ? std::string() : ".try" + std::to_string(k)) + ".part");
+  void open(int tries) {
+    const size_t growth = firstOfGrowth_.size();
+    firstOfGrowth_.push_back(parts_.size());
+    for (int k = 0; k < tries; ++k) {
+      parts_.push_back(path_ + (growth > 0 ? ".growth" + std::to_string(growth) : std::string()) +
+                       (tries == 1 ? std::string() : ".try" + std::to_string(k)) + ".part");
       files_.push_back(std::make_unique<std::ofstream>(parts_.back(), std::ios::binary | std::ios::trunc));
       if (!*files_.back()) {
         discard();
@@ -154,7 +156,7 @@ private:
     parts_.clear();
   }
   std::string path_;
-  int tries_ = 1, growth_ = 0;
+  std::vector<size_t> firstOfGrowth_;  // index in parts_ of each growth's try 0
   std::vector<std::string> parts_;
   std::vector<std::unique_ptr<std::ofstream>> files_;
   std::vector<std::unique_ptr<TraceRecorder>> recorders_;
@@ -307,10 +309,10 @@ int runRationalize(int argc, char** argv) {
   ObserverFan observers({&progress, trace ? trace->recorder(0) : nullptr});
   // A faces correction's further growths: trace files of their own; the progress line says which.
   std::unique_ptr<ObserverFan> laterObservers;
-  opt.onFacesCorrection = [&]() -> Observer* {
+  opt.onFacesCorrection = [&](const RationalizeOptions& growth) -> Observer* {
     progress.nextGrowth();
     if (!trace) return &observers;
-    trace->nextGrowth();
+    trace->nextGrowth(growth.tries);
     laterObservers = std::make_unique<ObserverFan>(std::vector<Observer*>{&progress, trace->recorder(0)});
     return laterObservers.get();
   };

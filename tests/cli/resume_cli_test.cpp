@@ -57,10 +57,14 @@ Outcome uninterrupted(const std::string& input, const std::string& flags, const 
 }
 
 // Stops after `steps` steps with a checkpoint (exit 5, the partial model written), then resumes.
+// A faces correction's growth checkpoint left by another run (FILE.growth1) is removed by the
+// fresh run, so the resume never continues it.
 Outcome stoppedAndResumed(const std::string& input, const std::string& flags, const std::string& name, long steps) {
   const std::string ck = tmp(name + ".ckpt"), part = tmp(name + "_part.zome.json");
   const std::string m = tmp(name + "_resumed.zome.json"), rp = tmp(name + "_resumed.json");
   std::remove(ck.c_str());
+  std::remove(rp.c_str());
+  std::ofstream(ck + ".growth1") << "{\"stale\": \"a checkpoint of another run\"}\n";
   const CliRun a = zome("rationalize " + shared(input) + " -o " + q(part) + " --quiet --checkpoint " + q(ck) +
                         " --max-steps " + std::to_string(steps) + " " + flags);
   EXPECT_EQ(a.exitCode, 5) << a.out << a.err;

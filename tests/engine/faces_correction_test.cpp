@@ -122,6 +122,42 @@ TEST(FacesCorrection, ASecondMissIsGrownOnceMoreAlongTheLineThroughBothCounts) {
   EXPECT_FALSE(nextFacesB0(facesRun(1e-9), c).has_value()) << "three growths at most";
 }
 
+// With two tries the later growths grow the first growth's winning orientation alone (its count
+// is what was measured): each is the model of one try at its b0 under that orientation.
+TEST(FacesCorrection, TheLaterGrowthsGrowTheWinningOrientationAlone) {
+  const TriMesh disk = readDisk("hemisphere_disk.obj");
+  RationalizeOptions o = facesRun(0);
+  o.tries = 2;
+  const RationalizeResult first = rationalize(disk, o);
+  EXPECT_EQ(first.model.transform.rotation, tryRotation(first.chosenTry));
+  o.facesTolerance = 1e-9;  // every count but N misses
+  const RationalizeResult r = rationalize(disk, o);
+  ASSERT_TRUE(r.facesCorrection.has_value());
+  const FacesCorrection& c = *r.facesCorrection;
+  EXPECT_EQ(c.orientation, first.chosenTry);
+  EXPECT_EQ(r.report["facesCorrection"]["orientation"], first.chosenTry);
+  for (size_t k = 1; k < c.growths.size(); ++k) {
+    RationalizeOptions alone;
+    alone.scale = c.growths[k].b0;
+    alone.tries = 1;
+    alone.orientation = c.orientation;
+    const RationalizeResult g = rationalize(disk, alone);
+    EXPECT_EQ(g.model.transform.rotation, tryRotation(c.orientation));
+    EXPECT_EQ(facesOf(g), c.growths[k].faces) << "growth " << k;
+    if ((int)k == c.kept) {
+      EXPECT_TRUE(sameModel(r, g));
+      EXPECT_EQ(r.report["parameters"]["tries"], 1);
+      EXPECT_EQ(r.report["parameters"]["orientation"], c.orientation);
+    }
+  }
+  // The orientation option itself: try k of a run grows under orientation + k.
+  RationalizeOptions turned = facesRun(0);
+  turned.tries = 2;
+  turned.orientation = 3;
+  const RationalizeResult t = rationalize(disk, turned);
+  EXPECT_TRUE(t.model.transform.rotation.isApprox(tryRotation(3 + t.chosenTry), 1e-12));
+}
+
 TEST(FacesCorrection, TheThirdB0FollowsTheTwoCountsWithinTheSlopeBounds) {
   const RationalizeOptions o = facesRun(0.1);
   FacesCorrection c;

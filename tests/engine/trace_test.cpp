@@ -226,14 +226,15 @@ TEST(Trace, ObservingChangesNothing) {
   };
   Observer* first = newGrowth();
   opt.tryObserver = [&](int k) -> Observer* { return traces.back()[k].get(); };
-  opt.onFacesCorrection = [&]() -> Observer* {
+  opt.onFacesCorrection = [&](const RationalizeOptions& growth) -> Observer* {
+    EXPECT_EQ(growth.tries, 1) << "a later growth grows the winning orientation alone";
     traces.emplace_back();
     return newGrowth();
   };
   const RationalizeResult traced = rationalize(mesh, opt, first);
   EXPECT_EQ(io::modelToText(traced.model), io::modelToText(plain.model));
   EXPECT_EQ(traced.chosenTry, plain.chosenTry);
-  EXPECT_EQ(traces.size(), plain.facesCorrection ? 2u : 1u);
+  EXPECT_EQ(traces.size(), plain.facesCorrection ? plain.facesCorrection->growths.size() : 1u);
   const size_t growth = traced.facesCorrection ? traced.facesCorrection->kept : 0;
   checkTrace(traces.at(growth)[traced.chosenTry]->records(), traced.model, traced.stats);
 }

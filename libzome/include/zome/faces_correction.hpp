@@ -42,6 +42,9 @@ struct FacesCorrection {
   double targetFaces = 0;  ///< N
   double tolerance = 0;    ///< RationalizeOptions::facesTolerance
   std::vector<FacesGrowth> growths;  ///< in the order grown; [0] is the first
+  /// The node orientation (RationalizeOptions::orientation) of the first growth's winning try:
+  /// the later growths grow it alone, since its count is what the correction measures.
+  int orientation = 0;
   int kept = 0;            ///< index into growths of the model kept
 
   const FacesGrowth& first() const { return growths.front(); }
@@ -68,12 +71,17 @@ FacesCorrection startFacesCorrection(const RationalizeOptions& options, const Ra
 /// (a count far off is a growth stopped at a feature, not a wrong scale).
 std::optional<double> nextFacesB0(const RationalizeOptions& options, const FacesCorrection& sofar);
 
-/// The options of the next growth, at b0 `b0` (its session's): those of the first, with what is
+/// The options of the next growth, at b0 `b0` (its session's): those of the first, one try under
+/// the first growth's winning orientation (sofar.orientation), with what is
 /// left of a time limit and a checkpoint of its own (the first's path +
 /// facesGrowthCheckpointSuffix(k), its identity naming b0; a resume continues that file when it
 /// exists). Nothing when the time limit is already spent.
 std::optional<RationalizeOptions> facesCorrectionOptions(const RationalizeOptions& options,
                                                          const FacesCorrection& sofar, double b0);
+
+/// A run that writes a checkpoint FILE afresh (no resume) removes FILE.growth1, … left by an
+/// earlier run: they cannot be this run's, and a later resume would continue them.
+void removeStaleGrowthCheckpoints(const RationalizeOptions& options);
 
 /// Writes the record into a result: `facesCorrection`, the report (and its "seconds": all runs
 /// together) and the model's extra.

@@ -65,15 +65,19 @@ struct RationalizeOptions {
   /// does: a second orientation often recovers what the first lost, on the second core). With
   /// more than one, the observer sees try 0 only (live views grow one try).
   int tries = 2;
+  /// Node orientation of try 0: try k grows under tryRotation(orientation + k). 0..1000, default
+  /// 0. The faces correction grows the orientation that won the first growth alone (its count
+  /// is what the correction measures; two orientations at one b0 differ by up to 30 %).
+  int orientation = 0;
   /// Observer of background try k >= 1 (asked once per try before it starts, from the try's
   /// thread; may return nullptr). Try 0 is observed by the run's own observer. A trace per try
   /// this way lets the caller keep the one of the try returned (RationalizeResult::chosenTry).
   std::function<Observer*(int k)> tryObserver;
-  /// rationalize() only: called (from its thread) before each further growth of a faces
-  /// correction starts; returns the observer of that growth's try 0 (tryObserver is asked again
-  /// for the others), so that a caller can keep a trace per growth (the CLI does). Not set: the
-  /// run's observer sees every growth.
-  std::function<Observer*()> onFacesCorrection;
+  /// rationalize() only: called (from its thread) with the options of each further growth of a
+  /// faces correction before it starts (one try: facesCorrectionOptions); returns the observer of
+  /// that growth, so that a caller can keep a trace per growth (the CLI does). Not set: the run's
+  /// observer sees every growth.
+  std::function<Observer*(const RationalizeOptions& growth)> onFacesCorrection;
   /// Remesh a working copy where the input is coarse or irregular. Default true.
   bool allowRemesh = true;
   /// Symmetry mode (docs/symmetry.md): an exactly mirror-symmetric model about a given or fitted

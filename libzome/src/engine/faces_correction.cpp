@@ -53,7 +53,8 @@ bool FacesCorrection::add(const RationalizeResult& next) {
 }
 
 nlohmann::json FacesCorrection::toJson(bool withTime) const {
-  nlohmann::json j = {{"targetFaces", targetFaces}, {"tolerance", tolerance}, {"kept", ordinal(kept)}};
+  nlohmann::json j = {{"targetFaces", targetFaces}, {"tolerance", tolerance}, {"kept", ordinal(kept)},
+                      {"orientation", orientation}};
   if (!growths.empty()) {
     j["firstB0"] = growths[0].b0;
     j["firstFaces"] = growths[0].faces;
@@ -80,6 +81,7 @@ FacesCorrection startFacesCorrection(const RationalizeOptions& options, const Ra
   c.targetFaces = options.targetFaces();
   c.tolerance = options.facesTolerance;
   c.growths.push_back(growthOf(first));
+  c.orientation = options.orientation + first.chosenTry;
   return c;
 }
 
@@ -108,6 +110,10 @@ std::optional<RationalizeOptions> facesCorrectionOptions(const RationalizeOption
                                                          const FacesCorrection& sofar, double b0) {
   RationalizeOptions o = options;
   const int k = (int)sofar.growths.size();
+  // The orientation whose count was measured, alone: another one at the same b0 may give a count
+  // 30 % away, which would undo the correction (and it halves the CPU of two tries).
+  o.tries = 1;
+  o.orientation = sofar.orientation;
   // A checkpoint holds one growth: each further one keeps its own beside it (FILE.growthK), named
   // by its b0 too, and a resume continues it once the growths before are replayed to their end.
   CheckpointOptions& ck = o.checkpoint;
@@ -131,6 +137,12 @@ std::optional<RationalizeOptions> facesCorrectionOptions(const RationalizeOption
     o.limits.timeLimitSeconds = left;
   }
   return o;
+}
+
+void removeStaleGrowthCheckpoints(const RationalizeOptions& options) {
+  const CheckpointOptions& ck = options.checkpoint;
+  if (ck.path.empty() || !ck.resumeFrom.empty()) return;
+  for (int k = 1; k < kMaxFacesGrowths; ++k) std::remove((ck.path + facesGrowthCheckpointSuffix(k)).c_str());
 }
 
 void addFacesCorrection(RationalizeResult& result, const FacesCorrection& c) {

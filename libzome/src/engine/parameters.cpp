@@ -136,6 +136,8 @@ const Row kRows[] = {
      "--faces-tolerance", true},
     {ZOME_RUN(tries, tries), K::Int, 1, 16, false, nullptr, "",
      "growths under different node orientations, in parallel; the best is kept", "--tries", true},
+    {ZOME_RUN(orientation, orientation), K::Int, 0, 1000, false, nullptr, "",
+     "node orientation of the first try (try k grows under orientation N + k; 0: the input's axes)", "--orientation", true},
     {ZOME_RUN(timeLimitSeconds, limits.timeLimitSeconds), K::Double, 0, kInf, true, "no limit", "seconds",
      "stop growing after this time and keep the partial model", "--time-limit", true},
     {ZOME_RUN(maxSteps, limits.maxSteps), K::Int, 1, kInf, false, "no limit", "steps",

@@ -58,6 +58,7 @@ double tryScore(const ErrorMetrics& m, double interiorShare) {
 
 RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& options, Observer* observer) {
   auto session = std::make_unique<Session>(input, options);
+  removeStaleGrowthCheckpoints(options);
   // No snapshots: nobody reads them here, and each costs a copy of the model.
   RationalizeResult kept = session->start(options, observer, false)->finish();
   // `faces` whose count missed: again at a corrected b0, the closest count kept.
@@ -66,7 +67,7 @@ RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& op
     session = std::move(again);  // each growth has a surface of its own: the peak memory stays one session's
     const std::optional<RationalizeOptions> o = facesCorrectionOptions(options, c, session->b0World());
     if (!o) break;
-    Observer* next = options.onFacesCorrection ? options.onFacesCorrection() : observer;
+    Observer* next = options.onFacesCorrection ? options.onFacesCorrection(*o) : observer;
     RationalizeResult r = session->start(*o, next, false)->finish();
     if (c.add(r)) kept = std::move(r);
   }

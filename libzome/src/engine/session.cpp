@@ -529,7 +529,8 @@ std::unique_ptr<Growth> Session::start(const RationalizeOptions& options, Observ
     GrowOptions& gk = g.tries[k].options;
     gk = g.g;
     // Symmetry mode: the lattice mirror on Σ, the tries turn only about Σ's normal.
-    gk.rotation = impl_->symmetry ? impl_->symmetry->rotation(k) : tryRotation(k) * g.g.rotation;
+    const int orientation = options.orientation + k;
+    gk.rotation = impl_->symmetry ? impl_->symmetry->rotation(orientation) : tryRotation(orientation) * g.g.rotation;
     gk.symmetric = impl_->symmetry.has_value();
     if (n > 1) gk.threads = 1;  // the tries are the parallelism
   }
