@@ -249,7 +249,7 @@ TEST(FacesCorrection, OnlyAFinishedGrowthChosenByFacesIsGrownAgain) {
   const RationalizeOptions second = *facesCorrectionOptions(kept, c, again->b0World());
   EXPECT_EQ(second.checkpoint.path, "run.ckpt.growth1");
   EXPECT_EQ(second.checkpoint.resumeFrom, "");
-  EXPECT_NE(second.checkpoint.inputIdentity.find("faces correction, b0"), std::string::npos);
+  EXPECT_NE(second.checkpoint.inputIdentity.find("faces correction 1, b0"), std::string::npos);
   FacesCorrection two = c;
   two.growths.push_back({again->b0World(), facesOf(grown) + 1, true, 0});
   const RationalizeOptions third = *facesCorrectionOptions(kept, two, 0.5);

@@ -121,9 +121,7 @@ std::optional<RationalizeOptions> facesCorrectionOptions(const RationalizeOption
     char text[64];
     std::snprintf(text, sizeof text, "%a", b0);
     ck.path += facesGrowthCheckpointSuffix(k);
-    // (The second growth's words are those of the checkpoints written before the third existed.)
-    const std::string which = k == 1 ? std::string() : " " + std::to_string(k);
-    ck.inputIdentity += " (faces correction" + which + ", b0 " + text + ")";
+    ck.inputIdentity += " (faces correction " + std::to_string(k) + ", b0 " + text + ")";
   }
   if (!ck.resumeFrom.empty()) {
     const std::string mine = ck.resumeFrom + facesGrowthCheckpointSuffix(k);
