@@ -606,18 +606,20 @@ bool RationalizePlugin::finish(int modelId) {
   if (!growLive(modelId)) return false;
   // `faces` whose count missed: grown again at a corrected b0, live too, and the closest count
   // kept (libzome decides, as in `zome rationalize`: faces_correction.hpp).
-  zome::FacesCorrection c = zome::startFacesCorrection(r->options, r->growth->result());
+  // Every later growth's options derive from the first run's (its time limit, its checkpoint).
+  const zome::RationalizeOptions options = r->options;
+  zome::FacesCorrection c = zome::startFacesCorrection(options, r->growth->result());
   std::unique_ptr<Run> keptRun;  // while a further run grows in runs_[modelId], the best so far
   bool grewAgain = false;
   for (;;) {
     Run* last = run(modelId);
     std::shared_ptr<zome::Session> again;
     std::optional<zome::RationalizeOptions> o;
-    if (zome::nextFacesB0(last->options, c) &&
+    if (zome::nextFacesB0(options, c) &&
         runJob("Preparing the surface at the corrected scale",
-               [&](studio::Job&) { again = last->session->facesCorrection(c, last->options); }) &&
+               [&](studio::Job&) { again = last->session->facesCorrection(c, options); }) &&
         again)
-      o = zome::facesCorrectionOptions(last->options, c, again->b0World());
+      o = zome::facesCorrectionOptions(options, c, again->b0World());
     std::unique_ptr<Run> next = o ? startRun(last->surfaceId, again, *o) : nullptr;
     if (!next) break;
     emit log(LOGINFO, QString("zomerationalize: %1 faces of %2 asked: growing again at b0 = %3")
