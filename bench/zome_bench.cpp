@@ -97,8 +97,8 @@ int main(int argc, char** argv) {
     const int tries = (int)triesD;
     std::ostringstream table;
     table << "\n### " << (tries == 1 ? "One try (`--tries 1`)" : ("`--tries " + std::to_string(tries) + "`" + (tries == 2 ? " (the default)" : "")))
-          << "\n\n| model | target | faces | faces error | quad:tri | %r | %b | %y | time (s) | fixes | panels removed | deadlocks (no first panel / exhausted / budget) | holes | coverage | sheets | mean dist (b0) | max dist (b0) | budget hits | valid |\n"
-          << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+          << "\n\n| model | target | faces | faces error | quad:tri | %r | %b | %y | time (s) | growths | fixes | panels removed | deadlocks (no first panel / exhausted / budget) | holes | coverage | sheets | mean dist (b0) | max dist (b0) | budget hits | valid |\n"
+          << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     std::cout << table.str() << std::flush;
     Goal gHoles{"no holes (no front node finished farther than 2 b0 from the rim)"}, gCoverage{"coverage >= 98 %"},
         gMax{"max distance <= 0.75 b0"}, gMean{"mean distance <= 0.10 b0"}, gQuads{"quad:tri >= 1.5"},
@@ -127,8 +127,9 @@ int main(int argc, char** argv) {
           const double facesError = 100.0 * ((double)s.faces - target) / target;
           char buf[640];
           std::snprintf(buf, sizeof buf,
-                        "%zu | %+.1f %% | %.2f | %.0f | %.0f | %.0f | %.1f | %d | %d | %d: %d / %d / %d | %d | %.1f %% | %.2f | %.3f | %.3f | %ld | %s |",
+                        "%zu | %+.1f %% | %.2f | %.0f | %.0f | %.0f | %.1f | %zu | %d | %d | %d: %d / %d / %d | %d | %.1f %% | %.2f | %.3f | %.3f | %ld | %s |",
                         s.faces, facesError, s.quadTriRatio, s.percentRed, s.percentBlue, s.percentYellow, secs,
+                        r.facesCorrection ? r.facesCorrection->growths.size() : (size_t)1,
                         r.stats.repairs, r.stats.panelsRemoved, r.stats.deadlocks,
                         r.stats.deadlockKinds[(int)zome::DeadlockKind::NoFirstPanel],
                         r.stats.deadlockKinds[(int)zome::DeadlockKind::Exhausted],
@@ -151,7 +152,7 @@ int main(int argc, char** argv) {
           count(gFaces, std::abs(facesError) <= 10);
           count(gValid, check.ok());
         } catch (const std::exception& e) {
-          row << "error: " << e.what() << " | | | | | | | | | | | | | | | | |";
+          row << "error: " << e.what() << " | | | | | | | | | | | | | | | | | |";
           ++failures;
         }
         std::cout << row.str() << "\n" << std::flush;
@@ -179,7 +180,8 @@ int main(int argc, char** argv) {
             "data --out docs/benchmark.md`).\n"
          << "Default options of `zome rationalize` but the number of tries, once with one try and once with the "
             "default. Wall-clock seconds of the whole pipeline per model on the 2-core development machine; `faces "
-            "error` = faces against `--faces`; `fixes` = deadlock repairs (the paper's Table 1), `panels removed` by "
+            "error` = faces against `--faces`; `growths` = models grown for it (a count more than 10 % off is grown "
+            "again, at most 3 in all; the time is all of them; docs/engine.md, \"Panel count\"); `fixes` = deadlock repairs (the paper's Table 1), `panels removed` by "
             "them; `deadlocks` = failed fills away from the rim, by kind (nothing could start the fill / the "
             "whole depth-5 search found none / it reached the budget first; docs/engine.md, \"What the failed "
             "fills are\"); `holes` = front nodes finished farther than 2 b0 from the rim (a failed fill that is not where "
