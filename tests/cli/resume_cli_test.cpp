@@ -75,6 +75,22 @@ Outcome stoppedAndResumed(const std::string& input, const std::string& flags, co
   return {slurpFile(m), readJson(rp)};
 }
 
+// A faces correction stopped by a step limit (which holds per growth) in its growth `growth`
+// (exit 5: a cut later growth is a stopped run, whose checkpoint is FILE.growthK), then resumed.
+Outcome stoppedInGrowthAndResumed(const std::string& input, const std::string& flags, const std::string& name,
+                                  long steps, int growth) {
+  const std::string ck = tmp(name + ".ckpt"), m = tmp(name + "_resumed.zome.json"), rp = tmp(name + "_resumed.json");
+  for (const std::string& f : {ck, ck + ".growth1", ck + ".growth2", rp}) std::remove(f.c_str());
+  const CliRun a = zome("rationalize " + shared(input) + " -o " + q(m) + " --quiet --checkpoint " + q(ck) +
+                        " --max-steps " + std::to_string(steps) + " " + flags);
+  EXPECT_EQ(a.exitCode, 5) << "a cut growth " << growth << " is a stopped run\n" << a.out << a.err;
+  EXPECT_TRUE(std::ifstream(ck + ".growth" + std::to_string(growth)).good());
+  const CliRun b = zome("rationalize " + shared(input) + " -o " + q(m) + " --report " + q(rp) + " --quiet --resume " +
+                        q(ck) + " " + flags);
+  EXPECT_EQ(b.exitCode, 0) << b.out << b.err;
+  return {slurpFile(m), readJson(rp)};
+}
+
 void expectSame(const Outcome& full, const Outcome& resumed) {
   ASSERT_FALSE(full.model.empty());
   EXPECT_TRUE(full.model == resumed.model) << "the resumed model differs from the uninterrupted one";
@@ -142,17 +158,7 @@ TEST(ResumeCli, AStopInTheSecondGrowthOfAFacesCorrectionIsResumedThere) {
   const long firstSteps = once.report["engine"]["steps"].get<long>();
   const long secondSteps = second.report["engine"]["steps"].get<long>();
   ASSERT_GT(secondSteps, firstSteps + 1) << "the second growth is not the longer one: choose another N";
-  const std::string ck = tmp("second.ckpt"), m = tmp("second_resumed.zome.json"), rp = tmp("second_resumed.json");
-  std::remove(ck.c_str());
-  std::remove((ck + ".growth1").c_str());
-  const CliRun a = zome("rationalize " + shared(kHemisphere) + " -o " + q(m) + " --quiet --checkpoint " + q(ck) +
-                        " --max-steps " + std::to_string((firstSteps + secondSteps) / 2) + " " + faces);
-  EXPECT_EQ(a.exitCode, 5) << "a cut second growth is a stopped run\n" << a.out << a.err;
-  EXPECT_TRUE(std::ifstream(ck + ".growth1").good());
-  const CliRun b = zome("rationalize " + shared(kHemisphere) + " -o " + q(m) + " --report " + q(rp) +
-                        " --quiet --resume " + q(ck) + " " + faces);
-  ASSERT_EQ(b.exitCode, 0) << b.out << b.err;
-  expectSame(full, {slurpFile(m), readJson(rp)});
+  expectSame(full, stoppedInGrowthAndResumed(kHemisphere, faces, "second", (firstSteps + secondSteps) / 2, 1));
 }
 
 TEST(ResumeCli, AStopInTheThirdGrowthIsResumedThere) {
@@ -176,16 +182,7 @@ TEST(ResumeCli, AStopInTheThirdGrowthIsResumedThere) {
   }
   const long before = std::max(steps[0], steps[1]);
   ASSERT_GT(steps[2], before + 1) << "the third growth is not the longest: choose another N";
-  const std::string ck = tmp("third.ckpt"), m = tmp("third_resumed.zome.json"), rp = tmp("third_resumed.json");
-  for (const std::string& f : {ck, ck + ".growth1", ck + ".growth2"}) std::remove(f.c_str());
-  const CliRun a = zome("rationalize " + shared(kNefertiti) + " -o " + q(m) + " --quiet --checkpoint " + q(ck) +
-                        " --max-steps " + std::to_string((before + steps[2]) / 2) + " " + faces);
-  EXPECT_EQ(a.exitCode, 5) << "a cut third growth is a stopped run\n" << a.out << a.err;
-  EXPECT_TRUE(std::ifstream(ck + ".growth2").good());
-  const CliRun b = zome("rationalize " + shared(kNefertiti) + " -o " + q(m) + " --report " + q(rp) +
-                        " --quiet --resume " + q(ck) + " " + faces);
-  ASSERT_EQ(b.exitCode, 0) << b.out << b.err;
-  expectSame(full, {slurpFile(m), readJson(rp)});
+  expectSame(full, stoppedInGrowthAndResumed(kNefertiti, faces, "third", (before + steps[2]) / 2, 2));
 }
 
 TEST(ResumeCli, ResumingTwiceAndATimeLimitStopAlsoEqualUninterrupted) {
