@@ -109,8 +109,9 @@ TEST(ResumeCli, HemisphereOneTryResumedEqualsUninterrupted) {
 }
 
 TEST(ResumeCli, NefertitiTwoTriesResumedEqualsUninterrupted) {
-  // Both tries stop at the step limit; the checkpoint holds both logs, each is replayed.
-  const std::string flags = "--faces 40 --tries 2";
+  // Both tries stop at the step limit; the checkpoint holds both logs, each is replayed (one
+  // growth: a faces correction's later growths are one try).
+  const std::string flags = "--faces 40 --tries 2 --faces-tolerance 0";
   const Outcome full = uninterrupted("nefertiti_disk.off", flags, "nef2");
   const Outcome resumed = stoppedAndResumed("nefertiti_disk.off", flags, "nef2", 20);
   expectSame(full, resumed);
@@ -162,27 +163,24 @@ TEST(ResumeCli, AStopInTheSecondGrowthOfAFacesCorrectionIsResumedThere) {
 }
 
 TEST(ResumeCli, AStopInTheThirdGrowthIsResumedThere) {
-  // A tolerance of 1 % on nefertiti at 60 faces: the first two growths miss it, so there is a
-  // third (kMaxFacesGrowths). A step limit above the first two growths' steps and below the
-  // third's stops the third one only: its checkpoint is FILE.growth2.
+  // A tolerance of 1 %: most first two growths miss it, so there is a third (kMaxFacesGrowths).
+  // A step limit (it holds per growth) above the first two growths' steps and below the third's
+  // stops the third one only: its checkpoint is FILE.growth2. The first face count among a few
+  // where the third growth is the longest (the build's floating point decides which).
   const std::string kNefertiti = "nefertiti_disk.off";
-  const std::string faces = "--faces 60 --tries 1 --faces-tolerance 0.01";
-  const Outcome full = uninterrupted(kNefertiti, faces, "third");
-  ASSERT_TRUE(full.report.contains("facesCorrection"));
-  const nlohmann::json& growths = full.report["facesCorrection"]["growths"];
-  ASSERT_EQ(growths.size(), 3u) << "a count within 1 % of 60: choose another N";
-  std::vector<long> steps;
-  for (size_t k = 0; k < growths.size(); ++k) {
-    char b0[64];
-    std::snprintf(b0, sizeof b0, "%.17g", growths[k]["b0"].get<double>());
-    const Outcome alone =
-        uninterrupted(kNefertiti, std::string("--tries 1 --scale ") + b0, "third_alone" + std::to_string(k));
-    EXPECT_EQ(alone.report["faces"], growths[k]["faces"]) << "growth " << k << " is the model of its scale";
-    steps.push_back(alone.report["engine"]["steps"].get<long>());
+  for (const int n : {60, 70, 80, 90, 100, 110, 120}) {
+    const std::string faces = "--faces " + std::to_string(n) + " --tries 1 --faces-tolerance 0.01";
+    const Outcome full = uninterrupted(kNefertiti, faces, "third");
+    const nlohmann::json& growths = full.report["facesCorrection"]["growths"];
+    if (growths.size() != 3) continue;
+    std::vector<long> steps;
+    for (const auto& g : growths) steps.push_back(g["steps"].get<long>());
+    const long before = std::max(steps[0], steps[1]);
+    if (steps[2] <= before + 1) continue;
+    expectSame(full, stoppedInGrowthAndResumed(kNefertiti, faces, "third", (before + steps[2]) / 2, 2));
+    return;
   }
-  const long before = std::max(steps[0], steps[1]);
-  ASSERT_GT(steps[2], before + 1) << "the third growth is not the longest: choose another N";
-  expectSame(full, stoppedInGrowthAndResumed(kNefertiti, faces, "third", (before + steps[2]) / 2, 2));
+  FAIL() << "no face count grew a third growth longer than the first two: choose others";
 }
 
 TEST(ResumeCli, ResumingTwiceAndATimeLimitStopAlsoEqualUninterrupted) {

@@ -84,6 +84,7 @@ TEST(FacesCorrection, AMissedCountIsGrownAgainAtTheCorrectedB0AndTheCloserCountK
   EXPECT_EQ(j["firstFaces"].get<long>(), first);
   EXPECT_EQ(j["faces"].get<long>(), c.growths[1].faces);
   EXPECT_EQ(j["growths"].size(), c.growths.size());
+  EXPECT_EQ(j["growths"][0]["steps"].get<long>(), off.stats.steps);
   double seconds = 0;
   for (const FacesGrowth& g : c.growths) seconds += g.seconds;
   EXPECT_DOUBLE_EQ(r.report["seconds"].get<double>(), seconds);

@@ -34,6 +34,7 @@ struct FacesGrowth {
   double b0 = 0;          ///< world units
   long faces = 0;         ///< its panels
   bool finished = false;  ///< grew to its end (no time limit, step limit or cancel stopped it)
+  long steps = 0;         ///< fills attempted by its winning try (GrowStats::steps)
   double seconds = 0;     ///< wall clock of the whole run (report only)
 };
 

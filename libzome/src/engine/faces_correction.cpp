@@ -17,7 +17,7 @@ long facesOf(const RationalizeResult& r) { return (long)r.model.panels.size(); }
 double runSeconds(const RationalizeResult& r) { return r.report.is_object() ? r.report.value("seconds", 0.0) : 0.0; }
 
 FacesGrowth growthOf(const RationalizeResult& r) {
-  return {r.b0World, facesOf(r), r.stats.stopReason == StopReason::Done, runSeconds(r)};
+  return {r.b0World, facesOf(r), r.stats.stopReason == StopReason::Done, r.stats.steps, runSeconds(r)};
 }
 
 const char* ordinal(int k) {
@@ -68,7 +68,7 @@ nlohmann::json FacesCorrection::toJson(bool withTime) const {
   }
   nlohmann::json list = nlohmann::json::array();
   for (const FacesGrowth& g : growths) {
-    nlohmann::json e = {{"b0", g.b0}, {"faces", g.faces}, {"finished", g.finished}};
+    nlohmann::json e = {{"b0", g.b0}, {"faces", g.faces}, {"finished", g.finished}, {"steps", g.steps}};
     if (withTime) e["seconds"] = g.seconds;
     list.push_back(e);
   }
