@@ -72,6 +72,11 @@ double resolveB0(const TriMesh& input, double area, const RationalizeOptions& o)
   return std::sqrt(area) * std::pow(o.facesScale / faces, 1.0 / o.facesExponent);
 }
 
+// The panel count law's estimate at b0: what the panel limit is held against.
+double lawFaces(const RationalizeOptions& o, double area, double b0) {
+  return o.facesScale * std::pow(std::sqrt(area) / b0, o.facesExponent);
+}
+
 // Is b0 chosen by the panel count law (and corrected by a calibration growth)?
 bool calibrated(const RationalizeOptions& o) { return o.scaleFromFaces() && o.facesCalibration > 0; }
 
@@ -178,7 +183,7 @@ Session::Session(const TriMesh& input, const RationalizeOptions& options) : impl
   m.b0 = resolveB0(mesh, m.area, options);
   // A scale far too small for the surface would mean millions of panels and hours of growing:
   // refuse it up front, with the estimate, rather than grow until a limit stops it.
-  const double expectedFaces = options.facesScale * std::pow(std::sqrt(m.area) / m.b0, options.facesExponent);
+  const double expectedFaces = lawFaces(options, m.area, m.b0);
   if (!(expectedFaces <= (double)options.grow.maxPanels)) {
     char msg[256];
     std::snprintf(msg, sizeof msg,
@@ -231,8 +236,7 @@ std::unique_ptr<Session> Session::facesCorrection(const FacesCorrection& sofar,
   if (!b0) return nullptr;
   // Not past the panel limit the first session was held to (a count far too low asks for a much
   // smaller b0: the first growth stopped at a feature, and the whole surface would be too many).
-  const double expectedFaces = options.facesScale * std::pow(std::sqrt(impl_->area) / *b0, options.facesExponent);
-  if (!(expectedFaces <= (double)options.grow.maxPanels)) return nullptr;
+  if (!(lawFaces(options, impl_->area, *b0) <= (double)options.grow.maxPanels)) return nullptr;
   return std::unique_ptr<Session>(new Session(*this, *b0));
 }
 
