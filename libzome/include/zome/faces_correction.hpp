@@ -8,8 +8,10 @@
 /// ±10 % (the law and the calibration growth scatter by ±12 % and more). The grown model's own
 /// count does: the model is grown again at a corrected b0, at most kMaxFacesGrowths growths in
 /// all, until a count is within the tolerance, and the model whose count is closest to N is kept
-/// (the earlier on a tie; never one that did not finish). Each model is the one `--scale b0` grows
-/// at its b0; all are deterministic, so the choice does not depend on `--threads`.
+/// (the earlier on a tie; never one that did not finish). The later growths are one try under the
+/// orientation that won the first (its count is what was measured). Each model is the one
+/// `--scale b0` grows at its b0 (with `--tries 1 --orientation K` for the later ones); all are
+/// deterministic, so the choice does not depend on `--threads`.
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,7 +25,7 @@ struct RationalizeResult;
 
 /// At most this many growths in all (the first and two corrections). The second misses too on
 /// one benchmark row (the cow head at 500 faces, one try: 442, then 575); a third, aimed by the
-/// two counts, lands it (525).
+/// two counts, lands it (537).
 constexpr int kMaxFacesGrowths = 3;
 
 /// The checkpoint of growth k >= 1 is the first's file name with this appended (".growth1", …).
