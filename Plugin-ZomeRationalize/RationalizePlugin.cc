@@ -324,6 +324,7 @@ bool RationalizePlugin::runJob(const QString& description, const std::function<v
   bridge_->setJob(nullptr);
   const QString error = job->errorText();
   const bool cancelled = job->state() == studio::Job::State::Cancelled;
+  lastJobError_ = ok || cancelled ? QString() : error;
   job_ = nullptr;
   delete job;  // ended: its thread has returned (a deleteLater could outlive the job registry at exit)
   if (!ok && !cancelled) fail(description + ": " + error);
@@ -630,7 +631,10 @@ bool RationalizePlugin::finish(int modelId) {
     if (!keptRun) keptRun = std::move(previous);  // else the previous run was not the best: dropped
     runs_[modelId] = std::move(next);
     grewAgain = true;
-    if (!growLive(modelId)) break;  // failed: the best finished run stays
+    if (!growLive(modelId)) {  // it could not grow (e.g. no panel fits at its start): the best whole run stays
+      if (!lastJobError_.isEmpty()) c.addFailure(again->b0World(), lastJobError_.toStdString());
+      break;
+    }
     if (c.add(run(modelId)->growth->result())) keptRun.reset();  // the new run is the best so far
   }
   if (keptRun) runs_[modelId] = std::move(keptRun);
@@ -796,10 +800,11 @@ void RationalizePlugin::showResult(int modelId) {
                    .arg(c->targetFaces)
                    .arg(c->first().b0, 0, 'g', 4);
     for (size_t k = 1; k < c->growths.size(); ++k)
-      figures += QString(", %1 at b0 %2: %3 faces")
+      figures += QString(", %1 at b0 %2: %3")
                      .arg(k == 1 ? "grown again" : "then")
                      .arg(c->growths[k].b0, 0, 'g', 4)
-                     .arg(c->growths[k].faces);
+                     .arg(c->growths[k].error.empty() ? QString("%1 faces").arg(c->growths[k].faces)
+                                                      : QString("could not grow"));
     figures += QString(", kept the %1").arg(QString::fromStdString(rep["facesCorrection"]["kept"].get<std::string>()));
   }
   const zome::GrowStats::Improvement& im = res.stats.improvement;

@@ -201,6 +201,7 @@ private:
   QTabWidget* tabs_ = nullptr;
   QTimer refresh_;
   int jobCounter_ = 0;
+  QString lastJobError_;  // the last job's error text (empty: it ended well or was cancelled)
   int currentSurface_ = -1;
   bool trace_ = false;
   zome::SegmentEvent lastSegment_;

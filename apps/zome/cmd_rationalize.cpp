@@ -367,6 +367,11 @@ int runRationalize(int argc, char** argv) {
     std::cout << line;
     for (size_t k = 1; k < c->growths.size(); ++k) {
       const FacesGrowth& g = c->growths[k];
+      if (!g.error.empty()) {
+        std::snprintf(line, sizeof line, "%s at b0 = %.4g: could not grow", k == 1 ? ", grown again" : ", then", g.b0);
+        std::cout << line << " (" << g.error << ")";
+        continue;
+      }
       std::snprintf(line, sizeof line, "%s at b0 = %.4g: %ld (%+.1f %%)%s", k == 1 ? ", grown again" : ", then",
                     g.b0, g.faces, 100.0 * (g.faces / c->targetFaces - 1), g.finished ? "" : " (stopped early)");
       std::cout << line;
@@ -403,7 +408,7 @@ int runRationalize(int argc, char** argv) {
             << " deep (ball centres; b0 = " << io::formatMillimetres(size.b0Mm) << ")\n";
   // A partial model is valid but unfinished: a batch script must be able to tell it from a finished
   // one. So is a faces correction whose last growth was stopped (a resume would grow it on).
-  const bool cut = r.facesCorrection && !r.facesCorrection->allFinished();
+  const bool cut = r.facesCorrection && r.facesCorrection->stopped();
   return r.stats.stopReason == StopReason::Done && !cut ? kOk : kStopped;
 }
 

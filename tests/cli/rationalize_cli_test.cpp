@@ -197,6 +197,49 @@ TEST(RationalizeCli, TheTraceOfAFacesCorrectionIsTheKeptGrowths) {
   while (std::getline(in, line))
     if (nlohmann::json::parse(line)["type"] == "fill") ++fills;
   EXPECT_EQ(fills, report["engine"]["steps"].get<long>());
-  for (const char* part : {".try0.part", ".try1.part", ".growth1.try0.part", ".growth1.try1.part"})
+  for (const char* part : {".try0.part", ".try1.part", ".growth1.part", ".growth2.part"})
     EXPECT_FALSE(std::ifstream(trace + part).good()) << part;
+}
+
+// A narrow strip (1 × 4, flat): a count above N asks for a larger b0, at which no panel fits at
+// the start any more. That later growth cannot grow; the whole model before it is kept and
+// written, the record says why, and the run succeeds (nothing was stopped, the count is what the
+// strip allows).
+TEST(RationalizeCli, ALaterGrowthThatCannotStartKeepsTheWholeModelBeforeIt) {
+  const std::string strip = tmp("strip_1x4.obj");
+  {
+    std::ofstream out(strip);
+    const int nx = 40, ny = 10;
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i <= nx; ++i) out << "v " << 4.0 * i / nx << " " << 1.0 * j / ny << " 0\n";
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const int a = j * (nx + 1) + i + 1, b = a + 1, c = a + nx + 1, d = c + 1;
+        out << "f " << a << " " << b << " " << d << "\nf " << a << " " << d << " " << c << "\n";
+      }
+  }
+  int failedGrowths = 0;
+  for (const int n : {3, 4, 5, 6}) {
+    const std::string m = tmp("strip.zome.json"), rp = tmp("strip.json");
+    std::remove(m.c_str());
+    const CliRun r = zome("rationalize \"" + strip + "\" --faces " + std::to_string(n) + " --tries 1 -o \"" + m +
+                          "\" --report \"" + rp + "\"");
+    ASSERT_EQ(r.exitCode, 0) << "N = " << n << "\n" << r.out;
+    std::ifstream reportFile(rp);
+    const nlohmann::json report = nlohmann::json::parse(reportFile);
+    EXPECT_TRUE(report["check"]["valid"].get<bool>());
+    if (!report.contains("facesCorrection")) continue;
+    const nlohmann::json& growths = report["facesCorrection"]["growths"];
+    for (size_t k = 1; k < growths.size(); ++k) {
+      if (!growths[k].contains("error")) continue;
+      ++failedGrowths;
+      EXPECT_NE(growths[k]["error"].get<std::string>().find("no Zome panel fits"), std::string::npos);
+      EXPECT_EQ(k, growths.size() - 1) << "no growth after one that could not grow";
+      EXPECT_NE(r.out.find("could not grow"), std::string::npos) << r.out;
+      std::ifstream modelFile(m);
+      const nlohmann::json model = nlohmann::json::parse(modelFile);
+      EXPECT_EQ(model["facesCorrection"]["growths"][k]["error"], growths[k]["error"]);
+    }
+  }
+  EXPECT_GT(failedGrowths, 0) << "no later growth failed to start on the strip: choose other N";
 }

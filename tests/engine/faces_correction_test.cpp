@@ -31,6 +31,14 @@ RationalizeOptions facesRun(double tolerance) {
 
 long facesOf(const RationalizeResult& r) { return (long)r.model.panels.size(); }
 
+FacesGrowth growthRecord(double b0, long faces, bool finished) {
+  FacesGrowth g;
+  g.b0 = b0;
+  g.faces = faces;
+  g.finished = finished;
+  return g;
+}
+
 RationalizeResult byScale(const TriMesh& disk, double b0) {
   RationalizeOptions o;
   o.scale = b0;
@@ -164,12 +172,12 @@ TEST(FacesCorrection, TheThirdB0FollowsTheTwoCountsWithinTheSlopeBounds) {
   FacesCorrection c;
   c.targetFaces = kFaces;
   c.tolerance = 0.1;
-  c.growths = {{1.0, 80, true, 0}};
+  c.growths = {growthRecord(1.0, 80, true)};
   // One growth: the law's exponent.
   ASSERT_TRUE(nextFacesB0(o, c).has_value());
   EXPECT_DOUBLE_EQ(*nextFacesB0(o, c), std::pow(0.8, 1 / 1.85));
   // Two that bracket N: between them, on the line through both (slope 2 here).
-  c.growths.push_back({0.8, 125, true, 0});
+  c.growths.push_back(growthRecord(0.8, 125, true));
   c.kept = 0;  // |80 − 100| < |125 − 100|
   const double slope = std::log(125.0 / 80) / std::log(1 / 0.8);
   ASSERT_NEAR(slope, 2, 1e-12);
@@ -177,27 +185,27 @@ TEST(FacesCorrection, TheThirdB0FollowsTheTwoCountsWithinTheSlopeBounds) {
   EXPECT_LT(*nextFacesB0(o, c), 1.0);
   EXPECT_GT(*nextFacesB0(o, c), 0.8);
   // A count that rose with b0 (chaos): the slope is held at 1, from the closer count.
-  c.growths[1] = {0.9, 70, true, 0};
+  c.growths[1] = growthRecord(0.9, 70, true);
   EXPECT_NEAR(*nextFacesB0(o, c), 1.0 * std::pow(0.8, 1.0), 1e-12);
   // A very steep line: held at 4.
-  c.growths[1] = {0.99, 120, true, 0};
+  c.growths[1] = growthRecord(0.99, 120, true);
   EXPECT_NEAR(*nextFacesB0(o, c), std::pow(0.8, 1 / 4.0), 1e-12);
   // A count far off (a growth stopped at a feature): b0 changes by at most a factor 2.
-  c.growths = {{1.0, 5, true, 0}};
+  c.growths = {growthRecord(1.0, 5, true)};
   c.kept = 0;
   EXPECT_DOUBLE_EQ(*nextFacesB0(o, c), 0.5);
-  c.growths = {{1.0, 5000, true, 0}};
+  c.growths = {growthRecord(1.0, 5000, true)};
   EXPECT_DOUBLE_EQ(*nextFacesB0(o, c), 2.0);
-  c.growths = {{1.0, 80, true, 0}, {0.9, 85, true, 0}};
+  c.growths = {growthRecord(1.0, 80, true), growthRecord(0.9, 85, true)};
   // The kept count within the tolerance, a last growth stopped early, three growths: nothing.
-  c.growths[1] = {0.9, 95, true, 0};
+  c.growths[1] = growthRecord(0.9, 95, true);
   c.kept = 1;
   EXPECT_FALSE(nextFacesB0(o, c).has_value());
-  c.growths[1] = {0.9, 85, false, 0};
+  c.growths[1] = growthRecord(0.9, 85, false);
   c.kept = 0;
   EXPECT_FALSE(nextFacesB0(o, c).has_value());
   c.growths[1].finished = true;
-  c.growths.push_back({0.95, 88, true, 0});
+  c.growths.push_back(growthRecord(0.95, 88, true));
   EXPECT_FALSE(nextFacesB0(o, c).has_value());
 }
 
@@ -252,7 +260,7 @@ TEST(FacesCorrection, OnlyAFinishedGrowthChosenByFacesIsGrownAgain) {
   EXPECT_EQ(second.checkpoint.resumeFrom, "");
   EXPECT_NE(second.checkpoint.inputIdentity.find("faces correction 1, b0"), std::string::npos);
   FacesCorrection two = c;
-  two.growths.push_back({again->b0World(), facesOf(grown) + 1, true, 0});
+  two.growths.push_back(growthRecord(again->b0World(), facesOf(grown) + 1, true));
   const RationalizeOptions third = *facesCorrectionOptions(kept, two, 0.5);
   EXPECT_EQ(third.checkpoint.path, "run.ckpt.growth2");
   EXPECT_NE(third.checkpoint.inputIdentity.find("faces correction 2, b0"), std::string::npos);

@@ -38,6 +38,7 @@ struct FacesGrowth {
   bool finished = false;  ///< grew to its end (no time limit, step limit or cancel stopped it)
   long steps = 0;         ///< fills attempted by its winning try (GrowStats::steps)
   double seconds = 0;     ///< wall clock of the whole run (report only)
+  std::string error;      ///< why it could not grow at all (e.g. no panel fits at its start); empty: it grew
 };
 
 /// How the growths went (the report's and the model file's "facesCorrection").
@@ -52,10 +53,17 @@ struct FacesCorrection {
 
   const FacesGrowth& first() const { return growths.front(); }
   const FacesGrowth& last() const { return growths.back(); }
-  /// Every growth grew to its end (a run whose last growth was stopped is resumable: exit 5).
+  /// Every growth grew to its end.
   bool allFinished() const;
+  /// A growth was stopped before its end (time limit, step limit, cancel): the run is resumable
+  /// (the CLI exits 5). A growth that could not grow at all is no stop.
+  bool stopped() const;
   /// Adds the run of the next growth; returns true when its model is now the one kept.
   bool add(const RationalizeResult& next);
+  /// Adds a growth at `b0` that could not grow (`what`: its one-line error). It is never kept: the
+  /// whole models before it stay (a larger b0 may leave no panel room at the start of a narrow
+  /// surface, where the first growth had some).
+  void addFailure(double b0, const std::string& what);
   /// The figures above; the seconds only when `withTime` (model files carry no timings). The
   /// keys of the first two growths (firstB0, firstFaces, b0, faces, secondFinished) stay as they
   /// were before the third growth; "growths" lists them all, "kept" names one ("first", …).

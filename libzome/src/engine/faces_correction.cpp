@@ -17,7 +17,13 @@ long facesOf(const RationalizeResult& r) { return (long)r.model.panels.size(); }
 double runSeconds(const RationalizeResult& r) { return r.report.is_object() ? r.report.value("seconds", 0.0) : 0.0; }
 
 FacesGrowth growthOf(const RationalizeResult& r) {
-  return {r.b0World, facesOf(r), r.stats.stopReason == StopReason::Done, r.stats.steps, runSeconds(r)};
+  FacesGrowth g;
+  g.b0 = r.b0World;
+  g.faces = facesOf(r);
+  g.finished = r.stats.stopReason == StopReason::Done;
+  g.steps = r.stats.steps;
+  g.seconds = runSeconds(r);
+  return g;
 }
 
 const char* ordinal(int k) {
@@ -41,6 +47,17 @@ std::string facesGrowthCheckpointSuffix(int k) { return ".growth" + std::to_stri
 
 bool FacesCorrection::allFinished() const {
   return std::all_of(growths.begin(), growths.end(), [](const FacesGrowth& g) { return g.finished; });
+}
+
+bool FacesCorrection::stopped() const {
+  return std::any_of(growths.begin(), growths.end(), [](const FacesGrowth& g) { return !g.finished && g.error.empty(); });
+}
+
+void FacesCorrection::addFailure(double b0, const std::string& what) {
+  FacesGrowth g;
+  g.b0 = b0;
+  g.error = what;
+  growths.push_back(g);
 }
 
 bool FacesCorrection::add(const RationalizeResult& next) {
@@ -70,6 +87,7 @@ nlohmann::json FacesCorrection::toJson(bool withTime) const {
   for (const FacesGrowth& g : growths) {
     nlohmann::json e = {{"b0", g.b0}, {"faces", g.faces}, {"finished", g.finished}, {"steps", g.steps}};
     if (withTime) e["seconds"] = g.seconds;
+    if (!g.error.empty()) e["error"] = g.error;
     list.push_back(e);
   }
   j["growths"] = list;

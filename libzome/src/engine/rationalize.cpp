@@ -68,7 +68,13 @@ RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& op
     const std::optional<RationalizeOptions> o = facesCorrectionOptions(options, c, session->b0World());
     if (!o) break;
     Observer* next = options.onFacesCorrection ? options.onFacesCorrection(*o) : observer;
-    RationalizeResult r = session->start(*o, next, false)->finish();
+    RationalizeResult r;
+    try {
+      r = session->start(*o, next, false)->finish();
+    } catch (const InputError& e) {
+      c.addFailure(session->b0World(), e.what());  // the whole models before it stay
+      break;
+    }
     if (c.add(r)) kept = std::move(r);
   }
   if (c.growths.size() > 1) addFacesCorrection(kept, c);
