@@ -1,10 +1,19 @@
-// Plugin-ZomeRationalize's Debugger and Inspector tabs inside the plugin (offscreen, no host):
+// Plugin-ZomeRationalize inside the plugin (offscreen, no host). Its Debugger and Inspector tabs:
 // a traced start + step fills the debugger's history from the TraceRecorder; selecting a fill
 // highlights its winner panels, selecting a candidate ghosts its corners on the model object;
 // "Rewind to here" replays the growth into a new model. With ZOME_WRITE_DOCS_IMAGES=1 the
 // Debugger tab is also written to docs/images/rationalize_debugger.png (the Inspector's picture,
-// with real repairs, comes from docs/examples/screenshot_inspector.ofs).
+// with real repairs, comes from docs/examples/screenshot_inspector.ofs). And a faces correction
+// whose later growth cannot grow, against rationalize().
+// GCC 12 reports a false "may be used uninitialized" inside OpenMesh's property vectors when a mesh
+// is copied (as in session.cpp); the pragma precedes every include.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
 
 #include <QCoreApplication>
 #include <QListWidget>
@@ -20,7 +29,10 @@
 #include "studio/common/PluginFunctions.hh"
 #include "studio/common/SurfaceObject.hh"
 #include "studio/common/ZomeModelObject.hh"
+#include "zome/faces_correction.hpp"
+#include "zome/io/model_json.hpp"
 #include "zome/mesh_io.hpp"
+#include "zome/rationalize.hpp"
 
 namespace {
 
@@ -131,4 +143,60 @@ TEST(RationalizeDebugger, TabsFollowATracedGrowthAndDrawOverlays) {
   ASSERT_TRUE(QMetaObject::invokeMethod(plugin, "reset", Qt::DirectConnection));
   delete tabs;
   PluginFunctions::setObjectStore(nullptr);
+}
+
+// A faces correction's later growth that cannot grow (a 1 × 4 strip at 3 faces: the first growth
+// has 8 panels, and at the larger b0 no panel fits at the start): the studio keeps the whole
+// first model, says so in its record, and its model is the one rationalize() gives.
+TEST(RationalizePlugin, ALaterGrowthThatCannotStartKeepsTheWholeModelBeforeIt) {
+  QObject* plugin = rationalizePlugin();
+  ASSERT_NE(plugin, nullptr);
+  studio::ObjectStore store;
+  PluginFunctions::setObjectStore(&store);
+  QSignalSpy spy(plugin, SIGNAL(addToolbox(QString, QWidget*)));
+  ASSERT_TRUE(QMetaObject::invokeMethod(plugin, "initializePlugin", Qt::DirectConnection));
+  ASSERT_TRUE(QMetaObject::invokeMethod(plugin, "pluginsInitialized", Qt::DirectConnection));
+  ASSERT_EQ(spy.count(), 1);
+  std::unique_ptr<QWidget> tabs(qvariant_cast<QWidget*>(spy.at(0).at(1)));
+
+  const std::string path = (std::filesystem::temp_directory_path() / "zome_studio_strip_1x4.obj").string();
+  {
+    std::ofstream out(path);
+    const int nx = 40, ny = 10;
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i <= nx; ++i) out << "v " << 4.0 * i / nx << " " << 1.0 * j / ny << " 0\n";
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const int a = j * (nx + 1) + i + 1, b = a + 1, c = a + nx + 1, d = c + 1;
+        out << "f " << a << " " << b << " " << d << "\nf " << a << " " << d << " " << c << "\n";
+      }
+  }
+  auto surface = std::make_unique<studio::SurfaceObject>();
+  surface->mesh = zome::readSurface(path);
+  surface->name = "strip";
+  const zome::TriMesh mesh = surface->mesh;
+  const int s = store.add(std::move(surface));
+  call<bool>(plugin, "setFaces", Q_ARG(int, 3));
+  call<bool>(plugin, "setParameter", Q_ARG(QString, "tries"), Q_ARG(double, 1));
+  const int model = call<int>(plugin, "grow", Q_ARG(int, s));
+  ASSERT_GT(model, 0);
+  const nlohmann::json report =
+      nlohmann::json::parse(call<QString>(plugin, "report", Q_ARG(int, model)).toStdString());
+  ASSERT_TRUE(report.contains("facesCorrection")) << report["faces"] << " faces: within 10 % of 3";
+  const nlohmann::json& growths = report["facesCorrection"]["growths"];
+  ASSERT_GE(growths.size(), 2u);
+  EXPECT_TRUE(growths.back().contains("error")) << "the later growth could not grow";
+  EXPECT_EQ(report["faces"], growths[0]["faces"]);
+
+  zome::RationalizeOptions o;
+  o.faces = 3;
+  o.tries = 1;
+  const zome::RationalizeResult cli = zome::rationalize(mesh, o);
+  ASSERT_TRUE(cli.facesCorrection.has_value());
+  EXPECT_EQ(cli.facesCorrection->growths.back().error, growths.back()["error"].get<std::string>());
+  EXPECT_EQ(call<QString>(plugin, "modelJson", Q_ARG(int, model)).toStdString(), zome::io::modelToText(cli.model));
+
+  ASSERT_TRUE(QMetaObject::invokeMethod(plugin, "reset", Qt::DirectConnection));
+  PluginFunctions::setObjectStore(nullptr);
+  std::remove(path.c_str());
 }
