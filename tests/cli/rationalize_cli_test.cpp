@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "strip_mesh.hpp"
+
 namespace {
 
 struct CliRun {
@@ -207,17 +209,7 @@ TEST(RationalizeCli, TheTraceOfAFacesCorrectionIsTheKeptGrowths) {
 // strip allows).
 TEST(RationalizeCli, ALaterGrowthThatCannotStartKeepsTheWholeModelBeforeIt) {
   const std::string strip = tmp("strip_1x4.obj");
-  {
-    std::ofstream out(strip);
-    const int nx = 40, ny = 10;
-    for (int j = 0; j <= ny; ++j)
-      for (int i = 0; i <= nx; ++i) out << "v " << 4.0 * i / nx << " " << 1.0 * j / ny << " 0\n";
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const int a = j * (nx + 1) + i + 1, b = a + 1, c = a + nx + 1, d = c + 1;
-        out << "f " << a << " " << b << " " << d << "\nf " << a << " " << d << " " << c << "\n";
-      }
-  }
+  testdata::writeStripObj(strip, 4, 1);
   int failedGrowths = 0;
   for (const int n : {3, 4, 5, 6}) {
     const std::string m = tmp("strip.zome.json"), rp = tmp("strip.json");

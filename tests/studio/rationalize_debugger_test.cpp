@@ -12,7 +12,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 
 #include <QCoreApplication>
@@ -33,6 +32,7 @@
 #include "zome/io/model_json.hpp"
 #include "zome/mesh_io.hpp"
 #include "zome/rationalize.hpp"
+#include "strip_mesh.hpp"
 
 namespace {
 
@@ -56,6 +56,16 @@ QTreeWidget* treeWithHeader(QWidget* w, const QString& first) {
   return nullptr;
 }
 
+// The plugin initialized as the host does, on `store`: its toolbox (null on a failure, reported).
+QTabWidget* initializedToolbox(QObject* plugin, studio::ObjectStore& store) {
+  PluginFunctions::setObjectStore(&store);
+  QSignalSpy spy(plugin, SIGNAL(addToolbox(QString, QWidget*)));
+  EXPECT_TRUE(QMetaObject::invokeMethod(plugin, "initializePlugin", Qt::DirectConnection));
+  EXPECT_TRUE(QMetaObject::invokeMethod(plugin, "pluginsInitialized", Qt::DirectConnection));
+  EXPECT_EQ(spy.count(), 1);
+  return spy.count() == 1 ? qobject_cast<QTabWidget*>(qvariant_cast<QWidget*>(spy.at(0).at(1))) : nullptr;
+}
+
 void writeDocsImage(QWidget* w, const char* name) {
   if (qgetenv("ZOME_WRITE_DOCS_IMAGES") != "1") return;
   w->resize(760, 900);
@@ -70,12 +80,7 @@ TEST(RationalizeDebugger, TabsFollowATracedGrowthAndDrawOverlays) {
   QObject* plugin = rationalizePlugin();
   ASSERT_NE(plugin, nullptr);
   studio::ObjectStore store;
-  PluginFunctions::setObjectStore(&store);
-  QSignalSpy spy(plugin, SIGNAL(addToolbox(QString, QWidget*)));
-  ASSERT_TRUE(QMetaObject::invokeMethod(plugin, "initializePlugin", Qt::DirectConnection));
-  ASSERT_TRUE(QMetaObject::invokeMethod(plugin, "pluginsInitialized", Qt::DirectConnection));
-  ASSERT_EQ(spy.count(), 1);
-  auto* tabs = qobject_cast<QTabWidget*>(qvariant_cast<QWidget*>(spy.at(0).at(1)));
+  QTabWidget* tabs = initializedToolbox(plugin, store);
   ASSERT_NE(tabs, nullptr);
   ASSERT_EQ(tabs->count(), 3);
   EXPECT_EQ(tabs->tabText(0), "Grow");
@@ -152,25 +157,11 @@ TEST(RationalizePlugin, ALaterGrowthThatCannotStartKeepsTheWholeModelBeforeIt) {
   QObject* plugin = rationalizePlugin();
   ASSERT_NE(plugin, nullptr);
   studio::ObjectStore store;
-  PluginFunctions::setObjectStore(&store);
-  QSignalSpy spy(plugin, SIGNAL(addToolbox(QString, QWidget*)));
-  ASSERT_TRUE(QMetaObject::invokeMethod(plugin, "initializePlugin", Qt::DirectConnection));
-  ASSERT_TRUE(QMetaObject::invokeMethod(plugin, "pluginsInitialized", Qt::DirectConnection));
-  ASSERT_EQ(spy.count(), 1);
-  std::unique_ptr<QWidget> tabs(qvariant_cast<QWidget*>(spy.at(0).at(1)));
+  std::unique_ptr<QTabWidget> tabs(initializedToolbox(plugin, store));
+  ASSERT_NE(tabs, nullptr);
 
   const std::string path = (std::filesystem::temp_directory_path() / "zome_studio_strip_1x4.obj").string();
-  {
-    std::ofstream out(path);
-    const int nx = 40, ny = 10;
-    for (int j = 0; j <= ny; ++j)
-      for (int i = 0; i <= nx; ++i) out << "v " << 4.0 * i / nx << " " << 1.0 * j / ny << " 0\n";
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const int a = j * (nx + 1) + i + 1, b = a + 1, c = a + nx + 1, d = c + 1;
-        out << "f " << a << " " << b << " " << d << "\nf " << a << " " << d << " " << c << "\n";
-      }
-  }
+  testdata::writeStripObj(path, 4, 1);
   auto surface = std::make_unique<studio::SurfaceObject>();
   surface->mesh = zome::readSurface(path);
   surface->name = "strip";
