@@ -794,19 +794,7 @@ void RationalizePlugin::showResult(int modelId) {
           .arg(QString(zome::stopReasonName(res.stats.stopReason)))
           .arg(res.chosenTry)
           .arg(r->growth->tries());
-  if (const auto& c = res.facesCorrection) {
-    figures += QString("; %1 faces of %2 at first (b0 %3)")
-                   .arg(c->first().faces)
-                   .arg(c->targetFaces)
-                   .arg(c->first().b0, 0, 'g', 4);
-    for (size_t k = 1; k < c->growths.size(); ++k)
-      figures += QString(", %1 at b0 %2: %3")
-                     .arg(k == 1 ? "grown again" : "then")
-                     .arg(c->growths[k].b0, 0, 'g', 4)
-                     .arg(c->growths[k].error.empty() ? QString("%1 faces").arg(c->growths[k].faces)
-                                                      : QString("could not grow"));
-    figures += QString(", kept the %1").arg(QString::fromStdString(rep["facesCorrection"]["kept"].get<std::string>()));
-  }
+  if (const auto& c = res.facesCorrection) figures += "; " + QString::fromStdString(c->summary());
   const zome::GrowStats::Improvement& im = res.stats.improvement;
   if (im.attempts > 0)
     figures += QString("; local improvement kept %1 of %2 attempts, holes %3 → %4, panel cost %5 → %6")

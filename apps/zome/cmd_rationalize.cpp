@@ -360,24 +360,7 @@ int runRationalize(int argc, char** argv) {
                 r.metrics.meanDistance, rep["seconds"].get<double>(),
                 r.stats.stopReason == StopReason::Done ? "" : (std::string(" (stopped: ") + stopReasonName(r.stats.stopReason) + ")").c_str());
   std::cout << line;
-  if (const auto& c = r.facesCorrection) {
-    const FacesGrowth& f = c->first();
-    std::snprintf(line, sizeof line, "faces: the first growth gave %ld (%+.1f %% of %g) at b0 = %.4g", f.faces,
-                  100.0 * (f.faces / c->targetFaces - 1), c->targetFaces, f.b0);
-    std::cout << line;
-    for (size_t k = 1; k < c->growths.size(); ++k) {
-      const FacesGrowth& g = c->growths[k];
-      if (!g.error.empty()) {
-        std::snprintf(line, sizeof line, "%s at b0 = %.4g: could not grow", k == 1 ? ", grown again" : ", then", g.b0);
-        std::cout << line << " (" << g.error << ")";
-        continue;
-      }
-      std::snprintf(line, sizeof line, "%s at b0 = %.4g: %ld (%+.1f %%)%s", k == 1 ? ", grown again" : ", then",
-                    g.b0, g.faces, 100.0 * (g.faces / c->targetFaces - 1), g.finished ? "" : " (stopped early)");
-      std::cout << line;
-    }
-    std::cout << "; kept the " << r.report["facesCorrection"]["kept"].get<std::string>() << "\n";
-  }
+  if (const auto& c = r.facesCorrection) std::cout << "faces: " << c->summary() << "\n";
   if (opt.grow.improveRounds > 0) {
     const GrowStats::Improvement& im = r.stats.improvement;
     std::snprintf(line, sizeof line,

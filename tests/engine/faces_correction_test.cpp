@@ -299,4 +299,12 @@ TEST(FacesCorrection, APartialGrowthNeverReplacesAWholeOne) {
   EXPECT_TRUE(c.add(next));
   EXPECT_EQ(c.kept, 2);
   EXPECT_EQ(c.toJson(false)["kept"], "third");
+  // The one line the CLI and the studio give: every count, and which was kept.
+  const std::string line = c.summary();
+  EXPECT_EQ(line.find("150 faces of 100 at first (+50.0 %"), 0u) << line;
+  EXPECT_NE(line.find(", grown again at b0 "), std::string::npos) << line;
+  EXPECT_NE(line.find(": 50 faces (-50.0 %)"), std::string::npos) << line;
+  EXPECT_NE(line.find(": 99 faces (-1.0 %); kept the third"), std::string::npos) << line;
+  c.addFailure(0.5, "no Zome panel fits");
+  EXPECT_NE(c.summary().find("then at b0 0.5: could not grow (no Zome panel fits)"), std::string::npos) << c.summary();
 }

@@ -64,6 +64,10 @@ struct FacesCorrection {
   /// whole models before it stay (a larger b0 may leave no panel room at the start of a narrow
   /// surface, where the first growth had some).
   void addFailure(double b0, const std::string& what);
+  /// The growths in one line, as the CLI's "faces:" line and the studio's figures line give them:
+  /// "442 faces of 500 at first (-11.6 %, b0 0.02031), grown again at b0 0.019: 575 faces
+  /// (+15.0 %), then at b0 0.01968: 537 faces (+7.4 %); kept the third".
+  std::string summary() const;
   /// The figures above; the seconds only when `withTime` (model files carry no timings). The
   /// keys of the first two growths (firstB0, firstFaces, b0, faces, secondFinished) stay as they
   /// were before the third growth; "growths" lists them all, "kept" names one ("first", …).

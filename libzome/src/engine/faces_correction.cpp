@@ -69,6 +69,27 @@ bool FacesCorrection::add(const RationalizeResult& next) {
   return true;
 }
 
+std::string FacesCorrection::summary() const {
+  if (growths.empty()) return std::string();
+  auto error = [&](const FacesGrowth& g) { return 100.0 * (g.faces / targetFaces - 1); };
+  char text[160];
+  std::snprintf(text, sizeof text, "%ld faces of %g at first (%+.1f %%, b0 %.4g)", first().faces, targetFaces,
+                error(first()), first().b0);
+  std::string s = text;
+  for (size_t k = 1; k < growths.size(); ++k) {
+    const FacesGrowth& g = growths[k];
+    std::snprintf(text, sizeof text, ", %s at b0 %.4g: ", k == 1 ? "grown again" : "then", g.b0);
+    s += text;
+    if (!g.error.empty()) {
+      s += "could not grow (" + g.error + ")";
+      continue;
+    }
+    std::snprintf(text, sizeof text, "%ld faces (%+.1f %%%s)", g.faces, error(g), g.finished ? "" : ", stopped early");
+    s += text;
+  }
+  return s + "; kept the " + ordinal(kept);
+}
+
 nlohmann::json FacesCorrection::toJson(bool withTime) const {
   nlohmann::json j = {{"targetFaces", targetFaces}, {"tolerance", tolerance}, {"kept", ordinal(kept)},
                       {"orientation", orientation}};
