@@ -311,6 +311,7 @@ int RationalizePlugin::currentSurface() {
 int RationalizePlugin::latestModel() { return runs_.empty() ? -1 : runs_.rbegin()->first; }
 
 bool RationalizePlugin::runJob(const QString& description, const std::function<void(studio::Job&)>& work) {
+  lastJobError_.clear();  // a refusal below must not leave the previous job's error as this one's
   if (job_) {
     fail("busy: " + job_->description() + " is still running");
     return false;
