@@ -71,7 +71,7 @@ TEST(FacesCorrection, AMissedCountIsGrownAgainAtTheCorrectedB0AndTheCloserCountK
   EXPECT_EQ(c.first().faces, first);
   EXPECT_EQ(c.first().b0, off.b0World);
   EXPECT_DOUBLE_EQ(c.growths[1].b0, off.b0World * std::pow(first / kFaces, 1 / 1.85));
-  EXPECT_TRUE(c.allFinished());
+  for (const FacesGrowth& g : c.growths) EXPECT_TRUE(g.finished);
 
   // The second growth is the model --scale grows at the corrected b0.
   const RationalizeResult second = byScale(disk, c.growths[1].b0);
@@ -285,12 +285,14 @@ TEST(FacesCorrection, APartialGrowthNeverReplacesAWholeOne) {
   FacesCorrection c = startFacesCorrection(o, first);
   EXPECT_FALSE(c.add(next));
   EXPECT_EQ(c.kept, 0);
-  EXPECT_FALSE(c.allFinished());
+  EXPECT_FALSE(c.growths[1].finished);
+  EXPECT_TRUE(c.stopped());
   next.stats.stopReason = StopReason::Done;
   c = startFacesCorrection(o, first);
   EXPECT_TRUE(c.add(next));
   EXPECT_EQ(c.kept, 1);
-  EXPECT_TRUE(c.allFinished());
+  EXPECT_TRUE(c.growths[1].finished);
+  EXPECT_FALSE(c.stopped());
   next.model.panels.resize(50);  // as far off as the first: a tie keeps the earlier
   c = startFacesCorrection(o, first);
   EXPECT_FALSE(c.add(next));

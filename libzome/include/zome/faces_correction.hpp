@@ -53,8 +53,6 @@ struct FacesCorrection {
 
   const FacesGrowth& first() const { return growths.front(); }
   const FacesGrowth& last() const { return growths.back(); }
-  /// Every growth grew to its end.
-  bool allFinished() const;
   /// A growth was stopped before its end (time limit, step limit, cancel): the run is resumable
   /// (the CLI exits 5). A growth that could not grow at all is no stop.
   bool stopped() const;

@@ -45,10 +45,6 @@ constexpr double kMaxB0Step = 2;
 
 std::string facesGrowthCheckpointSuffix(int k) { return ".growth" + std::to_string(k); }
 
-bool FacesCorrection::allFinished() const {
-  return std::all_of(growths.begin(), growths.end(), [](const FacesGrowth& g) { return g.finished; });
-}
-
 bool FacesCorrection::stopped() const {
   return std::any_of(growths.begin(), growths.end(), [](const FacesGrowth& g) { return !g.finished && g.error.empty(); });
 }
