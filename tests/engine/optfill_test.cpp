@@ -279,6 +279,50 @@ TEST(OptFillDecisions, ThePointyPenaltyChangesTheWinnerOnACurvedPatch) {
   std::cout << "[ info ] " << segments << " segments, the penalty changed the winner on " << changed << "\n";
 }
 
+TEST(OptFillDecisions, TheLeastPointyPenaltySkipsCandidatesAndKeepsTheOptimum) {
+  // The bound of a candidate times the least pointy penalty of any fill through it (the front
+  // angles already final: docs/engine.md, "Exact fills") skips single candidates whose raw bound
+  // is still below the best fill. A skipped candidate is reported as a bound prune with more of
+  // its level after it (the raw bound cut reports one and ends the level). The winner stays the
+  // exhaustive search's.
+  struct Recorder : Observer {
+    bool wantsCandidates() const override { return true; }
+    void candidateTried(const CandidateEvent& e) override { tried.push_back(e); }
+    std::vector<CandidateEvent> tried;
+  };
+  CapGrowth c(8);
+  GrowOptions o = c.o;
+  o.maxDepth = 3;  // the exhaustive search of depth 4 exceeds its budget on most segments here
+  int segments = 0, skipped = 0;
+  std::set<std::vector<int>> seen;
+  for (int v : c.g.state().frontLoop()) {
+    const std::vector<int> seg = c.g.segmentFor(v);
+    if (!seen.insert(seg).second) continue;
+    const FillResult ex = optFillExhaustive(c.g.state(), seg, c.cache, o);
+    if (ex.budgetExhausted) continue;
+    Recorder rec;
+    const FillResult bb = optFill(c.g.state(), seg, c.cache, o, &rec);
+    ++segments;
+    ASSERT_EQ(bb.found, ex.found) << "segment at node " << v;
+    if (ex.found) {
+      EXPECT_NEAR(bb.cost, ex.cost, 1e-12 * ex.cost) << "segment at node " << v;
+      EXPECT_EQ(panelSet(bb), panelSet(ex)) << "segment at node " << v << ": another winner";
+    }
+    for (size_t i = 0; i < rec.tried.size(); ++i) {
+      const CandidateEvent& e = rec.tried[i];
+      if (e.reason != PruneReason::Bound) continue;
+      for (size_t j = i + 1; j < rec.tried.size(); ++j)
+        if (rec.tried[j].parent == e.parent && rec.tried[j].depth == e.depth) {
+          ++skipped;
+          break;
+        }
+    }
+  }
+  EXPECT_GT(segments, 3);
+  EXPECT_GT(skipped, 0) << "the least pointy penalty never skipped a candidate";
+  std::cout << "[ info ] " << segments << " segments, " << skipped << " candidates skipped by the least pointy penalty\n";
+}
+
 TEST(OptFillDecisions, ThePenaltyNeverActsOnAPlane) {
   // The same factor on a plane: every flat fill costs 0, so 0 · f = 0 and the winner is the first
   // zero-cost fill in search order, pointy or not.

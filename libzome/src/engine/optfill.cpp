@@ -122,6 +122,7 @@ struct Candidate {
   std::array<GVec3, 4> positions;  // lattice positions of the corners (CCW)
   double cost = 0;                 // Cost(p, S)
   double bound = 0;                // lower bound of the raw cost of every complete fill through it
+  double pointyBound = 0;          // bound × the least pointy penalty of such a fill (>= bound)
   // The last corner before the closure tail: corners 2 … lastNew() become new nodes, and the
   // struts from corner 1 to corner lastNew() + 1 (mod corners) new struts.
   int lastNew() const { return corners - 1 - closure; }
@@ -326,6 +327,10 @@ public:
           ci = lv.kept.size();
           break;
         }
+        if (pointyCut(lv, c, 0)) {
+          ++ci;
+          continue;
+        }
         if (!spend()) {
           ++ci;
           continue;
@@ -458,6 +463,15 @@ private:
     cut(CutReason::Bound, PruneReason::Bound, (long)(lv.kept.size() - ci - 1));
   }
 
+  // A candidate whose raw bound is below the best fill but whose bound with the least pointy
+  // penalty is not: skipped alone (the level is sorted by the raw bound, so later ones may still
+  // pass), before it is examined in full. The raw bound cut (boundCut) is left as it was.
+  bool pointyCut(const Level& lv, const Candidate& c, int depth) {
+    if (cx_.exhaustive || c.bound >= best_ || c.pointyBound < best_) return false;
+    emit(depth, lv.strut, c, c.cost, sum_ + c.cost, PruneReason::Bound);
+    return true;
+  }
+
   // Reports one candidate (with a candidate observer) and returns its id (-1 without one).
   long emit(int depth, int strut, const Candidate& c, double cost, double fillCost, PruneReason r,
             Collision* collision = nullptr) {
@@ -550,15 +564,56 @@ private:
     return false;
   }
 
+  // The front angle chain node i will have at the fill's end, given its next neighbour (its
+  // previous one is final: the node before it in the chain, or the front node before the segment).
+  double finalAngle(int i, const Eigen::Vector3d& next) const {
+    const Eigen::Vector3d& prev = i == 0 ? cx_.beforeWorld : chain_[i - 1].world;
+    return frontAngle(prev, chain_[i].world, next, chain_[i].normal);
+  }
+
+  // The pointy penalty f(Amin)·f(Amax) of every complete fill through candidate c (chain node
+  // k the first uncovered) is at least f(lo)·f(hi), with lo (hi) the least (largest) of 180° and
+  // the front angles that are final once c is placed. Those are the angles of chain nodes
+  // 0 … k−2 (given as lo, hi: later panels are placed after them), of x = chain node k−1 and
+  // of c's new nodes except the last, whose next neighbours c fixes, and, when c covers the last
+  // inner node, of the rest of the chain. (f is 1 on [90°, 270°], falls towards 180° and
+  // f(360° − A) = f(A), so f(Amin) >= f(lo) because Amin <= lo <= 180°; likewise f(Amax) >= f(hi).)
+  double pointyFloor(const Candidate& c, int k, double lo, double hi) {
+    const int last = c.lastNew();
+    auto take = [&](double a) {
+      lo = std::min(lo, a);
+      hi = std::max(hi, a);
+    };
+    // The nodes after x in the chain once c is placed: its new nodes, then chain node k + b on.
+    Eigen::Vector3d prev = k - 1 == 0 ? cx_.beforeWorld : chain_[k - 2].world;
+    Eigen::Vector3d at = chain_[k - 1].world, normal = chain_[k - 1].normal;
+    const bool completes = !chain_[k + c.closure].inner;
+    for (int j = 2; j <= last + 1; ++j) {
+      const bool newNext = j <= last;
+      if (!newNext && !completes) break;  // the last new node's next neighbour may still change
+      const Eigen::Vector3d next = newNext ? cache_.world(c.positions[j]) : chain_[k + c.closure].world;
+      take(frontAngle(prev, at, next, normal));
+      if (!newNext) break;
+      prev = at;
+      at = next;
+      normal = cache_.at(c.positions[j]).normal;
+    }
+    if (completes) {  // the chain's end (chain node k + b, the last) and its front neighbour after
+      const int end = k + c.closure;
+      ZOME_ASSERT(end + 1 == (int)chain_.size(), "a fill ends at the segment's last node");
+      const Eigen::Vector3d& before = last >= 2 ? cache_.world(c.positions[last]) : chain_[k - 1].world;
+      take(frontAngle(before, chain_[end].world, cx_.afterWorld, chain_[end].normal));
+    }
+    return anglePenalty(lo) * anglePenalty(hi);
+  }
+
   void complete() {
     const double total0 = sum_;
     // Front angles of the new front nodes (the chain), each in the tangent plane at its projection.
     double amin = kFullTurnDeg, amax = 0;
     const int n = (int)chain_.size();
     for (int i = 0; i < n; ++i) {
-      const Eigen::Vector3d& prev = i == 0 ? cx_.beforeWorld : chain_[i - 1].world;
-      const Eigen::Vector3d& next = i == n - 1 ? cx_.afterWorld : chain_[i + 1].world;
-      const double a = frontAngle(prev, chain_[i].world, next, chain_[i].normal);
+      const double a = finalAngle(i, i == n - 1 ? cx_.afterWorld : chain_[i + 1].world);
       amin = std::min(amin, a);
       amax = std::max(amax, a);
     }
@@ -671,6 +726,13 @@ private:
     // Bounds: this panel, plus the least the panels that must follow can cost (Context::rest),
     // or +inf when they cannot fit in the depth left (each takes at most 2 front edges).
     const int pendingFrom = u.seg;  // original index of u: edges e_(u.seg + closure) … e_n stay
+    // The front angles of chain nodes 0 … k−2 are final (pointyFloor).
+    double lo = kHalfTurnDeg, hi = kHalfTurnDeg;
+    for (int i = 0; i + 1 < k; ++i) {
+      const double a = finalAngle(i, chain_[i + 1].world);
+      lo = std::min(lo, a);
+      hi = std::max(hi, a);
+    }
     size_t admitted = 0;
     for (Candidate& c : lv.kept) {
       const PanelFit fit = cache_.fit(u.p, lv.strut, c.placement);
@@ -687,6 +749,8 @@ private:
         c.bound = kInf;
       else
         c.bound = sum_ + c.cost + cx_.rest[next];
+      c.pointyBound = c.bound;
+      if (!cx_.exhaustive && c.bound < kInf) c.pointyBound = c.bound * pointyFloor(c, k, lo, hi);
       lv.kept[admitted++] = c;
     }
     lv.kept.resize(admitted);
@@ -716,6 +780,7 @@ private:
         cut(stop_ ? CutReason::Budget : CutReason::Branching, PruneReason::Budget, (long)(lv.kept.size() - ci));
         return;
       }
+      if (pointyCut(lv, c, depth)) continue;
       if (!spend()) continue;
       if (c.bound >= best_ && !cx_.exhaustive) {
         boundCut(lv, ci);
