@@ -672,6 +672,15 @@ const RationalizeResult& Growth::finish() {
   if (m.finished) return m.result;
   const StopReason why = m.observedFailed ? StopReason::Running : m.observed().stats().stopReason;
   if (!m.observedFailed && why != StopReason::TimeLimit && why != StopReason::Cancelled) run(m.options.limits);
+  // The observed try is measured while the background tries may still grow (on the other cores).
+  if (!m.observedFailed) {
+    Impl::Try& t = m.tries[0];
+    t.model = modelOf(*t.grower);
+    t.stats = t.grower->stats();
+    t.repairs = t.grower->repairs();
+    t.metrics = measureModel(t.model, m.session.mesh(), m.session.b0);
+    t.measured = true;
+  }
   // Wait for the background tries; a cancel (Ctrl-C in the CLI) reaches them too.
   {
     std::unique_lock<std::mutex> lock(m.waitMutex);
@@ -686,14 +695,6 @@ const RationalizeResult& Growth::finish() {
   m.saveCheckpoint(true);  // at the stop (done, a limit or a cancel): every try's whole log
 
   const int n = (int)m.tries.size();
-  if (!m.observedFailed) {
-    Impl::Try& t = m.tries[0];
-    t.model = modelOf(*t.grower);
-    t.stats = t.grower->stats();
-    t.repairs = t.grower->repairs();
-    t.metrics = measureModel(t.model, m.session.mesh(), m.session.b0);
-    t.measured = true;
-  }
   // A try that failed (e.g. no panel fits at the start in its orientation) is skipped; only when
   // every try failed is the first error reported.
   auto score = [&](const Impl::Try& t) {
