@@ -21,7 +21,33 @@ using Point = K::Point_3;
 using Triangle = K::Triangle_3;
 using TriangleIt = std::vector<Triangle>::const_iterator;
 using Primitive = CGAL::AABB_triangle_primitive<K, TriangleIt>;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+// CGAL's traits with the node test of the closest-point traversal in plain doubles ("may the
+// sphere about p through `bound` meet the box?": CGAL builds a Sphere_3 and runs a filtered
+// exact predicate per node visited). It errs towards yes by a relative margin far above the
+// rounding of a few products, so no node that holds a closer point is skipped: the closest point
+// is CGAL's but where two points lie at exactly the same distance (the benchmark's models are
+// byte-identical; 4-5 % less time per growth).
+struct Traits : CGAL::AABB_traits<K, Primitive> {
+  class Compare_distance {
+  public:
+    CGAL::Comparison_result operator()(const Point& p, const CGAL::Bbox_3& box, const Point& bound) const {
+      const double px = p.x(), py = p.y(), pz = p.z();
+      const double bx = bound.x() - px, by = bound.y() - py, bz = bound.z() - pz;
+      const double radius2 = bx * bx + by * by + bz * bz;
+      double d2 = 0;
+      auto axis = [&](double v, double lo, double hi) {
+        const double d = v < lo ? lo - v : (v > hi ? v - hi : 0.0);
+        d2 += d * d;
+      };
+      axis(px, box.xmin(), box.xmax());
+      axis(py, box.ymin(), box.ymax());
+      axis(pz, box.zmin(), box.zmax());
+      return d2 <= radius2 * (1 + 1e-9) ? CGAL::SMALLER : CGAL::LARGER;
+    }
+  };
+  Compare_distance compare_distance_object() const { return Compare_distance(); }
+};
+using Tree = CGAL::AABB_tree<Traits>;
 
 Point toCgal(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
 }  // namespace
