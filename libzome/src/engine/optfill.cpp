@@ -122,7 +122,6 @@ struct Candidate {
   std::array<GVec3, 4> positions;  // lattice positions of the corners (CCW)
   double cost = 0;                 // Cost(p, S)
   double bound = 0;                // lower bound of the raw cost of every complete fill through it
-  double pointyBound = 0;          // bound × the least pointy penalty of such a fill (>= bound)
   // The last corner before the closure tail: corners 2 … lastNew() become new nodes, and the
   // struts from corner 1 to corner lastNew() + 1 (mod corners) new struts.
   int lastNew() const { return corners - 1 - closure; }
@@ -327,7 +326,7 @@ public:
           ci = lv.kept.size();
           break;
         }
-        if (pointyCut(lv, c, 0)) {
+        if (pointyCut(lv, c, k, 0)) {
           ++ci;
           continue;
         }
@@ -404,6 +403,7 @@ private:
     const std::vector<Placement>* places = nullptr;  // PanelTable::placements(strut)
     std::vector<Candidate> kept;                      // by increasing bound, then placement
     Eigen::Vector3d anchorNormal = Eigen::Vector3d::UnitZ();  // at π(anchor), lattice axes
+    double angleLo = 180, angleHi = 180;  // least / largest of 180° and the final front angles (pointyFloor)
     const Placement& place(int i) const { return (*places)[i]; }
   };
 
@@ -463,11 +463,13 @@ private:
     cut(CutReason::Bound, PruneReason::Bound, (long)(lv.kept.size() - ci - 1));
   }
 
-  // A candidate whose raw bound is below the best fill but whose bound with the least pointy
+  // A candidate whose raw bound is below the best fill but whose bound times the least pointy
   // penalty is not: skipped alone (the level is sorted by the raw bound, so later ones may still
-  // pass), before it is examined in full. The raw bound cut (boundCut) is left as it was.
-  bool pointyCut(const Level& lv, const Candidate& c, int depth) {
-    if (cx_.exhaustive || c.bound >= best_ || c.pointyBound < best_) return false;
+  // pass), before it is examined in full. The raw bound cut (boundCut) is left as it was. The
+  // penalty's floor is computed only here, for the candidates the loop reaches with a best fill.
+  bool pointyCut(const Level& lv, const Candidate& c, int k, int depth) {
+    if (cx_.exhaustive || !(best_ < kInf) || c.bound >= best_) return false;
+    if (c.bound * pointyFloor(c, k, lv.angleLo, lv.angleHi) < best_) return false;
     emit(depth, lv.strut, c, c.cost, sum_ + c.cost, PruneReason::Bound);
     return true;
   }
@@ -727,11 +729,11 @@ private:
     // or +inf when they cannot fit in the depth left (each takes at most 2 front edges).
     const int pendingFrom = u.seg;  // original index of u: edges e_(u.seg + closure) … e_n stay
     // The front angles of chain nodes 0 … k−2 are final (pointyFloor).
-    double lo = kHalfTurnDeg, hi = kHalfTurnDeg;
+    lv.angleLo = lv.angleHi = kHalfTurnDeg;
     for (int i = 0; i + 1 < k; ++i) {
       const double a = finalAngle(i, chain_[i + 1].world);
-      lo = std::min(lo, a);
-      hi = std::max(hi, a);
+      lv.angleLo = std::min(lv.angleLo, a);
+      lv.angleHi = std::max(lv.angleHi, a);
     }
     size_t admitted = 0;
     for (Candidate& c : lv.kept) {
@@ -749,8 +751,6 @@ private:
         c.bound = kInf;
       else
         c.bound = sum_ + c.cost + cx_.rest[next];
-      c.pointyBound = c.bound;
-      if (!cx_.exhaustive && c.bound < kInf) c.pointyBound = c.bound * pointyFloor(c, k, lo, hi);
       lv.kept[admitted++] = c;
     }
     lv.kept.resize(admitted);
@@ -780,7 +780,7 @@ private:
         cut(stop_ ? CutReason::Budget : CutReason::Branching, PruneReason::Budget, (long)(lv.kept.size() - ci));
         return;
       }
-      if (pointyCut(lv, c, depth)) continue;
+      if (pointyCut(lv, c, k, depth)) continue;
       if (!spend()) continue;
       if (c.bound >= best_ && !cx_.exhaustive) {
         boundCut(lv, ci);
