@@ -26,7 +26,7 @@ using Primitive = CGAL::AABB_triangle_primitive<K, TriangleIt>;
 // exact predicate per node visited). It errs towards yes by a relative margin far above the
 // rounding of a few products, so no node that holds a closer point is skipped: the closest point
 // is CGAL's but where two points lie at exactly the same distance (the benchmark's models are
-// byte-identical; 4-5 % less time per growth).
+// byte-identical; about 3 % less CPU per growth).
 struct Traits : CGAL::AABB_traits<K, Primitive> {
   class Compare_distance {
   public:
