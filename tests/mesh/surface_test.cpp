@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <limits>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -207,6 +209,60 @@ TEST(Surface, ProjectionOnAPlane) {
   EXPECT_FALSE(s.project({0.999, 0.3, 0.2}).onBoundary);
 
   EXPECT_THROW(s.project({NAN, 0, 0}), NumericError);
+}
+
+// The closest point of a triangle by its Voronoi regions (Ericson, Real-Time Collision
+// Detection 5.1.5): the reference the AABB tree's answer is checked against.
+Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                  const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+  const double denom = 1 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+TEST(Surface, ProjectionIsTheClosestPointOfAllTriangles) {
+  // The AABB tree's traversal tests its boxes in plain doubles (projection_cache.cpp): it must
+  // still find the closest point of the whole mesh. Checked against every triangle, for points
+  // near a wavy disk (as the search's samples are), over it, beside its rim and far from it.
+  SurfaceOptions o;
+  o.targetEdgeLength = 0.1;
+  const Surface s(gridDisk(24, 2.0, [](double x, double y) { return 0.3 * std::sin(3 * x) * std::cos(2 * y); }), o);
+  const TriMesh& w = s.working();
+  std::vector<std::array<Eigen::Vector3d, 3>> tris;
+  for (auto f : w.faces()) {
+    std::array<Eigen::Vector3d, 3> t;
+    int k = 0;
+    for (auto v : w.fv_range(f)) t[k++] = pos(w, v);
+    tris.push_back(t);
+  }
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.6, 1.6), h(-0.8, 0.8);
+  int far = 0;
+  for (int i = 0; i < 600; ++i) {
+    const double scale = i % 10 == 0 ? 4.0 : 1.0;  // one in ten far away
+    const Eigen::Vector3d x(scale * u(rng), scale * u(rng), scale * h(rng));
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& t : tris) best = std::min(best, (closestOnTriangle(x, t[0], t[1], t[2]) - x).norm());
+    const SurfacePoint p = s.projectUncached(x);
+    EXPECT_NEAR(p.distance, best, 1e-12 * (1 + best)) << "query " << x.transpose();
+    EXPECT_NEAR((p.point - x).norm(), p.distance, 1e-12 * (1 + best));
+    far += best > 1.0;
+  }
+  EXPECT_GT(far, 20);
 }
 
 TEST(Surface, NormalsAreInterpolated) {
