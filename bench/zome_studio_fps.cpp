@@ -2,6 +2,7 @@
 // viewer at a fixed size, orbits the camera a little every frame and reports the frames per
 // second (wall clock, window updates included) and the GL time per frame (frameRendered).
 // Not a unit test; run under `xvfb-run -a` on a machine without a display (docs/benchmark.md).
+#include "zome/openmesh_gcc_warning.hpp"  // first: silences a GCC 12 false positive in OpenMesh
 #include <algorithm>
 #include <cstdio>
 #include <ctime>

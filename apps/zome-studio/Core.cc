@@ -1,3 +1,4 @@
+#include "zome/openmesh_gcc_warning.hpp"  // first: silences a GCC 12 false positive in OpenMesh
 #include "Core.hh"
 
 #include <exception>

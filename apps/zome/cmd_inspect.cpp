@@ -1,5 +1,6 @@
 // zome inspect INPUT [--json] [repair flags]: the topology and defects of a surface file, and
 // whether (after which repairs) `zome rationalize` can grow on it.
+#include "zome/openmesh_gcc_warning.hpp"  // first: silences a GCC 12 false positive in OpenMesh
 #include <iostream>
 
 #include "cli.hpp"

@@ -1,7 +1,5 @@
-// GCC 12 reports a false "may be used uninitialized" inside OpenMesh's property vectors
-// (PropertyT<Vec3d>::push_back, reached from add_vertex); the pragma must precede every include.
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 // Reading surfaces: every format, the shared real meshes, and hand-made broken files.
+#include "zome/openmesh_gcc_warning.hpp"  // first: silences a GCC 12 false positive in OpenMesh
 #include <gtest/gtest.h>
 
 

@@ -1,5 +1,6 @@
 // studio/common: the object store's ids, jobs on worker threads (progress, cancel, errors,
 // waiting in a nested event loop) and the engine bridge's queued delivery to the GUI thread.
+#include "zome/openmesh_gcc_warning.hpp"  // first: silences a GCC 12 false positive in OpenMesh
 #include <gtest/gtest.h>
 
 #include <atomic>

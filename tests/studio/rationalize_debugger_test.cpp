@@ -5,9 +5,7 @@
 // Debugger tab is also written to docs/images/rationalize_debugger.png (the Inspector's picture,
 // with real repairs, comes from docs/examples/screenshot_inspector.ofs). And a faces correction
 // whose later growth cannot grow, against rationalize().
-// GCC 12 reports a false "may be used uninitialized" inside OpenMesh's property vectors when a mesh
-// is copied (as in session.cpp); the pragma precedes every include.
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include "zome/openmesh_gcc_warning.hpp"  // first: silences a GCC 12 false positive in OpenMesh
 #include <gtest/gtest.h>
 
 #include <cstdio>

@@ -1,6 +1,4 @@
-// GCC 12 reports a false "may be used uninitialized" inside OpenMesh's property vectors
-// (PropertyT<Vec3d>::push_back, reached through the repaired mesh's copy); the pragma precedes every include.
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include "zome/openmesh_gcc_warning.hpp"  // first: silences a GCC 12 false positive in OpenMesh
 #include "zome/session.hpp"
 
 #include <algorithm>

@@ -1,5 +1,6 @@
 // The input repairs of zome/input_repair.hpp: soup-level steps (weld, drop, orient, component),
 // then mesh-level steps (cut, hole filling), then the disk check.
+#include "zome/openmesh_gcc_warning.hpp"  // first: silences a GCC 12 false positive in OpenMesh
 #include "zome/input_repair.hpp"
 
 #include <algorithm>

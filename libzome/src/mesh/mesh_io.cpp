@@ -1,6 +1,3 @@
-// GCC 12 reports a false "may be used uninitialized" inside OpenMesh's property vectors
-// (PropertyT<Vec3d>::push_back, reached from add_vertex); the pragma must precede every include.
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 // Strict readers for OBJ, OFF, PLY and STL, and the step from raw polygons to a TriMesh.
 //
 // Why libzome parses these formats itself instead of calling OpenMesh's readers: tried on
@@ -8,6 +5,7 @@
 // and PLY as 0, returns an empty mesh for an OFF file with a '#' comment before the counts,
 // reports success for garbage text, and drops faces it cannot add with only a console warning.
 // Here every record is checked, and the first problem is thrown with the file and line.
+#include "zome/openmesh_gcc_warning.hpp"  // first: silences a GCC 12 false positive in OpenMesh
 #include "zome/mesh_io.hpp"
 
 

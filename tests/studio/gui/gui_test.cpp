@@ -3,9 +3,7 @@
 // where the camera projects a chosen ORIGINAL vertex (the expectation never uses the picking code),
 // the seed marker in the frame, then Grow / Pause / Step / Resume by their keyboard shortcuts while
 // another toolbox page is showing, the model in the pixels, and the window's model equal to the CLI's.
-// GCC 12 reports a false "may be used uninitialized" inside OpenMesh's property vectors (as in
-// session.cpp); the pragma precedes every include.
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include "zome/openmesh_gcc_warning.hpp"  // first: silences a GCC 12 false positive in OpenMesh
 #include <algorithm>
 #include <cmath>
 #include <map>

@@ -1,5 +1,6 @@
 // GLViewer end to end: snapshots of a surface and of Zome models (pixel colours), picking,
 // overlays, the instanced path on a large synthetic model. Runs under xvfb-run -a (Mesa).
+#include "zome/openmesh_gcc_warning.hpp"  // first: silences a GCC 12 false positive in OpenMesh
 #include <cmath>
 #include <memory>
 #include <set>
