@@ -432,6 +432,15 @@ struct Growth::Impl {
     }
   }
 
+  // A try whose growth has ended: its model, figures and measurement against the input.
+  void measure(Try& t) {
+    t.model = modelOf(*t.grower);
+    t.stats = t.grower->stats();
+    t.repairs = t.grower->repairs();
+    t.metrics = measureModel(t.model, session.mesh(), session.b0);
+    t.measured = true;
+  }
+
   void growInBackground(int k) {
     Try& t = tries[k];
     try {
@@ -443,11 +452,7 @@ struct Growth::Impl {
       RunLimits l = options.limits;
       l.cancel = &cancel;
       t.grower->run(l);
-      t.model = modelOf(*t.grower);
-      t.stats = t.grower->stats();
-      t.repairs = t.grower->repairs();
-      t.metrics = measureModel(t.model, session.mesh(), session.b0);
-      t.measured = true;
+      measure(t);
     } catch (...) {
       t.error = std::current_exception();
     }
@@ -671,14 +676,7 @@ const RationalizeResult& Growth::finish() {
   const StopReason why = m.observedFailed ? StopReason::Running : m.observed().stats().stopReason;
   if (!m.observedFailed && why != StopReason::TimeLimit && why != StopReason::Cancelled) run(m.options.limits);
   // The observed try is measured while the background tries may still grow (on the other cores).
-  if (!m.observedFailed) {
-    Impl::Try& t = m.tries[0];
-    t.model = modelOf(*t.grower);
-    t.stats = t.grower->stats();
-    t.repairs = t.grower->repairs();
-    t.metrics = measureModel(t.model, m.session.mesh(), m.session.b0);
-    t.measured = true;
-  }
+  if (!m.observedFailed) m.measure(m.tries[0]);
   // Wait for the background tries; a cancel (Ctrl-C in the CLI) reaches them too.
   {
     std::unique_lock<std::mutex> lock(m.waitMutex);
