@@ -13,6 +13,7 @@
 #include "zome/surface_cache.hpp"
 #include "zome/parameters.hpp"
 #include "zome/panels.hpp"
+#include "zome/refused_struts.hpp"
 #include "zome/repair.hpp"
 
 using namespace zome;
@@ -148,6 +149,42 @@ TEST(OptFill, CoversAConvexNodeOfOneTriangleOnAPlane) {
   EXPECT_TRUE(Z.onFront(v[2]));
   // Flat panels on a plane cost nothing.
   EXPECT_NEAR(r.rawCost, 0.0, 1e-12);
+}
+
+TEST(OptFill, ARefusedStrutIsNeverBuiltAndIsCountedAsARepeat) {
+  OneTriangleOnAPlane f;
+  const std::vector<int> seg{f.v[0], f.v[1], f.v[2]};
+  const FillResult free = optFill(f.Z, seg, f.cache, f.o);
+  ASSERT_TRUE(free.found);
+  // An empty set refuses nothing: the same fill as none.
+  const RefusedStruts none;
+  const FillResult same = optFill(f.Z, seg, f.cache, f.o, nullptr, 0, &none);
+  ASSERT_EQ(same.panels.size(), free.panels.size());
+  for (size_t i = 0; i < free.panels.size(); ++i) EXPECT_EQ(same.panels[i].corners, free.panels[i].corners);
+  EXPECT_EQ(same.pruned[(int)PruneReason::Repeat], 0);
+  // Refuse the winner's first new strut (corner 1 → corner 2 of its first panel: from the front
+  // node x to a new node), given the other way round.
+  const std::vector<GVec3>& first = free.panels.front().corners;
+  RefusedStruts refused;
+  refused.add(first[2], first[1]);
+  EXPECT_TRUE(refused.contains(first[1], first[2]));
+  struct Repeats : Recorder {
+    int repeats = 0;
+    void candidateTried(const CandidateEvent& e) override {
+      Recorder::candidateTried(e);
+      repeats += e.reason == PruneReason::Repeat;
+    }
+  } seen;
+  seen.wantCand = true;
+  const FillResult other = optFill(f.Z, seg, f.cache, f.o, &seen, 0, &refused);
+  ASSERT_TRUE(other.found) << "a plane offers other fills";
+  for (const PlannedPanel& p : other.panels)
+    for (size_t i = 0; i < p.corners.size(); ++i)
+      EXPECT_FALSE(refused.contains(p.corners[i], p.corners[(i + 1) % p.corners.size()]))
+          << "the fill builds the refused strut";
+  EXPECT_GT(other.pruned[(int)PruneReason::Repeat], 0);
+  EXPECT_EQ(seen.repeats, other.pruned[(int)PruneReason::Repeat]) << "every repeat prune is a listed candidate";
+  EXPECT_GE(other.cost, free.cost);
 }
 
 TEST(OptFill, DepthOneCannotCoverA300DegreeNode) {

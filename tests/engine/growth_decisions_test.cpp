@@ -122,6 +122,44 @@ TEST(GrowthDecisions, ADeadlockIsRepairedThroughTheGrowerAndEscalatesOnlyWhereIt
   EXPECT_TRUE(checkModel(g.model()).ok()) << checkModel(g.model()).toJson().dump();
 }
 
+TEST(GrowthDecisions, TheRefillOfARepairNeverRebuildsTheDeadlockedSegment) {
+  // Without the rule the deterministic refill of a peeled gap rebuilds the segment that
+  // deadlocked and fails the same way at every level. Each repaired segment's front edges that
+  // the repair removed must never come back, and the refills must have met them.
+  struct EdgeLog : Observer {
+    test::RepairingGrowth* run = nullptr;
+    std::vector<std::pair<GVec3, GVec3>> lastSegment, removed;
+    bool hasEdge(const GVec3& a, const GVec3& b) const {
+      const FrontMesh& Z = run->grower->state();
+      const int u = Z.findNode(a), w = Z.findNode(b);
+      return u >= 0 && w >= 0 && Z.hasEdge(u, w);
+    }
+    void deadlock(const DeadlockEvent& e) override {
+      lastSegment.clear();
+      const FrontMesh& Z = run->grower->state();
+      for (size_t i = 0; i + 1 < e.segment.size(); ++i)
+        lastSegment.emplace_back(Z.position(e.segment[i]), Z.position(e.segment[i + 1]));
+    }
+    void repaired(const RepairEvent&) override {
+      for (const auto& [a, b] : lastSegment)
+        if (!hasEdge(a, b)) removed.emplace_back(a, b);
+    }
+  };
+  std::unique_ptr<EdgeLog> log;
+  test::RepairingGrowth run;
+  test::growWithRepairs(run, [&]() {
+    log = std::make_unique<EdgeLog>();
+    log->run = &run;
+    return log.get();
+  });
+  const Grower& g = *run.grower;
+  ASSERT_GT(g.stats().repairs, 0);
+  ASSERT_FALSE(log->removed.empty()) << "no repair removed an edge of its segment";
+  for (const auto& [a, b] : log->removed) EXPECT_FALSE(log->hasEdge(a, b)) << "a refill rebuilt a repaired segment's edge";
+  EXPECT_GT(g.stats().pruned[(int)PruneReason::Repeat], 0) << "no refill met a refused strut";
+  EXPECT_TRUE(g.state().isDisk());
+}
+
 TEST(GrowthDecisions, NoBoundaryFinishAwayFromTheRim) {
   // With the ordinary boundary rule on a real surface, a fill that fails is finished as the
   // model's end only within kInteriorRimDistance · b0 of ∂S; the rest are deadlocks.

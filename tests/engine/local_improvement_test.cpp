@@ -73,9 +73,9 @@ TEST(LocalImprovement, IsOffByDefault) {
   EXPECT_EQ(g.stats().improvement.kept, 0);
 }
 
-// On this cap the growth leaves 12 hole nodes; the improvement closes some and lowers the cost.
+// On this cap the growth leaves 19 hole nodes; the improvement closes some and lowers the cost.
 TEST(LocalImprovement, KeepsOnlyChangesThatMakeTheModelBetter) {
-  test::SphericalCap cap(8.0, 0.9);
+  test::SphericalCap cap(9.0, 0.8);
   GrowOptions o = narrow();
   Grower plain(cap, o);
   plain.run();
@@ -122,7 +122,7 @@ TEST(LocalImprovement, AnAttemptNotKeptLeavesTheModelAsItWas) {
 }
 
 TEST(LocalImprovement, GivesTheSameModelOnOneAndTwoThreads) {
-  test::SphericalCap cap(8.0, 0.9);
+  test::SphericalCap cap(9.0, 0.8);
   std::string text[2];
   for (int t = 1; t <= 2; ++t) {
     GrowOptions o = narrow();
@@ -139,7 +139,7 @@ TEST(LocalImprovement, GivesTheSameModelOnOneAndTwoThreads) {
 // A checkpoint holds the growth, not the attempts: a resumed run replays the growth and improves
 // again, to the same model as the run that was not interrupted.
 TEST(LocalImprovement, AResumedRunImprovesToTheSameModel) {
-  test::SphericalCap cap(8.0, 0.9);
+  test::SphericalCap cap(9.0, 0.8);
   GrowOptions o = narrow();
   o.improveRounds = 1;
   StepLog log;
@@ -164,7 +164,7 @@ struct CancelAfter : Observer {
 // A cancel during an attempt stops the run there: the attempt is undone (the growth's model
 // stays, as the last kept state) and the run says why it stopped.
 TEST(LocalImprovement, ACancelDuringAnAttemptUndoesItAndStops) {
-  test::SphericalCap cap(8.0, 0.9);
+  test::SphericalCap cap(9.0, 0.8);
   GrowOptions o = narrow();
   CancelAfter counting;  // never cancels: counts the questions of the growth alone
   counting.after = std::numeric_limits<long>::max();

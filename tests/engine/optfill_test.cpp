@@ -118,7 +118,7 @@ TEST(OptFillBudget, TheFirstFillBudgetStopsOnlyASearchThatHasFoundNothing) {
   o.b0World = session.b0World();
   o.start = session.startPoint();
   Grower g(session.surface(), o);
-  for (int i = 0; i < 80; ++i) ASSERT_TRUE(g.step());
+  for (int i = 0; i < 120; ++i) ASSERT_TRUE(g.step());
   CostOptions co;
   co.alpha = o.alpha;
   co.samplesPerEdge = o.costSamples;

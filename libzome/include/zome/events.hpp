@@ -48,9 +48,10 @@ enum class PruneReason {
   Overlap,       ///< seen along the surface normal, lies over or under a nearby panel (a second sheet)
   Distance,      ///< a new node (or a panel sample) is farther from S than the boundary rule allows
   Bound,         ///< the lower bound of every fill through it (its cost plus the cheapest completion) reaches the best fill
+  Repeat,        ///< a new strut rebuilds a front edge of a fill that deadlocked and was repaired (refused_struts.hpp)
 };
 const char* pruneReasonName(PruneReason r);  ///< "cost", "arrival", ...
-constexpr int kNumPruneReasons = 13;
+constexpr int kNumPruneReasons = 14;
 
 /// A growth is about to place its first panel (sent by zome::Growth, before any other event), so
 /// an observer can set up its view: scale, lattice → world map, where the model starts.

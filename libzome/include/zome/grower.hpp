@@ -21,6 +21,7 @@
 #include "zome/front.hpp"
 #include "zome/grow_options.hpp"
 #include "zome/model.hpp"
+#include "zome/refused_struts.hpp"
 #include "zome/surface_query.hpp"
 
 namespace zome {
@@ -125,6 +126,7 @@ private:
     int level;
   };
   std::vector<Tag> tags_;
+  RefusedStruts refused_;  // the front edges of the repaired deadlocks: no refill builds them again
   struct Entry {
     double g;
     int node;

@@ -24,6 +24,7 @@
 namespace zome {
 
 class FrontMesh;
+class RefusedStruts;
 class SurfaceCache;
 struct GrowOptions;
 
@@ -69,8 +70,10 @@ struct FillResult {
 /// Computes the optimal fill of `segment` (node ids u0 … u(n+1), n >= 1) of Z.
 /// @param observer receives candidateTried and fillCompleted events when it wants them (may be
 ///   nullptr). The result is the same with and without an observer.
+/// @param refused struts no new strut of the fill may be (PruneReason::Repeat); nullptr: none.
 FillResult optFill(const FrontMesh& Z, const std::vector<int>& segment, SurfaceCache& cache,
-                   const GrowOptions& options, Observer* observer = nullptr, long step = 0);
+                   const GrowOptions& options, Observer* observer = nullptr, long step = 0,
+                   const RefusedStruts* refused = nullptr);
 
 /// The reference optFill must agree with (tests): every valid fill of at most maxDepth panels
 /// enumerated without any bound, depth rule or maxBranching; the cheapest wins (the first in the
@@ -86,6 +89,6 @@ FillResult optFillExhaustive(const FrontMesh& Z, const std::vector<int>& segment
 /// strut itself against Z (free slot, no node or strut in the way).
 FillResult optFillWithNewStrut(const FrontMesh& Z, const std::vector<int>& segment, const GVec3& newEnd,
                                SurfaceCache& cache, const GrowOptions& options, Observer* observer = nullptr,
-                               long step = 0);
+                               long step = 0, const RefusedStruts* refused = nullptr);
 
 }  // namespace zome

@@ -13,7 +13,7 @@ namespace zome {
 namespace {
 
 constexpr const char* kFormat = "zome-checkpoint";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;  // 2: 14 prune reasons (PruneReason::Repeat)
 
 struct Fnv {
   std::uint64_t h = 1469598103934665603ull;

@@ -56,6 +56,7 @@ const char* pruneReasonName(PruneReason r) {
     case PruneReason::Overlap: return "overlap";
     case PruneReason::Distance: return "distance";
     case PruneReason::Bound: return "bound";
+    case PruneReason::Repeat: return "repeat";
   }
   return "?";
 }

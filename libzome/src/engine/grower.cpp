@@ -315,6 +315,10 @@ bool Grower::repair(const std::vector<int>& segment, DeadlockKind kind) {
   // refill that fails again leaves what was removed uncovered).
   const std::vector<RemovedPanel> removed = peelAround(Z_, centres, radius, kRepairPanelsPerLevel * level);
   if (removed.empty()) return refuse(level, "nothing to remove");
+  // The growth is deterministic: left free, the refill of the gap rebuilds the same segment and
+  // fails again in the same way at every level of the ladder (seen on the bunny head: the same
+  // segment, to the lattice point, three times). So no refill may build its front edges again.
+  for (size_t i = 0; i + 1 < segment.size(); ++i) refused_.add(Z_.position(segment[i]), Z_.position(segment[i + 1]));
   ++stats_.repairs;
   stats_.panelsRemoved += (int)removed.size();
   RepairRecord rec;
@@ -458,7 +462,7 @@ bool Grower::step() {
     r.branchingCut = logged->branchingCut;
     r.noFirstPanel = logged->noFirstPanel;
   } else {
-    r = optFill(Z_, seg, *cache_, options_, observer_, step);
+    r = optFill(Z_, seg, *cache_, options_, observer_, step, &refused_);
   }
   StepKind outcome = StepKind::Fill;
   const std::vector<int> inner(seg.begin() + 1, seg.end() - 1);

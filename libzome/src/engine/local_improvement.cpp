@@ -132,13 +132,14 @@ struct LocalImprovement::Snapshot {
   GrowStats stats;
   std::vector<RepairRecord> repairs;
   std::vector<Grower::Tag> tags;
+  RefusedStruts refused;
   std::vector<Grower::Entry> heap;
   std::vector<long> version;
   std::vector<char> finished;
   std::vector<int> attempts;
 
   explicit Snapshot(const Grower& g)
-      : Z(g.Z_), stats(g.stats_), repairs(g.repairs_), tags(g.tags_), heap(g.heap_), version(g.version_),
+      : Z(g.Z_), stats(g.stats_), repairs(g.repairs_), tags(g.tags_), refused(g.refused_), heap(g.heap_), version(g.version_),
         finished(g.finished_), attempts(g.attempts_) {}
   // The work done since stays counted (time, projections, costs, the improvement's own counts).
   void restore(Grower& g) const {
@@ -151,6 +152,7 @@ struct LocalImprovement::Snapshot {
     g.stats_.improvement = now.improvement;
     g.repairs_ = repairs;
     g.tags_ = tags;
+    g.refused_ = refused;
     g.heap_ = heap;
     g.version_ = version;
     g.finished_ = finished;

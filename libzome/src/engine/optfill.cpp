@@ -15,6 +15,7 @@
 #include "zome/grow_options.hpp"
 #include "zome/intersect.hpp"
 #include "zome/panels.hpp"
+#include "zome/refused_struts.hpp"
 #include "zome/surface_cache.hpp"
 #include "zome/symmetry.hpp"
 #include "wave_pool.hpp"
@@ -153,6 +154,7 @@ struct Context {
           Observer* obs, long step, const GVec3* newEnd);
 
   bool exhaustive = false;          // optFillExhaustive: no bounds, no limits
+  const RefusedStruts* refused = nullptr;  // struts a repair refused (may be empty)
 
   const FrontMesh& Z;
   SurfaceCache& cache;
@@ -715,6 +717,9 @@ private:
           if (wantCandidates_) hit = strutHit(x.p, x.id, end.p, end.id, -1);
         }
       }
+      if (cx_.refused && !cx_.refused->empty())  // the refill of a repaired gap takes another configuration
+        for (int j = 1; j <= last && r == PruneReason::None; ++j)
+          if (cx_.refused->contains(c.positions[j], c.positions[(j + 1) % m])) r = PruneReason::Repeat;
       for (int j = 2; j <= last && r == PruneReason::None; ++j)
         if (!(adm.fields[t][j] > cx_.minG)) r = PruneReason::Arrival;
       if (r != PruneReason::None) {
@@ -1021,8 +1026,9 @@ private:
 }  // namespace
 
 FillResult optFill(const FrontMesh& Z, const std::vector<int>& segment, SurfaceCache& cache,
-                   const GrowOptions& options, Observer* observer, long step) {
-  const Context cx(Z, segment, cache, options, observer, step, nullptr);
+                   const GrowOptions& options, Observer* observer, long step, const RefusedStruts* refused) {
+  Context cx(Z, segment, cache, options, observer, step, nullptr);
+  cx.refused = refused;
   return Search(cx).run();
 }
 
@@ -1034,10 +1040,12 @@ FillResult optFillExhaustive(const FrontMesh& Z, const std::vector<int>& segment
 }
 
 FillResult optFillWithNewStrut(const FrontMesh& Z, const std::vector<int>& segment, const GVec3& newEnd,
-                               SurfaceCache& cache, const GrowOptions& options, Observer* observer, long step) {
+                               SurfaceCache& cache, const GrowOptions& options, Observer* observer, long step,
+                               const RefusedStruts* refused) {
   ZOME_ASSERT(segment.size() == 3 && (segment.front() < 0) != (segment.back() < 0),
               "a chain-end fill is (new, end, neighbour) or (neighbour, end, new)");
-  const Context cx(Z, segment, cache, options, observer, step, &newEnd);
+  Context cx(Z, segment, cache, options, observer, step, &newEnd);
+  cx.refused = refused;
   return Search(cx).run();
 }
 

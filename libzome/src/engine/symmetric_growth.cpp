@@ -168,7 +168,7 @@ void SymmetricGrowth::growChainEnd(Grower& g, int e) {
   long candidates = 0;
   for (const Option& op : options) {
     const std::vector<int> seg = newBefore ? std::vector<int>{-1, e, other} : std::vector<int>{other, e, -1};
-    FillResult r = optFillWithNewStrut(Z, seg, op.t, cache, o, g.observer_, step);
+    FillResult r = optFillWithNewStrut(Z, seg, op.t, cache, o, g.observer_, step, &g.refused_);
     candidates += r.candidates;
     for (int i = 0; i < kNumPruneReasons; ++i) g.stats_.pruned[i] += r.pruned[i];
     if (!r.found) continue;
