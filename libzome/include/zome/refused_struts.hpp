@@ -1,7 +1,7 @@
 #pragma once
 /// @file refused_struts.hpp
-/// Struts a refill must not build again: the front edges of the fills that deadlocked and were
-/// repaired (docs/engine.md, "Deadlocks and repair"). The growth is deterministic, so a gap
+/// Struts a refill must not build again: the front edges of the segments whose fills deadlocked
+/// and were repaired (docs/engine.md, "Deadlocks and repair"). The growth is deterministic, so a gap
 /// peeled around a dead segment is otherwise refilled into the very same segment, and every
 /// level of the repair ladder fails the same way. A fill's candidate whose new strut is one of
 /// these is pruned (PruneReason::Repeat).

@@ -317,7 +317,7 @@ bool Grower::repair(const std::vector<int>& segment, DeadlockKind kind) {
   if (removed.empty()) return refuse(level, "nothing to remove");
   // The growth is deterministic: left free, the refill of the gap rebuilds the same segment and
   // fails again in the same way at every level of the ladder (seen on the bunny head: the same
-  // segment, to the lattice point, three times). So no refill may build its front edges again.
+  // segment, to the lattice point, four times). So no refill may build its front edges again.
   for (size_t i = 0; i + 1 < segment.size(); ++i) refused_.add(Z_.position(segment[i]), Z_.position(segment[i + 1]));
   ++stats_.repairs;
   stats_.panelsRemoved += (int)removed.size();
