@@ -97,8 +97,8 @@ int main(int argc, char** argv) {
     const int tries = (int)triesD;
     std::ostringstream table;
     table << "\n### " << (tries == 1 ? "One try (`--tries 1`)" : ("`--tries " + std::to_string(tries) + "`" + (tries == 2 ? " (the default)" : "")))
-          << "\n\n| model | target | faces | faces error | quad:tri | %r | %b | %y | time (s) | growths | fixes | panels removed | deadlocks (no first panel / exhausted / budget) | holes | coverage | sheets | mean dist (b0) | max dist (b0) | budget hits | valid |\n"
-          << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+          << "\n\n| model | target | faces | faces error | quad:tri | %r | %b | %y | time (s) | growths | fixes | panels removed | deadlocks (no first panel / exhausted / budget) | holes | open holes | coverage | sheets | mean dist (b0) | max dist (b0) | budget hits | valid |\n"
+          << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     std::cout << table.str() << std::flush;
     Goal gHoles{"no holes (no front node finished farther than 2 b0 from the rim)"}, gCoverage{"coverage >= 98 %"},
         gMax{"max distance <= 0.75 b0"}, gMean{"mean distance <= 0.10 b0"}, gQuads{"quad:tri >= 1.5"},
@@ -127,13 +127,14 @@ int main(int argc, char** argv) {
           const double facesError = 100.0 * ((double)s.faces - target) / target;
           char buf[640];
           std::snprintf(buf, sizeof buf,
-                        "%zu | %+.1f %% | %.2f | %.0f | %.0f | %.0f | %.1f | %zu | %d | %d | %d: %d / %d / %d | %d | %.1f %% | %.2f | %.3f | %.3f | %ld | %s |",
+                        "%zu | %+.1f %% | %.2f | %.0f | %.0f | %.0f | %.1f | %zu | %d | %d | %d: %d / %d / %d | %d | %d | %.1f %% | %.2f | %.3f | %.3f | %ld | %s |",
                         s.faces, facesError, s.quadTriRatio, s.percentRed, s.percentBlue, s.percentYellow, secs,
                         r.facesCorrection ? r.facesCorrection->growths.size() : (size_t)1,
                         r.stats.repairs, r.stats.panelsRemoved, r.stats.deadlocks,
                         r.stats.deadlockKinds[(int)zome::DeadlockKind::NoFirstPanel],
                         r.stats.deadlockKinds[(int)zome::DeadlockKind::Exhausted],
-                        r.stats.deadlockKinds[(int)zome::DeadlockKind::Budget], r.stats.finishedInterior, 100 * r.metrics.coverage,
+                        r.stats.deadlockKinds[(int)zome::DeadlockKind::Budget], r.stats.finishedInterior, r.stats.openHoles,
+                        100 * r.metrics.coverage,
                         r.metrics.sheets, r.metrics.meanDistance, r.metrics.maxDistance, r.stats.budgetExhausted,
                         !check.ok() ? "NO" : !sym ? "yes" : zome::nodeSetIsMirrorSymmetric(r.model) ? "yes, symmetric" : "NOT symmetric");
           row << buf;
@@ -152,7 +153,7 @@ int main(int argc, char** argv) {
           count(gFaces, std::abs(facesError) <= 10);
           count(gValid, check.ok());
         } catch (const std::exception& e) {
-          row << "error: " << e.what() << " | | | | | | | | | | | | | | | | | |";
+          row << "error: " << e.what() << " | | | | | | | | | | | | | | | | | | |";
           ++failures;
         }
         std::cout << row.str() << "\n" << std::flush;
@@ -185,7 +186,8 @@ int main(int argc, char** argv) {
             "them; `deadlocks` = failed fills away from the rim, by kind (nothing could start the fill / the "
             "whole depth-5 search found none / it reached the budget first; docs/engine.md, \"What the failed "
             "fills are\"); `holes` = front nodes finished farther than 2 b0 from the rim (a failed fill that is not where "
-            "the model ends; docs/engine.md); coverage = share of the original surface within b0/2 of the model; "
+            "the model ends; docs/engine.md; a node finished again after a later fill counts again); `open holes` = "
+            "front nodes of the final model farther than 2 b0 from the rim, each once (the holes the model has); coverage = share of the original surface within b0/2 of the model; "
             "sheets = panel area projected onto the surface / covered surface area (1 = one sheet); `budget hits` = "
             "fills whose search reached its safety budget; `valid` = `zome check` verdict.\n";
     zome::io::writeFileAtomically(out, head.str() + doc.str() + kept);

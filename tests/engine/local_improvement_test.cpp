@@ -101,6 +101,12 @@ TEST(LocalImprovement, KeepsOnlyChangesThatMakeTheModelBetter) {
   // The model's hole count follows the holes the improvement closed.
   EXPECT_EQ(improved.stats().finishedInterior,
             plain.stats().finishedInterior - (im.holesBefore - im.holesAfter));
+  // The open holes are the model's own (each front node away from the rim once), counted again
+  // after the improvement; the finishes count a node again when it is finished again.
+  EXPECT_EQ(plain.stats().openHoles, holes(cap, plain.model(), o));
+  EXPECT_EQ(improved.stats().openHoles, holes(cap, improved.model(), o));
+  EXPECT_GT(plain.stats().openHoles, 0);
+  EXPECT_LE(plain.stats().openHoles, plain.stats().finishedInterior);
 }
 
 // On this cap no attempt makes the model better: every one is undone, to the last node.

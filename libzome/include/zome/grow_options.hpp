@@ -134,6 +134,10 @@ struct GrowStats {
   int finishedBoundary = 0;       ///< front nodes finished by the boundary rule
   int finishedInterior = 0;       ///< ... of which farther than kInteriorRimDistance (2 b0) from ∂S along S (holes)
   int finishedGivenUp = 0;        ///< front nodes given up after retries / exhausted repairs
+  /// Front nodes of the grown model where it does not end (farther than kInteriorRimDistance from
+  /// ∂S): the holes the model has, each node once. finishedInterior counts finishes, up to
+  /// maxAttemptsPerNode per node and also of nodes a later fill covers. Set when the growth is done.
+  int openHoles = 0;
   /// The local improvement (improveRounds > 0): places tried and changes kept, and the model's
   /// own figures before and after it (holes: front nodes where the model does not end; cost: the
   /// sum of the panels' §3.3 energies; largest cost-sample distance to S, in b0).

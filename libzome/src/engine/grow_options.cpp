@@ -149,6 +149,7 @@ nlohmann::json GrowStats::toJson() const {
           {"panelsRemoved", panelsRemoved},
           {"finishedBoundary", finishedBoundary},
           {"finishedInterior", finishedInterior},
+          {"openHoles", openHoles},
           {"finishedGivenUp", finishedGivenUp},
           {"improvement", improvement.toJson()},
           {"costEvaluations", costEvaluations},

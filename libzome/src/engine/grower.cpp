@@ -398,6 +398,11 @@ bool Grower::atModelEnd(const std::vector<int>& inner) {
   return false;
 }
 
+void Grower::countOpenHoles() {
+  stats_.openHoles = 0;
+  for (int v : Z_.frontLoop()) stats_.openHoles += !atModelEnd({v});
+}
+
 bool Grower::step() {
   if (done_) return false;
   const double t0 = now();
@@ -423,6 +428,7 @@ bool Grower::step() {
   const int v = Z_.livePanels() >= options_.maxPanels ? -1 : pop();
   if (v < 0) {
     done_ = true;
+    countOpenHoles();
     return false;
   }
   if (options_.symmetric && onMirror(Z_.position(v))) {  // a chain end (symmetry mode)
@@ -622,6 +628,7 @@ void Grower::run(const RunLimits& limits) {
         improved_ = true;
         if (const StopReason why = LocalImprovement::run(*this, limits, t0); why != StopReason::Running)
           stats_.stopReason = why;
+        countOpenHoles();
       }
       break;
     }
