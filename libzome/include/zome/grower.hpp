@@ -107,7 +107,9 @@ private:
   /// Is one of `inner` where the model may end: within kInteriorRimDistance · b0 of ∂S (or of
   /// the mirror plane in symmetry mode)?
   bool atModelEnd(const std::vector<int>& inner);
-  void countOpenHoles();  // GrowStats::openHoles of the model as it is
+  /// Front nodes where the model does not end (the model's holes as it is): GrowStats::openHoles
+  /// when the growth is done, and the local improvement's hole figure.
+  int interiorFrontNodes();
   /// Cancelled or TimeLimit when `limits` or `observer` ask a run (begun at `t0`, now()'s clock)
   /// to stop, else Running: run()'s test, and the local improvement's while it silences observer_.
   static StopReason interruption(const RunLimits& limits, Observer* observer, double t0);

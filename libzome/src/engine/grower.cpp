@@ -398,9 +398,10 @@ bool Grower::atModelEnd(const std::vector<int>& inner) {
   return false;
 }
 
-void Grower::countOpenHoles() {
-  stats_.openHoles = 0;
-  for (int v : Z_.frontLoop()) stats_.openHoles += !atModelEnd({v});
+int Grower::interiorFrontNodes() {
+  int n = 0;
+  for (int v : Z_.frontLoop()) n += !atModelEnd({v});
+  return n;
 }
 
 bool Grower::step() {
@@ -428,7 +429,7 @@ bool Grower::step() {
   const int v = Z_.livePanels() >= options_.maxPanels ? -1 : pop();
   if (v < 0) {
     done_ = true;
-    countOpenHoles();
+    stats_.openHoles = interiorFrontNodes();
     return false;
   }
   if (options_.symmetric && onMirror(Z_.position(v))) {  // a chain end (symmetry mode)
@@ -628,7 +629,7 @@ void Grower::run(const RunLimits& limits) {
         improved_ = true;
         if (const StopReason why = LocalImprovement::run(*this, limits, t0); why != StopReason::Running)
           stats_.stopReason = why;
-        countOpenHoles();
+        stats_.openHoles = interiorFrontNodes();
       }
       break;
     }

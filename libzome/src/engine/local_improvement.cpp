@@ -71,8 +71,7 @@ ModelScore LocalImprovement::score(Grower& g) {
     s.maxDistance = std::max(s.maxDistance, f.maxDistance / g.options_.b0World);
     s.area += 0.5 * polygonNormal(Z.corners(p)).toDouble().norm();
   }
-  for (int v : Z.frontLoop())
-    if (!g.atModelEnd({v})) ++s.holes;
+  s.holes = g.interiorFrontNodes();
   return s;
 }
 
