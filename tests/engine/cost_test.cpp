@@ -116,9 +116,9 @@ TEST(PanelCost, AlphaSelectsTheTwoEnergies) {
   for (int j = 0; j <= k; ++j) mean2 += std::pow(std::sin(theta * M_PI / 180) * j / k, 2);
   mean2 /= (k + 1);
   EXPECT_NEAR(panelCost(plane, square(theta), b0, close), mean2 / (b0 * b0), 1e-14);
-  // The default α (the engine's, 0.5) mixes them linearly.
+  // The default α (the engine's, 0.3) mixes them linearly.
   const double a = CostOptions{}.alpha;
-  EXPECT_EQ(a, 0.5);
+  EXPECT_EQ(a, 0.3);
   const double mixed = panelCost(plane, square(theta, 0.1), b0);
   const double c0 = panelCost(plane, square(theta, 0.1), b0, close), c1 = panelCost(plane, square(theta, 0.1), b0, orient);
   EXPECT_NEAR(mixed, (1 - a) * c0 + a * c1, 1e-15);

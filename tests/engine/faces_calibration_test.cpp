@@ -27,6 +27,7 @@ RationalizeOptions facesRun(double faces) {
   o.tries = 1;
   o.facesCalibration = kShare;
   o.facesTolerance = 0;  // the calibration alone, without the second growth of faces_correction.hpp
+  o.grow.alpha = 0.5;     // the counts below were measured under this energy (the default until 2026-12-24)
   return o;
 }
 
@@ -82,6 +83,7 @@ TEST(FacesCalibration, FacesGrowsTheModelOfScaleAtTheReportedB0) {
   RationalizeOptions byScaleOptions;
   byScaleOptions.scale = byFaces.b0World;
   byScaleOptions.tries = 1;
+  byScaleOptions.grow.alpha = facesRun(80).grow.alpha;
   const RationalizeResult byScale = rationalize(disk, byScaleOptions);
   EXPECT_FALSE(byScale.facesCalibration.has_value());
   EXPECT_TRUE(byFaces.model.nodes == byScale.model.nodes);

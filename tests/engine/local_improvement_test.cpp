@@ -25,6 +25,7 @@ GrowOptions narrow() {
   GrowOptions o;
   o.b0World = 1.0;
   o.maxBranching = 1;
+  o.alpha = 0.5;  // the fixtures below were chosen under this energy (the default was 0.5 until 2026-12-24)
   return o;
 }
 

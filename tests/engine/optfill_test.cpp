@@ -98,7 +98,7 @@ TEST(OptFillExact, BranchAndBoundFindsTheExhaustiveOptimumOnNefertiti) {
 }
 
 TEST(OptFillExact, BranchAndBoundFindsTheExhaustiveOptimumOnSuzanne) {
-  compareWithExhaustive("suzanne_face_disk.obj", 60, 10, 2, 5, 5);
+  compareWithExhaustive("suzanne_face_disk.obj", 60, 14, 2, 5, 5);
 }
 
 TEST(OptFillExact, BranchAndBoundFindsTheExhaustiveOptimumOnTheBunnyHead) {

@@ -70,7 +70,7 @@ TEST(Parameters, DefaultsAreTheStructsAndLieInTheirRange) {
   // One default per parameter: the cost function's defaults are the engine's.
   EXPECT_EQ(CostOptions{}.alpha, g.alpha);
   EXPECT_EQ(CostOptions{}.samplesPerEdge, g.costSamples);
-  EXPECT_EQ(parameter("alpha").defaultValue(), 0.5);
+  EXPECT_EQ(parameter("alpha").defaultValue(), 0.3);
   // `zome rationalize` grows two tries by default, and so does the library.
   EXPECT_EQ(parameter("tries").defaultValue(), 2);
 }

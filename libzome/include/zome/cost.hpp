@@ -14,9 +14,9 @@
 namespace zome {
 
 struct CostOptions {
-  /// Weight of orientation vs closeness (range: parameter `alpha`). Default 0.5: the engine's default (GrowOptions::alpha
-  /// reads it, so there is one); the paper's 2/3 was measured farther from S (docs/engine.md).
-  double alpha = 0.5;
+  /// Weight of orientation vs closeness (range: parameter `alpha`). Default 0.3: the engine's default (GrowOptions::alpha
+  /// reads it, so there is one); 0.5 and the paper's 2/3 were measured farther from S (docs/engine.md).
+  double alpha = 0.3;
   /// Sample density: samples on a regular grid with this many steps per edge (range: parameter
   /// `costSamples`). Default 2, the
   /// engine's (GrowOptions::costSamples reads it).
