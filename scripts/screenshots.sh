@@ -17,7 +17,7 @@ xvfb-run -a "$studio" -b docs/examples/studio_screenshot.ofs
 ls -l docs/images/studio_nefertiti.*.png
 
 # The window half way through a live growth (the time of the picture depends on the machine's
-# speed: ZOME_LIVE_SHOT_SECONDS, default 6).
+# speed: ZOME_LIVE_SHOT_SECONDS, default 3.5).
 display=:$(( 90 + RANDOM % 100 ))
 Xvfb "$display" -screen 0 1280x800x24 >/dev/null 2>&1 &
 xvfb=$!
@@ -27,7 +27,7 @@ config=$(mktemp -d)
 DISPLAY=$display XDG_CONFIG_HOME=$config ZOME_STUDIO_PLUGIN_PATH=build/release/plugins \
   "$studio" -c docs/examples/screenshot_live.ofs >/dev/null 2>&1 &
 growth=$!
-sleep "${ZOME_LIVE_SHOT_SECONDS:-6}"
+sleep "${ZOME_LIVE_SHOT_SECONDS:-3.5}"
 DISPLAY=$display import -window root docs/images/studio_live_growth.png
 wait "$growth" || true
 rm -rf "$config"
