@@ -16,6 +16,7 @@
 #include "zome/error.hpp"
 #include "zome/io/atomic_file.hpp"
 #include "zome/mesh_io.hpp"
+#include "zome/parameters.hpp"
 #include "zome/rationalize.hpp"
 #include "zome/symmetry.hpp"
 
@@ -24,12 +25,16 @@ namespace fs = std::filesystem;
 namespace {
 
 void usage() {
-  std::cout << "usage: zome_bench --meshes DIR [--faces N,N,...] [--tries K,K,...] [--only NAME] [--threads T] [--symmetric] [--out FILE.md]\n"
+  std::cout << "usage: zome_bench --meshes DIR [--faces N,N,...] [--tries K,K,...] [--only NAME] [--threads T] [--symmetric]\n"
+               "                  [--orientations M] [--set NAME=VALUE,...] [--out FILE.md]\n"
                "  Rationalizes every disk surface (*.obj *.off *.ply *.stl whose name contains 'disk') in DIR\n"
                "  at each face count (default 500,1500), once per number of tries (default 1,2: one try, and the\n"
                "  default of `zome rationalize`), and prints one Markdown table per number of tries; --out also writes them.\n"
                "  --symmetric: each run also in symmetry mode (fitted plane, docs/symmetry.md), as a row 'NAME S1'\n"
-               "  beside the free row; its 'valid' cell says whether the model is also exactly mirror-symmetric.\n";
+               "  beside the free row; its 'valid' cell says whether the model is also exactly mirror-symmetric.\n"
+               "  --orientations M: each run under node orientations 0..M-1 (`zome rationalize --orientation K`), as rows\n"
+               "  'NAME oK': the growth is chaotic, so a change is judged over several (docs/engine.md, \"How the defaults\n"
+               "  were chosen\"). --set: engine or run parameters by name, as `zome rationalize --set` (e.g. alpha=0.5).\n";
 }
 
 std::vector<double> parseList(const std::string& s) {
@@ -46,8 +51,9 @@ int main(int argc, char** argv) {
   std::string meshes, out, only;
   std::vector<double> faces = {500, 1500};
   std::vector<double> triesList = {1, 2};
-  int threads = 0;
+  int threads = 0, orientations = 1;
   bool symmetric = false;
+  std::vector<std::pair<std::string, double>> settings;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -65,12 +71,33 @@ int main(int argc, char** argv) {
       else if (a == "--only") only = next();
       else if (a == "--threads") threads = std::stoi(next());
       else if (a == "--symmetric") symmetric = true;
+      else if (a == "--orientations") orientations = std::stoi(next());
+      else if (a == "--set") {
+        std::stringstream ss(next());
+        std::string item;
+        while (std::getline(ss, item, ',')) {
+          const size_t eq = item.find('=');
+          if (eq == std::string::npos) throw std::invalid_argument(item);
+          settings.emplace_back(item.substr(0, eq), std::stod(item.substr(eq + 1)));
+        }
+      }
       else if (a == "--help" || a == "-h") { usage(); return 0; }
       else { std::cerr << "zome_bench: unknown option " << a << "\n"; return 2; }
     } catch (const std::logic_error&) {  // stod/stoi on a malformed number
       std::cerr << "zome_bench: " << a << " expects a number (list), got '" << argv[i] << "'\n";
       return 2;
     }
+  }
+  if (orientations < 1 || orientations > 1000) {
+    std::cerr << "zome_bench: --orientations expects 1..1000, got " << orientations << "\n";
+    return 2;
+  }
+  try {  // unknown names and values out of range, before any growth
+    zome::RationalizeOptions probe;
+    for (const auto& [name, value] : settings) zome::setParameter(probe, name, value);
+  } catch (const std::exception& e) {
+    std::cerr << "zome_bench: --set: " << e.what() << "\n";
+    return 2;
   }
   if (meshes.empty() || !fs::is_directory(meshes)) {
     std::cerr << "zome_bench: --meshes DIR is required and must be a folder\n";
@@ -104,18 +131,27 @@ int main(int argc, char** argv) {
         gMax{"max distance <= 0.75 b0"}, gMean{"mean distance <= 0.10 b0"}, gQuads{"quad:tri >= 1.5"},
         gTime500{"~500 faces in <= 3 s"}, gTime1500{"~1500 faces in <= 10 s"}, gFaces{"faces within +-10 % of --faces"},
         gValid{"valid"};
+    // Sums over the rows: what a change moves when the goal counts are too coarse to tell.
+    long sumHoles = 0, sumOpen = 0;
+    double sumMean = 0, sumQuads = 0, sumSeconds = 0;
+    int measured = 0;
     for (const fs::path& file : files) {
-      for (int run = 0; run < (symmetric ? 2 : 1) * (int)faces.size(); ++run) {
-        const double target = faces[run / (symmetric ? 2 : 1)];
-        const bool sym = symmetric && run % 2 == 1;
+      for (int run = 0; run < (symmetric ? 2 : 1) * (int)faces.size() * orientations; ++run) {
+        const int orientation = run % orientations;
+        const int variant = run / orientations;
+        const double target = faces[variant / (symmetric ? 2 : 1)];
+        const bool sym = symmetric && variant % 2 == 1;
         std::ostringstream row;
-        row << "| " << file.stem().string() << (sym ? " S1" : "") << " | " << target << " | ";
+        row << "| " << file.stem().string() << (sym ? " S1" : "")
+            << (orientations > 1 ? " o" + std::to_string(orientation) : std::string()) << " | " << target << " | ";
         try {
           const auto t0 = std::chrono::steady_clock::now();
           zome::ReadOptions ro;
           ro.requireDisk = true;
           const zome::TriMesh mesh = zome::readSurface(file.string(), ro);
           zome::RationalizeOptions opt;
+          for (const auto& [name, value] : settings) zome::setParameter(opt, name, value);
+          opt.orientation = orientation;
           opt.faces = target;
           opt.grow.threads = threads;
           opt.tries = tries;
@@ -152,6 +188,12 @@ int main(int argc, char** argv) {
           if (target >= 1200 && target <= 1800) count(gTime1500, secs <= 10);
           count(gFaces, std::abs(facesError) <= 10);
           count(gValid, check.ok());
+          ++measured;
+          sumHoles += r.stats.finishedInterior;
+          sumOpen += r.stats.openHoles;
+          sumMean += r.metrics.meanDistance;
+          sumQuads += s.quadTriRatio;
+          sumSeconds += secs;
         } catch (const std::exception& e) {
           row << "error: " << e.what() << " | | | | | | | | | | | | | | | | | | |";
           ++failures;
@@ -160,9 +202,20 @@ int main(int argc, char** argv) {
         table << row.str() << "\n";
       }
     }
-    doc << table.str() << "\nGoals of issue 11 met (rows of this table):\n\n";
+    std::ostringstream goals;
+    goals << "\nGoals of issue 11 met (rows of this table):\n\n";
     for (const Goal* g : {&gHoles, &gCoverage, &gMax, &gMean, &gQuads, &gTime500, &gTime1500, &gFaces, &gValid})
-      if (g->of > 0) doc << "- " << g->what << ": " << g->met << " of " << g->of << "\n";
+      if (g->of > 0) goals << "- " << g->what << ": " << g->met << " of " << g->of << "\n";
+    if (measured > 0) {
+      char sums[240];
+      std::snprintf(sums, sizeof sums,
+                    "\nOver the %d rows: holes %ld (open %ld), mean distance %.4f b0 on average, quad:tri %.2f on "
+                    "average, %.1f s in all.\n",
+                    measured, sumHoles, sumOpen, sumMean / measured, sumQuads / measured, sumSeconds);
+      goals << sums;
+    }
+    std::cout << goals.str() << std::flush;
+    doc << table.str() << goals.str();
   }
   if (!out.empty()) {
     // The sections after the generated tables (e.g. the viewer's frame rate) are kept.

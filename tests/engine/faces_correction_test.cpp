@@ -26,6 +26,7 @@ RationalizeOptions facesRun(double tolerance) {
   o.faces = kFaces;
   o.tries = 1;
   o.facesTolerance = tolerance;
+  o.grow.alpha = 0.5;  // the counts these tests need were found under this energy, in both builds (the default until 2026-12-24)
   return o;
 }
 
@@ -43,6 +44,7 @@ RationalizeResult byScale(const TriMesh& disk, double b0) {
   RationalizeOptions o;
   o.scale = b0;
   o.tries = 1;
+  o.grow.alpha = facesRun(0).grow.alpha;
   return rationalize(disk, o);
 }
 
@@ -147,6 +149,7 @@ TEST(FacesCorrection, TheLaterGrowthsGrowTheWinningOrientationAlone) {
   EXPECT_EQ(r.report["facesCorrection"]["orientation"], first.chosenTry);
   for (size_t k = 1; k < c.growths.size(); ++k) {
     RationalizeOptions alone;
+    alone.grow.alpha = o.grow.alpha;
     alone.scale = c.growths[k].b0;
     alone.tries = 1;
     alone.orientation = c.orientation;

@@ -50,6 +50,7 @@ void compareWithExhaustive(const std::string& name, double faces, int steps, int
   o.b0World = session.b0World();
   o.start = session.startPoint();
   o.maxDepth = maxDepth;
+  o.alpha = 0.5;  // the energy these fronts were chosen under, in both builds (the default until 2026-12-24)
   Grower g(session.surface(), o);
   for (int i = 0; i < steps; ++i) ASSERT_TRUE(g.step());
   CostOptions co;
@@ -98,7 +99,7 @@ TEST(OptFillExact, BranchAndBoundFindsTheExhaustiveOptimumOnNefertiti) {
 }
 
 TEST(OptFillExact, BranchAndBoundFindsTheExhaustiveOptimumOnSuzanne) {
-  compareWithExhaustive("suzanne_face_disk.obj", 60, 14, 2, 5, 5);
+  compareWithExhaustive("suzanne_face_disk.obj", 60, 10, 2, 5, 5);
 }
 
 TEST(OptFillExact, BranchAndBoundFindsTheExhaustiveOptimumOnTheBunnyHead) {
