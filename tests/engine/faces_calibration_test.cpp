@@ -140,6 +140,6 @@ TEST(FacesCalibration, EngineParametersArePartOfTheScaleOfAFacesSession) {
   scale.scale = 0.3;
   const Session t(disk, scale);
   RationalizeOptions otherScale = scale;
-  otherScale.grow.alpha = 0.3;
+  otherScale.grow.alpha = 0.5;  // not the default
   EXPECT_TRUE(t.sameScale(otherScale));
 }

@@ -32,7 +32,7 @@ struct GrowOptions {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   /// Weight of orientation vs closeness energy in the panel cost, [0, 1]. Default 0.3: over 42
   /// one-try runs (14 rows, 3 orientations) the mean distance 0.113 → 0.100 b0 against 0.5, holes
-  /// and coverage the same within the chaos, quad:tri 2.05 → 1.88 (docs/engine.md, "Options").
+  /// and coverage the same within the chaos, quad:tri 2.05 → 1.88 (docs/engine.md, "How the defaults were chosen").
   double alpha = CostOptions{}.alpha;
   /// Cost sample density (regular grid steps per panel edge, >= 1). Default 2 (6 samples per
   /// triangle, 9 per quad: enough to rank panels; the projections dominate the run time).
