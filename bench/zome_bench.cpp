@@ -77,7 +77,10 @@ int main(int argc, char** argv) {
         std::string item;
         while (std::getline(ss, item, ',')) {
           const size_t eq = item.find('=');
-          if (eq == std::string::npos) throw std::invalid_argument(item);
+          if (eq == std::string::npos) {
+            std::cerr << "zome_bench: --set expects NAME=VALUE[,NAME=VALUE...], got '" << item << "'\n";
+            return 2;
+          }
           settings.emplace_back(item.substr(0, eq), std::stod(item.substr(eq + 1)));
         }
       }
