@@ -783,7 +783,7 @@ void RationalizePlugin::showResult(int modelId) {
   const nlohmann::json& rep = res.report;
   QString figures =
       QString("%1 faces (%2 triangles, %3 quads, quad:tri %4), coverage %5 %, mean distance %6 b0, "
-              "sheets %7, %8 fixes, stop: %9; try %10 of %11 won")
+              "sheets %7, %8 fixes, %12 hole nodes, stop: %9; try %10 of %11 won")
           .arg(rep["faces"].get<long>())
           .arg(rep["triangles"].get<int>())
           .arg(rep["quads"].get<int>())
@@ -794,7 +794,8 @@ void RationalizePlugin::showResult(int modelId) {
           .arg(rep["fixes"].get<int>())
           .arg(QString(zome::stopReasonName(res.stats.stopReason)))
           .arg(res.chosenTry)
-          .arg(r->growth->tries());
+          .arg(r->growth->tries())
+          .arg(res.stats.openHoles);  // the model's holes: front nodes away from the rim (GrowStats::openHoles)
   if (const auto& c = res.facesCorrection) figures += "; " + QString::fromStdString(c->summary());
   const zome::GrowStats::Improvement& im = res.stats.improvement;
   if (im.attempts > 0)

@@ -353,10 +353,11 @@ int runRationalize(int argc, char** argv) {
   const auto& rep = r.report;
   char line[400];
   std::snprintf(line, sizeof line,
-                "%ld faces (%d triangles, %d quads, quad:tri %.2f), %d fixes, coverage %.1f%%, sheets %.2f, "
-                "mean distance %.3f b0, %.1f s%s\n",
+                "%ld faces (%d triangles, %d quads, quad:tri %.2f), %d fixes, %d hole nodes, coverage %.1f%%, "
+                "sheets %.2f, mean distance %.3f b0, %.1f s%s\n",
                 rep["faces"].get<long>(), rep["triangles"].get<int>(), rep["quads"].get<int>(),
-                rep["quadToTri"].get<double>(), rep["fixes"].get<int>(), 100.0 * r.metrics.coverage, r.metrics.sheets,
+                rep["quadToTri"].get<double>(), rep["fixes"].get<int>(), r.stats.openHoles, 100.0 * r.metrics.coverage,
+                r.metrics.sheets,
                 r.metrics.meanDistance, rep["seconds"].get<double>(),
                 r.stats.stopReason == StopReason::Done ? "" : (std::string(" (stopped: ") + stopReasonName(r.stats.stopReason) + ")").c_str());
   std::cout << line;
