@@ -56,6 +56,23 @@ TEST(RationalizeCli, WritesAModelThatPassesCheckAndAReport) {
   EXPECT_EQ(c.exitCode, 0) << c.out;
 }
 
+TEST(RationalizeCli, TheSummaryLineGivesTheFixesAndTheHoleNodesOfTheReport) {
+  // A narrow search that repairs and leaves holes (docs/studio.md, "The Inspector on real
+  // repairs"): the line says what the report's engine figures say.
+  const std::string model = tmp("narrow.zome.json"), report = tmp("narrow.report.json");
+  const CliRun r = zome("rationalize " + mesh("hemisphere_disk.obj") + " -o \"" + model + "\" --faces 60 --tries 1 " +
+                        "--set maxDepth=4,maxBranching=1,maxNodeDistance=100,rimOverhang=100 --report \"" + report +
+                        "\" --quiet");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  std::ifstream in(report);
+  const nlohmann::json rep = nlohmann::json::parse(in);
+  const int fixes = rep["fixes"].get<int>(), holes = rep["engine"]["openHoles"].get<int>();
+  EXPECT_GT(fixes, 0);
+  EXPECT_NE(r.out.find(", " + std::to_string(fixes) + " fixes, " + std::to_string(holes) + " hole nodes, coverage"),
+            std::string::npos)
+      << r.out;
+}
+
 TEST(RationalizeCli, BadOptionsExitWithUsageError) {
   const std::string out = " -o \"" + tmp("bad.zome.json") + "\"";
   const std::string in = mesh("hemisphere_disk.obj");
