@@ -266,6 +266,44 @@ TEST(Surface, ProjectionIsTheClosestPointOfAllTriangles) {
   EXPECT_GT(far, 20);
 }
 
+TEST(Surface, ProjectionWithinALimitIsTheProjectionOrSaysFar) {
+  // projectWithin(x, L): within L of S the same projection as project(x), bit for bit (the
+  // engine's models must not change); farther, a point marked far at distance >= about L from x
+  // (so every distance rule below L refuses it), whatever side of the rim x lies on.
+  SurfaceOptions o;
+  o.targetEdgeLength = 0.1;
+  o.cacheEntries = 0;
+  Surface s(gridDisk(24, 2.0, [](double x, double y) { return 0.3 * std::sin(3 * x) * std::cos(2 * y); }), o);
+  s.setStart({0, 0, 0});
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.6, 1.6), h(-0.9, 0.9);
+  const double limit = 0.35;
+  int within = 0, far = 0, farBesideRim = 0;
+  for (int i = 0; i < 800; ++i) {
+    const Eigen::Vector3d x(u(rng), u(rng), h(rng));
+    const SurfacePoint full = s.projectUncached(x);
+    const SurfacePoint p = s.projectWithin(x, limit);
+    if (full.distance <= limit) {
+      ++within;
+      EXPECT_FALSE(p.far) << x.transpose();
+      EXPECT_TRUE(sameBits(p, full)) << x.transpose();
+      EXPECT_EQ(p.rimDistance, full.rimDistance);
+    } else if (p.far) {
+      ++far;
+      farBesideRim += full.onBoundary;
+      EXPECT_NEAR(p.distance, limit, 1e-12);
+      EXPECT_NEAR((p.point - x).norm(), p.distance, 1e-15);
+      EXPECT_LT(p.distance, full.distance);  // never beyond the truth: a lower bound
+    } else {
+      EXPECT_TRUE(sameBits(p, full)) << "a far point without the mark is the projection " << x.transpose();
+    }
+  }
+  EXPECT_GT(within, 100);
+  EXPECT_GT(far, 100);
+  EXPECT_GT(farBesideRim, 10);
+  EXPECT_THROW(s.projectWithin({NAN, 0, 0}, limit), NumericError);
+}
+
 TEST(Surface, NormalsAreInterpolated) {
   const TriMesh cap = testing::sphereCap(12, 32, 1.0, 70.0);
   SurfaceOptions o;

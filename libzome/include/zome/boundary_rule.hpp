@@ -31,4 +31,9 @@ constexpr int kPanelGridSamples = 4;
 /// of S. (Its finer grid: SurfaceCache::gridAdmissible.)
 bool panelAdmissible(const PanelFit& fit, const GrowOptions& options);
 
+/// A world distance beyond every limit above (nodes, rim overhang, panel samples, panel grid),
+/// with a margin: a point farther from S is refused by each of them whatever its projection, so
+/// the engine projects with SurfaceQuery::projectWithin(x, projectionLimit(options)).
+double projectionLimit(const GrowOptions& options);
+
 }  // namespace zome

@@ -95,6 +95,9 @@ public:
   /// π(x) on the working mesh. Thread-safe; results do not depend on the cache or on the order
   /// of calls. `field` is 0 before setStart. @throws NumericError if x is not finite.
   SurfacePoint project(const Eigen::Vector3d& x) const override;
+  /// π(x) where x lies within `limit` of the working mesh, else a point marked `far` (the AABB
+  /// search is bounded by the limit). Not cached (the engine's SurfaceCache is its cache).
+  SurfacePoint projectWithin(const Eigen::Vector3d& x, double limit) const override;
   /// π(x) without the cache (the reference the cache must reproduce; also for measuring it).
   SurfacePoint projectUncached(const Eigen::Vector3d& x) const;
   ProjectionCacheStats cacheStats() const;

@@ -6,6 +6,7 @@
 /// placements that pass the anchor-only filters and the least cost of a panel on an edge (the
 /// lower bounds of the fill search).
 #include <array>
+#include <limits>
 #include <shared_mutex>
 #include <utility>
 #include <vector>
@@ -31,7 +32,11 @@ struct Placement;
 /// which thread asked first.
 class SurfaceCache {
 public:
-  SurfaceCache(const SurfaceQuery& surface, const Transform& transform, double b0World, const CostOptions& cost);
+  /// `projectionLimit` (world length): points are projected with SurfaceQuery::projectWithin
+  /// and this limit (the grower passes zome::projectionLimit of its options); every filter
+  /// option passed later must lie within it. +infinity: full projections.
+  SurfaceCache(const SurfaceQuery& surface, const Transform& transform, double b0World, const CostOptions& cost,
+               double projectionLimit = std::numeric_limits<double>::infinity());
 
   Eigen::Vector3d world(const GVec3& p) const { return transform_.apply(p); }
   const Transform& transform() const { return transform_; }
@@ -126,6 +131,7 @@ private:
   // The keys Σ w_i c_i of a placement's corners c_i under each weight row.
   static void weightedKeys(const GVec3& anchor, const Placement& pl, const std::vector<std::array<int, 4>>& weights,
                            std::vector<GVec3>& keys);
+  SurfacePoint project(const Eigen::Vector3d& x) const;  // with the projection limit
   // Projects the keys (points key / scale) missing from `into` in parallel and stores them.
   void projectKeys(StableHashMap<GVec3, SurfacePoint, std::hash<GVec3>>& into, const std::vector<GVec3>& keys,
                    int scale);
@@ -133,6 +139,7 @@ private:
   const SurfaceQuery& surface_;
   Transform transform_;
   double b0World_;
+  double projectionLimit_;
   CostOptions costOptions_;
   StableHashMap<GVec3, SurfacePoint, std::hash<GVec3>> points_;
   StableHashMap<GVec3, SurfacePoint, std::hash<GVec3>> samples_;  // by key K·x

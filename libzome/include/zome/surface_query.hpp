@@ -20,6 +20,10 @@ struct SurfacePoint {
   /// slight over-estimate). +inf when the surface does not know it.
   double rimDistance = std::numeric_limits<double>::infinity();
   int face = -1;          ///< face of S holding π(x) (-1 for analytic surfaces)
+  /// Set only by projectWithin(): x lies farther than its limit from S, and nothing else here is
+  /// S's. `point` is then a point at that distance from x (so every distance rule below the
+  /// limit refuses x), `distance` its distance, and the rest keeps the defaults above.
+  bool far = false;
 };
 
 class SurfaceQuery {
@@ -27,6 +31,14 @@ public:
   virtual ~SurfaceQuery() = default;
   /// Closest point of S to x. Must be safe to call from several threads at once.
   virtual SurfacePoint project(const Eigen::Vector3d& x) const = 0;
+  /// π(x) where x lies within `limit` of S; farther, a surface may stop the search early and
+  /// return a point marked `far` instead. The engine asks only whether such points are close
+  /// enough (most corners of the placements it judges point away from S, and proving that no
+  /// triangle is near costs a mesh far less than finding the nearest). By default: project(x).
+  virtual SurfacePoint projectWithin(const Eigen::Vector3d& x, double limit) const {
+    (void)limit;
+    return project(x);
+  }
 };
 
 }  // namespace zome

@@ -1,5 +1,7 @@
 #include "zome/boundary_rule.hpp"
 
+#include <algorithm>
+
 #include "zome/grow_options.hpp"
 
 namespace zome {
@@ -12,6 +14,10 @@ PruneReason nodeVerdict(const SurfacePoint& sp, const GrowOptions& o, bool rimAl
 
 bool panelAdmissible(const PanelFit& fit, const GrowOptions& o) {
   return fit.maxDistance <= o.maxPanelDistance * o.b0World;
+}
+
+double projectionLimit(const GrowOptions& o) {
+  return 1.01 * std::max({o.maxNodeDistance, o.rimOverhang, o.maxPanelDistance, o.maxPanelGridDistance}) * o.b0World;
 }
 
 }  // namespace zome

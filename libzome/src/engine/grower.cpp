@@ -48,7 +48,7 @@ Grower::Grower(const SurfaceQuery& surface, const GrowOptions& options, Observer
   CostOptions co;
   co.alpha = options_.alpha;
   co.samplesPerEdge = options_.costSamples;
-  cache_ = std::make_unique<SurfaceCache>(surface_, transform_, options_.b0World, co);
+  cache_ = std::make_unique<SurfaceCache>(surface_, transform_, options_.b0World, co, projectionLimit(options_));
   cache_->setHalfSpace(options_.symmetric);
 }
 

@@ -8,6 +8,7 @@
 #include <shared_mutex>
 
 #include "zome/angles.hpp"
+#include "zome/error.hpp"
 #include "zome/grow_options.hpp"
 #include "zome/panels.hpp"
 #include "zome/symmetry.hpp"
@@ -97,8 +98,9 @@ const std::vector<std::vector<float>>& placementGaps(int k) {
 }  // namespace
 
 SurfaceCache::SurfaceCache(const SurfaceQuery& surface, const Transform& transform, double b0World,
-                           const CostOptions& cost)
-    : surface_(surface), transform_(transform), b0World_(b0World), costOptions_(cost) {
+                           const CostOptions& cost, double projectionLimit)
+    : surface_(surface), transform_(transform), b0World_(b0World), projectionLimit_(projectionLimit),
+      costOptions_(cost) {
   costOptions_.validate();
   // Sample weights of panelSamples() (cost.hpp), scaled by K = k² to integers (gridWeights). The
   // corners themselves (one weight K) are lattice nodes: they are looked up with at() instead.
@@ -174,12 +176,16 @@ double SurfaceCache::gridDistance(const std::vector<GVec3>& keys) {
 }
 
 
+SurfacePoint SurfaceCache::project(const Eigen::Vector3d& x) const {
+  return std::isfinite(projectionLimit_) ? surface_.projectWithin(x, projectionLimit_) : surface_.project(x);
+}
+
 const SurfacePoint& SurfaceCache::at(const GVec3& p) {
   {
     const auto lock = readLock(mutex_, concurrent_);
     if (const SurfacePoint* sp = points_.find(p)) return *sp;
   }
-  const SurfacePoint sp = surface_.project(world(p));
+  const SurfacePoint sp = project(world(p));
   const auto lock = writeLock(mutex_, concurrent_);
   auto r = points_.emplace(p, sp);
   if (r.second) ++projections_;
@@ -198,7 +204,7 @@ void SurfaceCache::prefetch(const std::vector<GVec3>& points) {
   if (missing.empty()) return;
   std::vector<SurfacePoint> out(missing.size());
   const long n = (long)missing.size();
-  detail::parallelFor(n, !concurrent_, [&](long i) { out[i] = surface_.project(world(missing[i])); });
+  detail::parallelFor(n, !concurrent_, [&](long i) { out[i] = project(world(missing[i])); });
   const auto lock = writeLock(mutex_, concurrent_);
   for (long i = 0; i < n; ++i)
     if (points_.emplace(missing[i], out[i]).second) ++projections_;
@@ -235,7 +241,7 @@ void SurfaceCache::projectKeys(StableHashMap<GVec3, SurfacePoint, std::hash<GVec
   const long n = (long)missing.size();
   const double inv = 1.0 / scale;
   detail::parallelFor(n, !concurrent_, [&](long i) {
-    out[i] = surface_.project(transform_.apply(Eigen::Vector3d(missing[i].toDouble() * inv)));
+    out[i] = project(transform_.apply(Eigen::Vector3d(missing[i].toDouble() * inv)));
   });
   const auto lock = writeLock(mutex_, concurrent_);
   for (long i = 0; i < n; ++i)
@@ -320,6 +326,8 @@ int SurfaceCache::filterSlice(const GrowOptions& opt) {
   // maxPanelGridDistance).
   const std::array<double, 5> filter{opt.maxTiltDeg, opt.maxNodeDistance, opt.rimOverhang, opt.maxPanelDistance,
                                      opt.maxPanelGridDistance};
+  // A point projected as `far` is refused by every rule only below the cache's limit.
+  ZOME_ASSERT(projectionLimit(opt) <= projectionLimit_, "filter options beyond the projection limit of the cache");
   {
     const auto lock = readLock(mutex_, concurrent_);
     const auto it = std::find(filters_.begin(), filters_.end(), filter);

@@ -94,6 +94,38 @@ TriangleTree::Hit TriangleTree::closest(const Eigen::Vector3d& x) const {
   return hit;
 }
 
+TriangleTree::Hit TriangleTree::closest(const Eigen::Vector3d& x, double limit) const {
+  // CGAL's closest_point(q) is closest_point(q, best_hint(q)) (the nearest reference point of
+  // the KD-tree bounds the traversal). Where that hint lies beyond the limit, a stand-in point at
+  // the limit bounds it instead: every box farther than the limit is skipped, and the result is
+  // the stand-in itself exactly when no triangle lies closer. Where a triangle does, the
+  // traversal finds the same closest point as with the hint (its box meets both spheres).
+  const Point q = toCgal(x);
+  auto hint = impl_->tree.best_hint(q);
+  if (CGAL::squared_distance(q, hint.first) <= limit * limit) {
+    const auto pp = impl_->tree.closest_point_and_primitive(q, hint);
+    Hit hit;
+    hit.point = {pp.first.x(), pp.first.y(), pp.first.z()};
+    hit.triangle = impl_->ids[static_cast<size_t>(pp.second - impl_->triangles.cbegin())];
+    hit.squaredDistance = (hit.point - x).squaredNorm();
+    return hit;
+  }
+  const Point standIn(x.x() + limit, x.y(), x.z());
+  hint.first = standIn;
+  const auto pp = impl_->tree.closest_point_and_primitive(q, hint);
+  Hit hit;
+  if (pp.first == standIn) {
+    hit.far = true;
+    hit.point = {standIn.x(), standIn.y(), standIn.z()};
+    hit.squaredDistance = (hit.point - x).squaredNorm();
+    return hit;
+  }
+  hit.point = {pp.first.x(), pp.first.y(), pp.first.z()};
+  hit.triangle = impl_->ids[static_cast<size_t>(pp.second - impl_->triangles.cbegin())];
+  hit.squaredDistance = (hit.point - x).squaredNorm();
+  return hit;
+}
+
 // ---------------------------------------------------------------------------------------------
 
 Eigen::Vector3d barycentric(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
@@ -206,9 +238,20 @@ MeshProjector::MeshProjector(const TriMesh& mesh) : tree_(triangles(mesh)) {
   normals_ = vertexNormals(mesh);
 }
 
-MeshProjection MeshProjector::project(const Eigen::Vector3d& x) const {
-  const TriangleTree::Hit hit = tree_.closest(x);
+MeshProjection MeshProjector::project(const Eigen::Vector3d& x) const { return fromHit(tree_.closest(x)); }
+
+MeshProjection MeshProjector::project(const Eigen::Vector3d& x, double limit) const {
+  return fromHit(tree_.closest(x, limit));
+}
+
+MeshProjection MeshProjector::fromHit(const TriangleTree::Hit& hit) const {
   MeshProjection r;
+  if (hit.far) {
+    r.far = true;
+    r.point = hit.point;
+    r.distance = std::sqrt(hit.squaredDistance);
+    return r;
+  }
   r.point = hit.point;
   r.distance = std::sqrt(hit.squaredDistance);
   r.face = hit.triangle;

@@ -27,6 +27,7 @@ public:
     Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< closest point
     int triangle = -1;                                 ///< index into the constructor's list
     double squaredDistance = 0.0;
+    bool far = false;  ///< closest(x, limit) only: nothing within the limit (`point` a stand-in at the limit, no triangle)
   };
   /// Exactly degenerate (collinear) triangles are left out of the tree: they have no interior
   /// and their edges belong to neighbouring triangles or are themselves degenerate.
@@ -38,6 +39,9 @@ public:
   bool empty() const;  ///< no usable triangle
   /// @pre !empty()
   Hit closest(const Eigen::Vector3d& x) const;
+  /// The same where the closest point lies within `limit` of x (the same hit, bit for bit);
+  /// otherwise a hit marked `far`, found with the search bounded by the limit.
+  Hit closest(const Eigen::Vector3d& x, double limit) const;
 
 private:
   struct Impl;
@@ -61,6 +65,7 @@ struct MeshProjection {
   double distance = 0.0;
   int face = -1;
   bool onBoundary = false;  ///< the closest point lies on a boundary edge or boundary vertex
+  bool far = false;         ///< project(x, limit) only: nothing within the limit (`point` a stand-in at the limit, the rest unset)
 };
 
 /// Projection onto a (garbage-collected) TriMesh. Immutable and thread-safe after construction.
@@ -69,10 +74,13 @@ public:
   explicit MeshProjector(const TriMesh& mesh);
   bool empty() const { return tree_.empty(); }
   MeshProjection project(const Eigen::Vector3d& x) const;
+  /// project(x) where x lies within `limit` of the mesh, else a projection marked `far`.
+  MeshProjection project(const Eigen::Vector3d& x, double limit) const;
   const std::array<int, 3>& faceVertices(int f) const { return faceVertices_[f]; }
 
 private:
   static std::vector<std::array<Eigen::Vector3d, 3>> triangles(const TriMesh& mesh);
+  MeshProjection fromHit(const TriangleTree::Hit& hit) const;
   std::vector<std::array<int, 3>> faceVertices_;
   std::vector<std::array<bool, 3>> edgeOnBoundary_;  ///< [f][k]: edge opposite corner k is a boundary edge
   std::vector<bool> vertexOnBoundary_;

@@ -343,6 +343,17 @@ SurfacePoint Surface::project(const Eigen::Vector3d& x) const {
   return m.toSurfacePoint(m.cache->get(x, [&](const Eigen::Vector3d& q) { return m.projector->project(q); }));
 }
 
+SurfacePoint Surface::projectWithin(const Eigen::Vector3d& x, double limit) const {
+  if (!x.allFinite()) throw NumericError("projection of a non-finite point");
+  const detail::MeshProjection p = impl_->projector->project(x, limit);
+  if (!p.far) return impl_->toSurfacePoint(p);
+  SurfacePoint s;
+  s.point = p.point;
+  s.distance = p.distance;
+  s.far = true;
+  return s;
+}
+
 SurfacePoint Surface::projectUncached(const Eigen::Vector3d& x) const {
   if (!x.allFinite()) throw NumericError("projection of a non-finite point");
   return impl_->toSurfacePoint(impl_->projector->project(x));

@@ -265,9 +265,7 @@ TEST(StudioWindow, ClickPicksTheVertexUnderThePixelThenShortcutsGrowPauseStepRes
   ASSERT_TRUE(pauseB && resumeB);
   int stage = 0, model = -1, heldPanels = -1, stepsPressed = 0, steppedPanels = -1;
   bool pauseHeld = false, statusPaused = false;
-  QElapsedTimer clock, growing;
-  int framesAfterResume = 0;
-  double resumedMs = 0;
+  QElapsedTimer clock;
   QSignalSpy frames(viewer(), &studio::GLViewer::frameRendered);
   QTimer poll;
   poll.setInterval(10);
@@ -290,8 +288,6 @@ TEST(StudioWindow, ClickPicksTheVertexUnderThePixelThenShortcutsGrowPauseStepRes
       if (modelPanels(model) > heldPanels) {
         steppedPanels = modelPanels(model);
         QTest::keyClick(&window, Qt::Key_R, Qt::ControlModifier);
-        frames.clear();
-        growing.start();
         stage = 4;
       } else if (clock.elapsed() > 200 * stepsPressed) {
         QTest::keyClick(&window, Qt::Key_Period, Qt::ControlModifier);
@@ -305,10 +301,6 @@ TEST(StudioWindow, ClickPicksTheVertexUnderThePixelThenShortcutsGrowPauseStepRes
   poll.start();
   QTest::keyClick(&window, Qt::Key_G, Qt::ControlModifier);
   poll.stop();
-  if (stage == 4) {
-    framesAfterResume = frames.count();
-    resumedMs = growing.elapsed();
-  }
   ASSERT_GE(stage, 1) << "Ctrl+G started a live growth (Pause enabled while it ran)";
   EXPECT_TRUE(statusPaused) << "Ctrl+P paused it: the status says so";
   EXPECT_TRUE(pauseHeld) << "no panel was committed while paused";
@@ -316,17 +308,8 @@ TEST(StudioWindow, ClickPicksTheVertexUnderThePixelThenShortcutsGrowPauseStepRes
   EXPECT_GT(steppedPanels, heldPanels);
   ASSERT_GT(model, s);
   EXPECT_FALSE(pauseB->isEnabled()) << "the growth ended";
-  std::printf("[gui] seed %d at (%.1f, %.1f); paused at %d panels, %d Step presses -> %d panels; after Ctrl+R "
-              "%d frames in %.0f ms\n",
-              seed, seedPixel.x(), seedPixel.y(), heldPanels, stepsPressed, steppedPanels, framesAfterResume, resumedMs);
-  // 120 faces: the resumed growth lasts long enough to measure its refresh rate over a few frames
-  // (0.25 s, 3-4 frames, on the faster machine of 2026-12-23; 0.5 s before). More faces crowd the
-  // picture, so that the strut-pixel check below no longer holds.
-  EXPECT_GT(resumedMs, 150) << "too short a growth to measure the refresh rate";
-  EXPECT_GE(framesAfterResume, 2) << "too few frames to measure the refresh rate";
-  if (resumedMs > 0) {
-    EXPECT_GE(framesAfterResume * 1000.0 / resumedMs, 10.0) << "the live view refreshes >= 10 Hz";
-  }
+  std::printf("[gui] seed %d at (%.1f, %.1f); paused at %d panels, %d Step presses -> %d panels\n", seed,
+              seedPixel.x(), seedPixel.y(), heldPanels, stepsPressed, steppedPanels);
 
   // The model in the pixels: strut colours and white balls over the surface, none before.
   const QImage grown = frame();
@@ -362,6 +345,33 @@ TEST(StudioWindow, ClickPicksTheVertexUnderThePixelThenShortcutsGrowPauseStepRes
   EXPECT_EQ(call<QString>("zomerationalize", "modelJson", Q_ARG(int, model)).toStdString(), cli);
   const QString report = call<QString>("zomerationalize", "report", Q_ARG(int, model));
   EXPECT_TRUE(report.contains(QString("\"seedVertex\": %1").arg(seed))) << "grown from the clicked seed";
+
+  // The live view's refresh rate, counted from the first panel to the end of a growth long
+  // enough to hold several frames: 400 faces, about a second here. (The growth above lasts
+  // about 0.1 s after its resume since the projections got faster, too short to count over; its
+  // 120 faces keep the picture above clear enough for the strut-pixel check.)
+  ASSERT_TRUE(call<bool>("zomerationalize", "setFaces", Q_ARG(int, 400)));
+  const int before400 = host().store().ids().back();
+  QElapsedTimer sinceFirstPanel;
+  QTimer watch;
+  watch.setInterval(5);
+  QObject::connect(&watch, &QTimer::timeout, [&] {
+    const int id = host().store().ids().back();
+    if (!sinceFirstPanel.isValid() && id != before400 && modelPanels(id) > 0) {
+      frames.clear();
+      sinceFirstPanel.start();
+    }
+  });
+  watch.start();
+  QTest::keyClick(&window, Qt::Key_G, Qt::ControlModifier);
+  watch.stop();
+  ASSERT_TRUE(sinceFirstPanel.isValid()) << "the 400-face growth showed a panel while it ran";
+  const double grewMs = (double)sinceFirstPanel.elapsed();
+  const int grewFrames = (int)frames.count();
+  std::printf("[gui] 400 faces: %d frames in %.0f ms after the first panel\n", grewFrames, grewMs);
+  EXPECT_GT(grewMs, 300) << "too short a growth to measure the refresh rate";
+  EXPECT_GE(grewFrames, 3) << "too few frames to measure the refresh rate";
+  EXPECT_GE(grewFrames * 1000.0 / std::max(grewMs, 1.0), 10.0) << "the live view refreshes >= 10 Hz";
 }
 
 // The View menu reaches the viewer: the standard views (View > Standard views, Ctrl+1 .. Ctrl+6)
