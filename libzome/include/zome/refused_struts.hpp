@@ -7,18 +7,18 @@
 /// these is pruned (PruneReason::Repeat).
 #include <cstddef>
 #include <functional>
-#include <unordered_set>
 #include <utility>
 
 #include "zome/gvec.hpp"
+#include "zome/stable_hash_map.hpp"
 
 namespace zome {
 
 class RefusedStruts {
 public:
   /// Refuses the strut between lattice points a and b (either way round).
-  void add(const GVec3& a, const GVec3& b) { set_.insert(key(a, b)); }
-  bool contains(const GVec3& a, const GVec3& b) const { return !set_.empty() && set_.count(key(a, b)) > 0; }
+  void add(const GVec3& a, const GVec3& b) { set_.emplace(key(a, b), '\1'); }
+  bool contains(const GVec3& a, const GVec3& b) const { return !set_.empty() && set_.contains(key(a, b)); }
   bool empty() const { return set_.empty(); }
   size_t size() const { return set_.size(); }
   void clear() { set_.clear(); }
@@ -32,7 +32,9 @@ private:
     }
   };
   static Key key(const GVec3& a, const GVec3& b) { return b < a ? Key{b, a} : Key{a, b}; }
-  std::unordered_set<Key, Hash> set_;
+  // Asked for every new strut of every candidate once a repair happened: open addressing
+  // (StableHashMap) instead of std::unordered_set's bucket chains, 2 % of a repairing growth.
+  StableHashMap<Key, char, Hash> set_;
 };
 
 }  // namespace zome

@@ -68,6 +68,7 @@ public:
     /// the arrival test reads them without a hash lookup per candidate.
     std::vector<std::array<double, 4>> fields;
     std::vector<std::pair<int, PruneReason>> excluded;
+    std::array<long, kNumPruneReasons> excludedByReason{};  ///< `excluded` counted per reason
   };
   const Admissible& admissible(const GVec3& anchor, int strut, const GrowOptions& options);
 

@@ -664,16 +664,16 @@ private:
     // Anchor-only filters (tilt, boundary rule) come cached per (anchor, strut).
     const SurfaceCache::Admissible& adm = cache_.admissible(u.p, lv.strut, opt_);
     result_.candidates += (long)adm.excluded.size();
-    for (const auto& ex : adm.excluded) {
-      ++result_.pruned[(int)ex.second];
-      if (wantCandidates_) {
+    if (wantCandidates_) {
+      for (const auto& ex : adm.excluded) {  // emit() counts each
         Candidate c;
         c.placement = ex.first;
         c.corners = places[ex.first].corners;
         for (int j = 0; j < c.corners; ++j) c.positions[j] = u.p + places[ex.first].offset[j];
-        --result_.pruned[(int)ex.second];
         emit(depth, lv.strut, c, NAN, NAN, ex.second);
       }
+    } else {
+      for (int r = 0; r < kNumPruneReasons; ++r) result_.pruned[r] += adm.excludedByReason[r];
     }
     // Topology (exact hash lookups) and arrival time of the new nodes.
     std::vector<SurfaceCache::CostRequest>& requests = requests_;

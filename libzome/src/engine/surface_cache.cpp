@@ -378,6 +378,7 @@ const SurfaceCache::Admissible& SurfaceCache::admissible(const GVec3& anchor, in
       a.fields.push_back(g);
     } else {
       a.excluded.emplace_back(i, r);
+      ++a.excludedByReason[(int)r];
     }
   }
   const auto lock = writeLock(mutex_, concurrent_);
