@@ -56,6 +56,14 @@ struct TriangleTree::Impl {
   std::vector<Triangle> triangles;  // the usable triangles (the tree points into this vector)
   std::vector<int> ids;             // their indices in the caller's list
   Tree tree;
+
+  Hit hitOf(const Tree::Point_and_primitive_id& pp, const Eigen::Vector3d& x) const {
+    Hit hit;
+    hit.point = {pp.first.x(), pp.first.y(), pp.first.z()};
+    hit.triangle = ids[static_cast<size_t>(pp.second - triangles.cbegin())];
+    hit.squaredDistance = (hit.point - x).squaredNorm();
+    return hit;
+  }
 };
 
 TriangleTree::TriangleTree(const std::vector<std::array<Eigen::Vector3d, 3>>& triangles)
@@ -85,13 +93,7 @@ TriangleTree::~TriangleTree() = default;
 bool TriangleTree::empty() const { return impl_->triangles.empty(); }
 
 TriangleTree::Hit TriangleTree::closest(const Eigen::Vector3d& x) const {
-  const Point q = toCgal(x);
-  const auto pp = impl_->tree.closest_point_and_primitive(q);
-  Hit hit;
-  hit.point = {pp.first.x(), pp.first.y(), pp.first.z()};
-  hit.triangle = impl_->ids[static_cast<size_t>(pp.second - impl_->triangles.cbegin())];
-  hit.squaredDistance = (hit.point - x).squaredNorm();
-  return hit;
+  return impl_->hitOf(impl_->tree.closest_point_and_primitive(toCgal(x)), x);
 }
 
 TriangleTree::Hit TriangleTree::closest(const Eigen::Vector3d& x, double limit) const {
@@ -102,26 +104,15 @@ TriangleTree::Hit TriangleTree::closest(const Eigen::Vector3d& x, double limit) 
   // traversal finds the same closest point as with the hint (its box meets both spheres).
   const Point q = toCgal(x);
   auto hint = impl_->tree.best_hint(q);
-  if (CGAL::squared_distance(q, hint.first) <= limit * limit) {
-    const auto pp = impl_->tree.closest_point_and_primitive(q, hint);
-    Hit hit;
-    hit.point = {pp.first.x(), pp.first.y(), pp.first.z()};
-    hit.triangle = impl_->ids[static_cast<size_t>(pp.second - impl_->triangles.cbegin())];
-    hit.squaredDistance = (hit.point - x).squaredNorm();
-    return hit;
-  }
+  if (CGAL::squared_distance(q, hint.first) <= limit * limit)
+    return impl_->hitOf(impl_->tree.closest_point_and_primitive(q, hint), x);
   const Point standIn(x.x() + limit, x.y(), x.z());
   hint.first = standIn;
   const auto pp = impl_->tree.closest_point_and_primitive(q, hint);
+  if (!(pp.first == standIn)) return impl_->hitOf(pp, x);
   Hit hit;
-  if (pp.first == standIn) {
-    hit.far = true;
-    hit.point = {standIn.x(), standIn.y(), standIn.z()};
-    hit.squaredDistance = (hit.point - x).squaredNorm();
-    return hit;
-  }
-  hit.point = {pp.first.x(), pp.first.y(), pp.first.z()};
-  hit.triangle = impl_->ids[static_cast<size_t>(pp.second - impl_->triangles.cbegin())];
+  hit.far = true;
+  hit.point = {standIn.x(), standIn.y(), standIn.z()};
   hit.squaredDistance = (hit.point - x).squaredNorm();
   return hit;
 }
