@@ -302,6 +302,11 @@ TEST(Surface, ProjectionWithinALimitIsTheProjectionOrSaysFar) {
   EXPECT_GT(far, 100);
   EXPECT_GT(farBesideRim, 10);
   EXPECT_THROW(s.projectWithin({NAN, 0, 0}, limit), NumericError);
+  // Limits that bound nothing: the full projection (an infinite or NaN limit, or one too small
+  // to move the query's coordinate).
+  const Eigen::Vector3d x(0.3, -0.2, 0.5);
+  for (double none : {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN(), 1e-300})
+    EXPECT_TRUE(sameBits(s.projectWithin(x, none), s.projectUncached(x))) << none;
 }
 
 TEST(Surface, NormalsAreInterpolated) {

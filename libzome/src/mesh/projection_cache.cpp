@@ -107,6 +107,7 @@ TriangleTree::Hit TriangleTree::closest(const Eigen::Vector3d& x, double limit) 
   if (CGAL::squared_distance(q, hint.first) <= limit * limit)
     return impl_->hitOf(impl_->tree.closest_point_and_primitive(q, hint), x);
   const Point standIn(x.x() + limit, x.y(), x.z());
+  if (!(standIn.x() > x.x())) return closest(x);  // a limit below the resolution of x: search in full
   hint.first = standIn;
   const auto pp = impl_->tree.closest_point_and_primitive(q, hint);
   if (!(pp.first == standIn)) return impl_->hitOf(pp, x);

@@ -40,7 +40,8 @@ public:
   /// @pre !empty()
   Hit closest(const Eigen::Vector3d& x) const;
   /// The same where the closest point lies within `limit` of x (the same hit, bit for bit);
-  /// otherwise a hit marked `far`, found with the search bounded by the limit.
+  /// otherwise a hit marked `far`, found with the search bounded by the limit (or, for a limit
+  /// too small to move x's first coordinate, or not finite, the full search's hit).
   Hit closest(const Eigen::Vector3d& x, double limit) const;
 
 private:
