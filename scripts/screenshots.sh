@@ -17,7 +17,7 @@ xvfb-run -a "$studio" -b docs/examples/studio_screenshot.ofs
 ls -l docs/images/studio_nefertiti.*.png
 
 # The window half way through a live growth (the time of the picture depends on the machine's
-# speed: ZOME_LIVE_SHOT_SECONDS, default 3.5).
+# speed: ZOME_LIVE_SHOT_SECONDS, default 2.6; at 3.5 s the faster engine of 2026-12-24 is 80 % done).
 display=:$(( 90 + RANDOM % 100 ))
 Xvfb "$display" -screen 0 1280x800x24 >/dev/null 2>&1 &
 xvfb=$!
@@ -27,7 +27,7 @@ config=$(mktemp -d)
 DISPLAY=$display XDG_CONFIG_HOME=$config ZOME_STUDIO_PLUGIN_PATH=build/release/plugins \
   "$studio" -c docs/examples/screenshot_live.ofs >/dev/null 2>&1 &
 growth=$!
-sleep "${ZOME_LIVE_SHOT_SECONDS:-3.5}"
+sleep "${ZOME_LIVE_SHOT_SECONDS:-2.6}"
 DISPLAY=$display import -window root docs/images/studio_live_growth.png
 wait "$growth" || true
 rm -rf "$config"
