@@ -73,19 +73,14 @@ int main(int argc, char** argv) {
       else if (a == "--symmetric") symmetric = true;
       else if (a == "--orientations") orientations = std::stoi(next());
       else if (a == "--set") {
-        std::stringstream ss(next());
-        std::string item;
-        while (std::getline(ss, item, ',')) {
-          const size_t eq = item.find('=');
-          if (eq == std::string::npos) {
-            std::cerr << "zome_bench: --set expects NAME=VALUE[,NAME=VALUE...], got '" << item << "'\n";
-            return 2;
-          }
-          settings.emplace_back(item.substr(0, eq), std::stod(item.substr(eq + 1)));
-        }
+        const auto items = zome::parseSettings(next());
+        settings.insert(settings.end(), items.begin(), items.end());
       }
       else if (a == "--help" || a == "-h") { usage(); return 0; }
       else { std::cerr << "zome_bench: unknown option " << a << "\n"; return 2; }
+    } catch (const zome::OptionsError& e) {  // a malformed --set list
+      std::cerr << "zome_bench: " << e.what() << "\n";
+      return 2;
     } catch (const std::logic_error&) {  // stod/stoi on a malformed number
       std::cerr << "zome_bench: " << a << " expects a number (list), got '" << argv[i] << "'\n";
       return 2;

@@ -97,14 +97,7 @@ SymmetryPlane parsePlane(const std::string& text) {
 
 // --set NAME=VALUE,...: engine parameters by name (GrowOptions::set checks the names).
 void applySettings(const std::string& list, GrowOptions& grow) {
-  std::stringstream in(list);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    const auto eq = item.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size())
-      throw OptionsError("--set expects NAME=VALUE items separated by commas, got '" + item + "'");
-    grow.set(item.substr(0, eq), parseNumber(item.substr(eq + 1), "--set " + item.substr(0, eq)));
-  }
+  for (const auto& [name, value] : parseSettings(list)) grow.set(name, value);
 }
 
 // --trace T.jsonl: one recorder per try, each streaming to its own part file; the chosen try's

@@ -160,3 +160,26 @@ TEST(Parameters, SizesExcludeEachOther) {
   o.widthMetres = 1;
   EXPECT_THROW(o.validate(), OptionsError);
 }
+
+TEST(Parameters, SettingsListsAreParsedInOrderAndRefusedWithTheItem) {
+  const auto s = parseSettings("alpha=0.5,maxDepth=4, maxTiltDeg=60");
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_EQ(s[0], (std::pair<std::string, double>{"alpha", 0.5}));
+  EXPECT_EQ(s[1], (std::pair<std::string, double>{"maxDepth", 4.0}));
+  EXPECT_EQ(s[2], (std::pair<std::string, double>{" maxTiltDeg", 60.0}));  // names are not looked up here
+  EXPECT_TRUE(parseSettings("").empty());
+  auto message = [](const std::string& list) {
+    try {
+      parseSettings(list);
+    } catch (const OptionsError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("alpha"), "--set expects NAME=VALUE items separated by commas, got 'alpha'");
+  EXPECT_EQ(message("=1"), "--set expects NAME=VALUE items separated by commas, got '=1'");
+  EXPECT_EQ(message("alpha="), "--set expects NAME=VALUE items separated by commas, got 'alpha='");
+  EXPECT_EQ(message("alpha=0.5x"), "--set alpha expects a finite number, got '0.5x'");
+  EXPECT_EQ(message("alpha=inf"), "--set alpha expects a finite number, got 'inf'");
+  EXPECT_EQ(message("alpha=abc"), "--set alpha expects a finite number, got 'abc'");
+}

@@ -9,6 +9,7 @@
 /// Defaults are not written here: a parameter's default is the in-class initializer of its
 /// member (read from a default-constructed struct), so it exists once.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -80,5 +81,10 @@ std::string parameterNames(ParameterScope scope);
 /// Sets any parameter of the table by name (GrowOptions ones in o.grow). @throws OptionsError.
 void setParameter(RationalizeOptions& o, const std::string& name, double value);
 double getParameter(const RationalizeOptions& o, const std::string& name);
+
+/// The items of a "NAME=VALUE,NAME=VALUE,..." list (`zome rationalize --set`, `zome_bench --set`),
+/// in order; the names are not looked up here. @throws OptionsError naming a malformed item or
+/// a value that is not a whole finite number.
+std::vector<std::pair<std::string, double>> parseSettings(const std::string& list);
 
 }  // namespace zome

@@ -266,6 +266,29 @@ std::string Parameter::describe() const {
 
 void setParameter(RationalizeOptions& o, const std::string& name, double value) { parameter(name).set(o, value); }
 
+std::vector<std::pair<std::string, double>> parseSettings(const std::string& list) {
+  std::vector<std::pair<std::string, double>> out;
+  std::stringstream in(list);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size())
+      throw OptionsError("--set expects NAME=VALUE items separated by commas, got '" + item + "'");
+    const std::string name = item.substr(0, eq), text = item.substr(eq + 1);
+    double value = 0;
+    size_t used = 0;
+    try {
+      value = std::stod(text, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != text.size() || !std::isfinite(value))
+      throw OptionsError("--set " + name + " expects a finite number, got '" + text + "'");
+    out.emplace_back(name, value);
+  }
+  return out;
+}
+
 double getParameter(const RationalizeOptions& o, const std::string& name) { return parameter(name).get(o); }
 
 }  // namespace zome

@@ -177,7 +177,7 @@ double SurfaceCache::gridDistance(const std::vector<GVec3>& keys) {
 
 
 SurfacePoint SurfaceCache::project(const Eigen::Vector3d& x) const {
-  return std::isfinite(projectionLimit_) ? surface_.projectWithin(x, projectionLimit_) : surface_.project(x);
+  return surface_.projectWithin(x, projectionLimit_);  // an infinite limit bounds nothing
 }
 
 const SurfacePoint& SurfaceCache::at(const GVec3& p) {
@@ -326,8 +326,6 @@ int SurfaceCache::filterSlice(const GrowOptions& opt) {
   // maxPanelGridDistance).
   const std::array<double, 5> filter{opt.maxTiltDeg, opt.maxNodeDistance, opt.rimOverhang, opt.maxPanelDistance,
                                      opt.maxPanelGridDistance};
-  // A point projected as `far` is refused by every rule only below the cache's limit.
-  ZOME_ASSERT(projectionLimit(opt) <= projectionLimit_, "filter options beyond the projection limit of the cache");
   {
     const auto lock = readLock(mutex_, concurrent_);
     const auto it = std::find(filters_.begin(), filters_.end(), filter);
@@ -336,6 +334,9 @@ int SurfaceCache::filterSlice(const GrowOptions& opt) {
   const auto lock = writeLock(mutex_, concurrent_);
   const auto it = std::find(filters_.begin(), filters_.end(), filter);
   if (it != filters_.end()) return (int)(it - filters_.begin());
+  // A point projected as `far` is refused by every rule only below the cache's limit (checked
+  // once per slice, not on every lookup).
+  ZOME_ASSERT(projectionLimit(opt) <= projectionLimit_, "filter options beyond the projection limit of the cache");
   filters_.push_back(filter);
   return (int)filters_.size() - 1;
 }
