@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 #include <thread>
 
@@ -189,6 +190,31 @@ TEST(PanelTable, PlacementsAreUniqueAndOrdered) {
       EXPECT_LT(key(list[i - 1]), key(list[i]));
     }
   }
+}
+
+TEST(PanelTable, PlacementsEndingAtListEveryPlacementWithThatLastCorner) {
+  // placementsEndingAt(s, d): exactly the placements of s whose last corner (the one joined to
+  // the anchor) is at offset d, in increasing index order; none for an offset no panel ends at.
+  long listed = 0;
+  for (int sid = 0; sid < kNumStruts; ++sid) {
+    const Strut s = Strut::fromId(sid);
+    const auto& list = T().placements(s);
+    std::map<std::vector<int64_t>, std::vector<int>> byLast;  // a linear scan, by coefficients
+    for (int i = 0; i < (int)list.size(); ++i) {
+      const auto c = list[i].offset[list[i].corners - 1].coefficients();
+      byLast[std::vector<int64_t>(c.begin(), c.end())].push_back(i);
+    }
+    for (const auto& [key, want] : byLast) {
+      std::array<int64_t, 6> c;
+      std::copy(key.begin(), key.end(), c.begin());
+      const PlacementRun run = T().placementsEndingAt(s, GVec3::fromCoefficients(c));
+      EXPECT_EQ(std::vector<int>(run.begin(), run.end()), want) << "strut " << sid;
+      listed += (long)run.size();
+    }
+    EXPECT_TRUE(T().placementsEndingAt(s, GVec3{}).empty()) << "no panel ends at its anchor";
+    EXPECT_TRUE(T().placementsEndingAt(s, L().strutVector(s)).empty()) << "nor at its strut's end";
+  }
+  EXPECT_EQ(listed, T().totalTrianglePlacements() + T().totalQuadPlacements());
 }
 
 TEST(PanelTable, TrianglesLieInPlaneTypesOneTwoThreeFive) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -311,7 +312,8 @@ TEST(OptFillDecisions, TheLeastPointyPenaltySkipsCandidatesAndKeepsTheOptimum) {
     }
     for (size_t i = 0; i < rec.tried.size(); ++i) {
       const CandidateEvent& e = rec.tried[i];
-      if (e.reason != PruneReason::Bound) continue;
+      // The last-panel rules report their bound prunes unevaluated (a NaN cost): not this rule.
+      if (e.reason != PruneReason::Bound || std::isnan(e.cost)) continue;
       for (size_t j = i + 1; j < rec.tried.size(); ++j)
         if (rec.tried[j].parent == e.parent && rec.tried[j].depth == e.depth) {
           ++skipped;
@@ -322,6 +324,74 @@ TEST(OptFillDecisions, TheLeastPointyPenaltySkipsCandidatesAndKeepsTheOptimum) {
   EXPECT_GT(segments, 3);
   EXPECT_GT(skipped, 0) << "the least pointy penalty never skipped a candidate";
   std::cout << "[ info ] " << segments << " segments, " << skipped << " candidates skipped by the least pointy penalty\n";
+}
+
+TEST(OptFillDecisions, TheLastPanelRulesPruneOnlyCandidatesNoCompleteFillPassesThrough) {
+  // The last level judges only the panels that complete the fill, and the level before it drops
+  // a candidate after which no panel of P closes the inner nodes left (docs/engine.md, "Exact
+  // fills"). Both report unevaluated bound prunes (NaN cost). Checked against the exhaustive
+  // search, which enumerates every valid complete fill: none of them passes through a pruned
+  // candidate (the same corner positions along the same path), and the winner is the same.
+  struct Recorder : Observer {
+    struct Pruned {
+      long parent;
+      int depth;
+      std::array<GVec3, 4> positions;
+    };
+    bool wantsCandidates() const override { return true; }
+    void candidateTried(const CandidateEvent& e) override {
+      if (e.reason == PruneReason::None) accepted[e.id] = {e.parent, e.positions};
+      else if (e.reason == PruneReason::Bound && std::isnan(e.cost)) pruned.push_back({e.parent, e.depth, e.positions});
+    }
+    void fillCompleted(const CompletedFillEvent& e) override { completed.push_back(e.candidates); }
+    // The corner positions of accepted candidate `id` and of its ancestors, depth 0 first.
+    std::vector<std::array<GVec3, 4>> path(long id) const {
+      std::vector<std::array<GVec3, 4>> out;
+      for (long at = id; at >= 0; at = accepted.at(at).first) out.insert(out.begin(), accepted.at(at).second);
+      return out;
+    }
+    std::map<long, std::pair<long, std::array<GVec3, 4>>> accepted;  // id -> (parent, corners)
+    std::vector<Pruned> pruned;
+    std::vector<std::vector<long>> completed;
+  };
+  CapGrowth c(8);
+  GrowOptions o = c.o;
+  o.maxDepth = 3;  // the exhaustive search of depth 4 exceeds its budget on most segments here
+  int segments = 0;
+  long beforeLast = 0, last = 0;
+  std::set<std::vector<int>> seen;
+  for (int v : c.g.state().frontLoop()) {
+    const std::vector<int> seg = c.g.segmentFor(v);
+    if (!seen.insert(seg).second) continue;
+    Recorder all;
+    const FillResult ex = optFillExhaustive(c.g.state(), seg, c.cache, o, &all);
+    if (ex.budgetExhausted) continue;
+    std::set<std::vector<std::array<GVec3, 4>>> prefixes;  // every prefix of every complete fill
+    for (const auto& fill : all.completed) {
+      std::vector<std::array<GVec3, 4>> p = all.path(fill.back());
+      for (; !p.empty(); p.pop_back()) prefixes.insert(p);
+    }
+    Recorder rec;
+    const FillResult bb = optFill(c.g.state(), seg, c.cache, o, &rec);
+    ++segments;
+    ASSERT_EQ(bb.found, ex.found) << "segment at node " << v;
+    if (ex.found) {
+      EXPECT_EQ(panelSet(bb), panelSet(ex)) << "segment at node " << v << ": another winner";
+    }
+    for (const Recorder::Pruned& e : rec.pruned) {
+      std::vector<std::array<GVec3, 4>> p = e.parent >= 0 ? rec.path(e.parent) : std::vector<std::array<GVec3, 4>>{};
+      p.push_back(e.positions);
+      EXPECT_EQ(prefixes.count(p), 0u) << "segment at node " << v << ": a complete fill passes through a candidate "
+                                       << "pruned at depth " << e.depth;
+      if (e.depth == o.maxDepth - 2) ++beforeLast;
+      if (e.depth == o.maxDepth - 1) ++last;
+    }
+  }
+  EXPECT_GT(segments, 3);
+  EXPECT_GT(beforeLast, 0) << "the level before the last never pruned a candidate";
+  EXPECT_GT(last, 0) << "the last level never left a panel out";
+  std::cout << "[ info ] " << segments << " segments; pruned before the last level " << beforeLast
+            << ", left out at the last level " << last << "\n";
 }
 
 TEST(OptFillDecisions, ThePenaltyNeverActsOnAPlane) {

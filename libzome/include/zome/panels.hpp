@@ -60,6 +60,16 @@ struct Placement {
   int shape = -1;               ///< shape index 0..shapeCount()-1 (congruence up to mirroring)
 };
 
+/// A run of placement indices into PanelTable::placements(s), in increasing order.
+struct PlacementRun {
+  const int* first = nullptr;
+  const int* last = nullptr;
+  const int* begin() const { return first; }
+  const int* end() const { return last; }
+  bool empty() const { return first == last; }
+  size_t size() const { return (size_t)(last - first); }
+};
+
 class PanelTable {
 public:
   /// The process-wide table (built on first use, immutable, thread-safe).
@@ -68,6 +78,10 @@ public:
   /// Every placement with edge 0 == s: triangles first, then quads; each group in a fixed
   /// order (by the id of edge 1, then edge 2).
   const std::vector<Placement>& placements(Strut s) const { return table_[s.id()]; }
+  /// The placements of s whose last corner (offset[corners − 1], the one joined to the anchor)
+  /// is at `lastOffset`: the panels that take the front edge from the anchor to the node at
+  /// anchor + lastOffset as their closing edge (optFill's last level, docs/engine.md, "Exact fills").
+  PlacementRun placementsEndingAt(Strut s, const GVec3& lastOffset) const;
   /// Number of leading triangle placements in placements(s).
   int triangleCount(Strut s) const { return triangleCount_[s.id()]; }
   /// 29 triangle classes first, then 118 quad classes.
@@ -102,6 +116,9 @@ private:
   PanelTable();
   std::array<std::vector<Placement>, kNumStruts> table_;
   std::array<int, kNumStruts> triangleCount_{};
+  // Per strut: every placement's last corner offset, sorted (ties by index), and the indices.
+  std::array<std::vector<GVec3>, kNumStruts> lastCorner_;
+  std::array<std::vector<int>, kNumStruts> byLastCorner_;
   std::vector<PanelClass> classes_;
   std::vector<int> triClass_, quadClass_;  // canonical kind code -> class index or -1
   std::vector<std::map<std::array<int64_t, 8>, int>> shapeIndex_;  // per quad class: shape key -> shape

@@ -71,6 +71,11 @@ public:
     std::array<long, kNumPruneReasons> excludedByReason{};  ///< `excluded` counted per reason
   };
   const Admissible& admissible(const GVec3& anchor, int strut, const GrowOptions& options);
+  /// The verdict of admissible() on one placement, without building or caching the whole set
+  /// (optFill's last level judges only the few placements that can close the fill); when it
+  /// passes, `fields` receives its corners' G(π) as Admissible::fields would.
+  PruneReason placementVerdict(const GVec3& anchor, int strut, int placement, const GrowOptions& options,
+                               std::array<double, 4>* fields);
 
   /// The least cost of any panel that contains the directed edge anchor → anchor + strut vector
   /// and satisfies the boundary rule on its corners other than that edge's ends and on its
@@ -112,6 +117,10 @@ private:
   // the other half (Boundary), then nodeVerdict on its projection. admissible() and
   // edgeLowerBound() both filter with it.
   PruneReason cornerVerdict(const GVec3& p, const GrowOptions& opt);
+  // admissible()'s filters on one placement: cornerVerdict on its corners off the strut, then the
+  // tilt of its normal against nu (the normal at π(anchor)); the corners' fields when it passes.
+  PruneReason anchorVerdict(const GVec3& anchor, const Placement& pl, const Eigen::Vector3d& nu, double cosTilt,
+                            const GrowOptions& opt, std::array<double, 4>& fields);
   // Projects, in one batch, the corners off the strut of every placement of `strut` at `anchor`
   // (the corners admissible() and edgeLowerBound() judge), and `anchor` itself when asked.
   void prefetchPlacementCorners(const GVec3& anchor, const std::vector<Placement>& places, bool withAnchor);

@@ -208,7 +208,24 @@ PanelTable::PanelTable() {
     for (Placement& p : list)
       p.shape = p.corners == 3 ? classes_[p.panelClass].firstShape
                                : shapeIndex_[p.panelClass].at(quadShapeKey(kindsOf(p, L), p.offset.data()));
+  for (int sid = 0; sid < kNumStruts; ++sid) {
+    std::vector<std::pair<GVec3, int>> byLast;
+    for (int i = 0; i < (int)table_[sid].size(); ++i)
+      byLast.emplace_back(table_[sid][i].offset[table_[sid][i].corners - 1], i);
+    std::sort(byLast.begin(), byLast.end());
+    for (const auto& e : byLast) {
+      lastCorner_[sid].push_back(e.first);
+      byLastCorner_[sid].push_back(e.second);
+    }
+  }
   buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+PlacementRun PanelTable::placementsEndingAt(Strut s, const GVec3& lastOffset) const {
+  const std::vector<GVec3>& keys = lastCorner_[s.id()];
+  const auto range = std::equal_range(keys.begin(), keys.end(), lastOffset);
+  const int* base = byLastCorner_[s.id()].data();
+  return {base + (range.first - keys.begin()), base + (range.second - keys.begin())};
 }
 
 const PanelTable& PanelTable::instance() {

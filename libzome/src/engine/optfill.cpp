@@ -648,6 +648,74 @@ private:
     }
   }
 
+  // Placement i of a level anchored at `anchor`, as a candidate (for the traces).
+  static Candidate placed(const std::vector<Placement>& places, int i, const GVec3& anchor) {
+    Candidate c;
+    c.placement = i;
+    c.corners = places[i].corners;
+    for (int j = 0; j < c.corners; ++j) c.positions[j] = anchor + places[i].offset[j];
+    return c;
+  }
+
+  // The last level (depth maxDepth − 1) keeps only the panels that complete the fill: every
+  // other candidate's bound is +inf (the depth rule), so it could only end the level. A panel
+  // that completes it takes the r <= 2 inner nodes left as its closure tail, so its last corner
+  // is chain node k + 1 (and, for r = 2, corner 2 the segment's end): PanelTable lists those by
+  // their last corner, and only they are judged (anchor filters, then `consider`). The rest are
+  // counted as bound prunes without being built (docs/engine.md, "Exact fills").
+  template <class Consider>
+  void prepareLast(int depth, int k, const Level& lv, Consider&& consider) {
+    const std::vector<Placement>& places = *lv.places;
+    const GVec3& u = chain_[k].p;
+    int left = 0;  // inner nodes still to cover
+    while (chain_[k + left].inner) ++left;
+    std::vector<char>& judged = judged_;
+    if (wantCandidates_) judged.assign(places.size(), 0);
+    long count = 0;
+    if (left <= 2)
+      for (int i : PanelTable::instance().placementsEndingAt(Strut::fromId(lv.strut), chain_[k + 1].p - u)) {
+        const Placement& pl = places[i];
+        if (left == 2 && !(pl.corners == 4 && u + pl.offset[2] == chain_[k + 2].p)) continue;
+        ++count;
+        if (wantCandidates_) judged[i] = 1;
+        std::array<double, 4> g;
+        const PruneReason r = cache_.placementVerdict(u, lv.strut, i, opt_, &g);
+        if (r == PruneReason::None) {
+          consider(i, g);
+        } else {
+          ++result_.candidates;
+          emit(depth, lv.strut, placed(places, i, u), NAN, NAN, r);
+        }
+      }
+    const long rest = (long)places.size() - count;
+    result_.candidates += rest;
+    if (wantCandidates_) {  // emit() counts each, as prepare() does the anchor filters' exclusions
+      for (int i = 0; i < (int)places.size(); ++i)
+        if (!judged[i]) emit(depth, lv.strut, placed(places, i, u), NAN, NAN, PruneReason::Bound);
+    } else {
+      result_.pruned[(int)PruneReason::Bound] += rest;
+    }
+  }
+
+  // Whether, after candidate c of the level before the last (which does not complete the fill),
+  // one more panel can complete it: some panel of P must close the r <= 2 inner nodes c leaves,
+  // on the strut from c's last new corner into the first of them (prepareLast). Exact: when no
+  // such panel exists, no fill through c completes within maxDepth.
+  bool lastPanelCanFollow(const Candidate& c, int k) const {
+    const int first = k + c.closure;  // the first chain node c leaves uncovered
+    if (!chain_[first].inner) return true;  // c completes the fill
+    int left = 0;
+    while (chain_[first + left].inner) ++left;
+    if (left > 2) return true;  // the depth rule (a bound of +inf) ends the level
+    const GVec3& anchor = chain_[first].p;
+    const auto s = Lattice::instance().strutFor(c.positions[c.lastNew()] - anchor);
+    ZOME_ASSERT(s.has_value(), "a candidate's edge is not a strut");
+    const std::vector<Placement>& places = PanelTable::instance().placements(*s);
+    for (int i : PanelTable::instance().placementsEndingAt(*s, chain_[first + 1].p - anchor))
+      if (left == 1 || (places[i].corners == 4 && anchor + places[i].offset[2] == chain_[first + 2].p)) return true;
+    return false;
+  }
+
   // The candidates of the level at `depth` on the active strut into chain node k, with the
   // anchor-only filters, topology and arrival applied (and counted), by increasing bound, into lv.
   void prepare(int depth, int k, Level& lv) {
@@ -661,25 +729,12 @@ private:
     lv.places = &T.placements(*s);
     const std::vector<Placement>& places = *lv.places;
 
-    // Anchor-only filters (tilt, boundary rule) come cached per (anchor, strut).
-    const SurfaceCache::Admissible& adm = cache_.admissible(u.p, lv.strut, opt_);
-    result_.candidates += (long)adm.excluded.size();
-    if (wantCandidates_) {
-      for (const auto& ex : adm.excluded) {  // emit() counts each
-        Candidate c;
-        c.placement = ex.first;
-        c.corners = places[ex.first].corners;
-        for (int j = 0; j < c.corners; ++j) c.positions[j] = u.p + places[ex.first].offset[j];
-        emit(depth, lv.strut, c, NAN, NAN, ex.second);
-      }
-    } else {
-      for (int r = 0; r < kNumPruneReasons; ++r) result_.pruned[r] += adm.excludedByReason[r];
-    }
-    // Topology (exact hash lookups) and arrival time of the new nodes.
+    // Topology (exact hash lookups) and arrival time of the new nodes, for placement i whose
+    // corners passed the anchor-only filters (g: their G(π)).
     std::vector<SurfaceCache::CostRequest>& requests = requests_;
     requests.clear();
-    for (size_t t = 0; t < adm.placements.size(); ++t) {
-      const int i = adm.placements[t];
+    const bool beforeLast = !cx_.exhaustive && depth >= 1 && depth + 2 == opt_.maxDepth;
+    auto consider = [&](int i, const std::array<double, 4>& g) {
       const Placement& pl = places[i];
       Candidate c;
       c.placement = i;
@@ -721,13 +776,28 @@ private:
         for (int j = 1; j <= last && r == PruneReason::None; ++j)
           if (cx_.refused->contains(c.positions[j], c.positions[(j + 1) % m])) r = PruneReason::Repeat;
       for (int j = 2; j <= last && r == PruneReason::None; ++j)
-        if (!(adm.fields[t][j] > cx_.minG)) r = PruneReason::Arrival;
+        if (!(g[j] > cx_.minG)) r = PruneReason::Arrival;
+      if (r == PruneReason::None && beforeLast && !lastPanelCanFollow(c, k)) r = PruneReason::Bound;
       if (r != PruneReason::None) {
         emit(depth, lv.strut, c, NAN, NAN, r, hit.kind == Collision::Kind::None ? nullptr : &hit);
-        continue;
+        return;
       }
       lv.kept.push_back(c);
       requests.push_back({u.p, lv.strut, i});
+    };
+
+    if (!cx_.exhaustive && depth >= 1 && depth + 1 == opt_.maxDepth) {
+      prepareLast(depth, k, lv, consider);
+    } else {
+      // Anchor-only filters (tilt, boundary rule) come cached per (anchor, strut).
+      const SurfaceCache::Admissible& adm = cache_.admissible(u.p, lv.strut, opt_);
+      result_.candidates += (long)adm.excluded.size();
+      if (wantCandidates_) {
+        for (const auto& ex : adm.excluded) emit(depth, lv.strut, placed(places, ex.first, u.p), NAN, NAN, ex.second);
+      } else {
+        for (int r = 0; r < kNumPruneReasons; ++r) result_.pruned[r] += adm.excludedByReason[r];
+      }
+      for (size_t t = 0; t < adm.placements.size(); ++t) consider(adm.placements[t], adm.fields[t]);
     }
     cache_.prefetchCosts(requests);
     // Bounds: this panel, plus the least the panels that must follow can cost (Context::rest),
@@ -1007,6 +1077,7 @@ private:
   std::vector<Level> levels_;                        // scratch per depth (recurse)
   std::vector<SurfaceCache::CostRequest> requests_;  // scratch of prepare()
   mutable std::vector<GVec3> poly_;                  // scratch of validate()
+  std::vector<char> judged_;                         // scratch of prepareLast() (traces)
   std::vector<PlannedPanel> fill_;
   std::vector<Eigen::AlignedBox3d> fillBoxes_;
   std::vector<GVec3> fresh_;

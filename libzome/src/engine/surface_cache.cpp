@@ -355,6 +355,28 @@ PruneReason SurfaceCache::cornerVerdict(const GVec3& p, const GrowOptions& opt) 
   return nodeVerdict(at(p), opt);
 }
 
+PruneReason SurfaceCache::anchorVerdict(const GVec3& anchor, const Placement& pl, const Eigen::Vector3d& nu,
+                                        double cosTilt, const GrowOptions& opt, std::array<double, 4>& fields) {
+  PruneReason r = PruneReason::None;
+  for (int j = 2; j < pl.corners && r == PruneReason::None; ++j) r = cornerVerdict(anchor + pl.offset[j], opt);
+  if (r == PruneReason::None && transform_.applyDirection(pl.normal.toDouble()).normalized().dot(nu) < cosTilt)
+    r = PruneReason::Orientation;
+  fields = {0, 0, 0, 0};
+  if (r == PruneReason::None)
+    for (int j = 2; j < pl.corners; ++j) fields[j] = at(anchor + pl.offset[j]).field;
+  return r;
+}
+
+PruneReason SurfaceCache::placementVerdict(const GVec3& anchor, int strut, int placement, const GrowOptions& opt,
+                                           std::array<double, 4>* fields) {
+  const Placement& pl = PanelTable::instance().placements(Strut::fromId(strut))[placement];
+  std::array<double, 4> g;
+  const PruneReason r =
+      anchorVerdict(anchor, pl, at(anchor).normal, std::cos(opt.maxTiltDeg * kDegToRad), opt, g);
+  if (fields) *fields = g;
+  return r;
+}
+
 const SurfaceCache::Admissible& SurfaceCache::admissible(const GVec3& anchor, int strut, const GrowOptions& opt) {
   const Key key{anchor, filterSlice(opt) * 1024 + strut};
   {
@@ -367,15 +389,10 @@ const SurfaceCache::Admissible& SurfaceCache::admissible(const GVec3& anchor, in
   const double cosTilt = std::cos(opt.maxTiltDeg * kDegToRad);
   Admissible a;
   for (int i = 0; i < (int)places.size(); ++i) {
-    const Placement& pl = places[i];
-    PruneReason r = PruneReason::None;
-    for (int j = 2; j < pl.corners && r == PruneReason::None; ++j) r = cornerVerdict(anchor + pl.offset[j], opt);
-    if (r == PruneReason::None && transform_.applyDirection(pl.normal.toDouble()).normalized().dot(nu) < cosTilt)
-      r = PruneReason::Orientation;
+    std::array<double, 4> g;
+    const PruneReason r = anchorVerdict(anchor, places[i], nu, cosTilt, opt, g);
     if (r == PruneReason::None) {
       a.placements.push_back(i);
-      std::array<double, 4> g{0, 0, 0, 0};
-      for (int j = 2; j < pl.corners; ++j) g[j] = at(anchor + pl.offset[j]).field;
       a.fields.push_back(g);
     } else {
       a.excluded.emplace_back(i, r);
