@@ -327,11 +327,13 @@ TEST(OptFillDecisions, TheLeastPointyPenaltySkipsCandidatesAndKeepsTheOptimum) {
 }
 
 TEST(OptFillDecisions, TheLastPanelRulesPruneOnlyCandidatesNoCompleteFillPassesThrough) {
-  // The last level judges only the panels that complete the fill, and the level before it drops
-  // a candidate after which no panel of P closes the inner nodes left (docs/engine.md, "Exact
-  // fills"). Both report unevaluated bound prunes (NaN cost). Checked against the exhaustive
-  // search, which enumerates every valid complete fill: none of them passes through a pruned
-  // candidate (the same corner positions along the same path), and the winner is the same.
+  // The last level judges only the panels that complete the fill (the others are a cut of the
+  // bound, never listed), and the level before it drops a candidate after which no panel of P
+  // closes the inner nodes left, reported as an unevaluated bound prune (NaN cost; docs/engine.md,
+  // "Exact fills"). Checked against the exhaustive search, which enumerates every valid complete
+  // fill: none of them passes through a dropped candidate (the same corner positions along the
+  // same path), and the winner is the same. At the last level only a few placements of the ~400
+  // on its strut are listed.
   struct Recorder : Observer {
     struct Pruned {
       long parent;
@@ -342,6 +344,8 @@ TEST(OptFillDecisions, TheLastPanelRulesPruneOnlyCandidatesNoCompleteFillPassesT
     void candidateTried(const CandidateEvent& e) override {
       if (e.reason == PruneReason::None) accepted[e.id] = {e.parent, e.positions};
       else if (e.reason == PruneReason::Bound && std::isnan(e.cost)) pruned.push_back({e.parent, e.depth, e.positions});
+      if (e.depth == lastDepth) ++listedAtLast;
+      if (e.depth == lastDepth - 1 && e.reason == PruneReason::None) ++lastLevels;
     }
     void fillCompleted(const CompletedFillEvent& e) override { completed.push_back(e.candidates); }
     // The corner positions of accepted candidate `id` and of its ancestors, depth 0 first.
@@ -353,12 +357,14 @@ TEST(OptFillDecisions, TheLastPanelRulesPruneOnlyCandidatesNoCompleteFillPassesT
     std::map<long, std::pair<long, std::array<GVec3, 4>>> accepted;  // id -> (parent, corners)
     std::vector<Pruned> pruned;
     std::vector<std::vector<long>> completed;
+    int lastDepth = -1;
+    long listedAtLast = 0, lastLevels = 0;  // candidates listed at the last level; last levels entered
   };
   CapGrowth c(8);
   GrowOptions o = c.o;
   o.maxDepth = 3;  // the exhaustive search of depth 4 exceeds its budget on most segments here
   int segments = 0;
-  long beforeLast = 0, last = 0;
+  long beforeLast = 0, listedAtLast = 0, lastLevels = 0, boundCut = 0;
   std::set<std::vector<int>> seen;
   for (int v : c.g.state().frontLoop()) {
     const std::vector<int> seg = c.g.segmentFor(v);
@@ -372,26 +378,32 @@ TEST(OptFillDecisions, TheLastPanelRulesPruneOnlyCandidatesNoCompleteFillPassesT
       for (; !p.empty(); p.pop_back()) prefixes.insert(p);
     }
     Recorder rec;
+    rec.lastDepth = o.maxDepth - 1;
     const FillResult bb = optFill(c.g.state(), seg, c.cache, o, &rec);
     ++segments;
     ASSERT_EQ(bb.found, ex.found) << "segment at node " << v;
     if (ex.found) {
       EXPECT_EQ(panelSet(bb), panelSet(ex)) << "segment at node " << v << ": another winner";
     }
+    listedAtLast += rec.listedAtLast;
+    lastLevels += rec.lastLevels;
+    boundCut += bb.cuts[(int)CutReason::Bound];
     for (const Recorder::Pruned& e : rec.pruned) {
       std::vector<std::array<GVec3, 4>> p = e.parent >= 0 ? rec.path(e.parent) : std::vector<std::array<GVec3, 4>>{};
       p.push_back(e.positions);
       EXPECT_EQ(prefixes.count(p), 0u) << "segment at node " << v << ": a complete fill passes through a candidate "
                                        << "pruned at depth " << e.depth;
-      if (e.depth == o.maxDepth - 2) ++beforeLast;
-      if (e.depth == o.maxDepth - 1) ++last;
+      EXPECT_EQ(e.depth, o.maxDepth - 2) << "only the level before the last drops candidates unevaluated";
+      ++beforeLast;
     }
   }
   EXPECT_GT(segments, 3);
-  EXPECT_GT(beforeLast, 0) << "the level before the last never pruned a candidate";
-  EXPECT_GT(last, 0) << "the last level never left a panel out";
-  std::cout << "[ info ] " << segments << " segments; pruned before the last level " << beforeLast
-            << ", left out at the last level " << last << "\n";
+  EXPECT_GT(beforeLast, 0) << "the level before the last never dropped a candidate";
+  ASSERT_GT(lastLevels, 0) << "no search reached its last level";
+  EXPECT_LT(listedAtLast, 10 * lastLevels) << "the last level lists more than the panels that can complete the fill";
+  EXPECT_GT(boundCut, 0);
+  std::cout << "[ info ] " << segments << " segments; dropped before the last level " << beforeLast << "; "
+            << lastLevels << " last levels listing " << listedAtLast << " candidates\n";
 }
 
 TEST(OptFillDecisions, ThePenaltyNeverActsOnAPlane) {

@@ -662,22 +662,19 @@ private:
   // that completes it takes the r <= 2 inner nodes left as its closure tail, so its last corner
   // is chain node k + 1 (and, for r = 2, corner 2 the segment's end): PanelTable lists those by
   // their last corner, and only they are judged (anchor filters, then `consider`). The rest are
-  // counted as bound prunes without being built (docs/engine.md, "Exact fills").
+  // a cut of the bound, counted without being built or listed (docs/engine.md, "Exact fills").
   template <class Consider>
   void prepareLast(int depth, int k, const Level& lv, Consider&& consider) {
     const std::vector<Placement>& places = *lv.places;
     const GVec3& u = chain_[k].p;
     int left = 0;  // inner nodes still to cover
     while (chain_[k + left].inner) ++left;
-    std::vector<char>& judged = judged_;
-    if (wantCandidates_) judged.assign(places.size(), 0);
     long count = 0;
     if (left <= 2)
       for (int i : PanelTable::instance().placementsEndingAt(Strut::fromId(lv.strut), chain_[k + 1].p - u)) {
         const Placement& pl = places[i];
         if (left == 2 && !(pl.corners == 4 && u + pl.offset[2] == chain_[k + 2].p)) continue;
         ++count;
-        if (wantCandidates_) judged[i] = 1;
         std::array<double, 4> g;
         const PruneReason r = cache_.placementVerdict(u, lv.strut, i, opt_, &g);
         if (r == PruneReason::None) {
@@ -689,12 +686,7 @@ private:
       }
     const long rest = (long)places.size() - count;
     result_.candidates += rest;
-    if (wantCandidates_) {  // emit() counts each, as prepare() does the anchor filters' exclusions
-      for (int i = 0; i < (int)places.size(); ++i)
-        if (!judged[i]) emit(depth, lv.strut, placed(places, i, u), NAN, NAN, PruneReason::Bound);
-    } else {
-      result_.pruned[(int)PruneReason::Bound] += rest;
-    }
+    cut(CutReason::Bound, PruneReason::Bound, rest);
   }
 
   // Whether, after candidate c of the level before the last (which does not complete the fill),
@@ -1077,7 +1069,6 @@ private:
   std::vector<Level> levels_;                        // scratch per depth (recurse)
   std::vector<SurfaceCache::CostRequest> requests_;  // scratch of prepare()
   mutable std::vector<GVec3> poly_;                  // scratch of validate()
-  std::vector<char> judged_;                         // scratch of prepareLast() (traces)
   std::vector<PlannedPanel> fill_;
   std::vector<Eigen::AlignedBox3d> fillBoxes_;
   std::vector<GVec3> fresh_;
