@@ -72,10 +72,10 @@ public:
   };
   const Admissible& admissible(const GVec3& anchor, int strut, const GrowOptions& options);
   /// The verdict of admissible() on one placement, without building or caching the whole set
-  /// (optFill's last level judges only the few placements that can close the fill); when it
-  /// passes, `fields` receives its corners' G(π) as Admissible::fields would.
+  /// (optFill's last level judges only the few placements that can close the fill); `fields`
+  /// receives its corners' G(π) as Admissible::fields would (0 where it fails).
   PruneReason placementVerdict(const GVec3& anchor, int strut, int placement, const GrowOptions& options,
-                               std::array<double, 4>* fields);
+                               std::array<double, 4>& fields);
 
   /// The least cost of any panel that contains the directed edge anchor → anchor + strut vector
   /// and satisfies the boundary rule on its corners other than that edge's ends and on its

@@ -657,33 +657,53 @@ private:
     return c;
   }
 
+  // The inner nodes from chain node `first` on (0 when it is not inner).
+  int innerFrom(int first) const {
+    int n = 0;
+    while (chain_[first + n].inner) ++n;
+    return n;
+  }
+
+  // The placements of strut s anchored at chain node `first` that complete the fill: they take
+  // the r <= 2 inner nodes left from `first` on as their closure tail, so their last corner is
+  // chain node first + 1 and, for r = 2, their corner 2 the segment's end (PanelTable lists
+  // placements by their last corner). f(i) for each, in placement order, until one returns true;
+  // returns whether one did.
+  template <class F>
+  bool forEachCompleting(Strut s, int first, F&& f) const {
+    const int left = innerFrom(first);
+    if (left < 1 || left > 2) return false;
+    const GVec3& anchor = chain_[first].p;
+    const std::vector<Placement>& places = PanelTable::instance().placements(s);
+    for (int i : PanelTable::instance().placementsEndingAt(s, chain_[first + 1].p - anchor)) {
+      const Placement& pl = places[i];
+      if (left == 2 && !(pl.corners == 4 && anchor + pl.offset[2] == chain_[first + 2].p)) continue;
+      if (f(i)) return true;
+    }
+    return false;
+  }
+
   // The last level (depth maxDepth − 1) keeps only the panels that complete the fill: every
-  // other candidate's bound is +inf (the depth rule), so it could only end the level. A panel
-  // that completes it takes the r <= 2 inner nodes left as its closure tail, so its last corner
-  // is chain node k + 1 (and, for r = 2, corner 2 the segment's end): PanelTable lists those by
-  // their last corner, and only they are judged (anchor filters, then `consider`). The rest are
-  // a cut of the bound, counted without being built or listed (docs/engine.md, "Exact fills").
+  // other candidate's bound is +inf (the depth rule), so it could only end the level. Only they
+  // are judged (anchor filters, then `consider`); the rest are a cut of the bound, counted
+  // without being built or listed (docs/engine.md, "Exact fills").
   template <class Consider>
   void prepareLast(int depth, int k, const Level& lv, Consider&& consider) {
     const std::vector<Placement>& places = *lv.places;
     const GVec3& u = chain_[k].p;
-    int left = 0;  // inner nodes still to cover
-    while (chain_[k + left].inner) ++left;
     long count = 0;
-    if (left <= 2)
-      for (int i : PanelTable::instance().placementsEndingAt(Strut::fromId(lv.strut), chain_[k + 1].p - u)) {
-        const Placement& pl = places[i];
-        if (left == 2 && !(pl.corners == 4 && u + pl.offset[2] == chain_[k + 2].p)) continue;
-        ++count;
-        std::array<double, 4> g;
-        const PruneReason r = cache_.placementVerdict(u, lv.strut, i, opt_, &g);
-        if (r == PruneReason::None) {
-          consider(i, g);
-        } else {
-          ++result_.candidates;
-          emit(depth, lv.strut, placed(places, i, u), NAN, NAN, r);
-        }
+    forEachCompleting(Strut::fromId(lv.strut), k, [&](int i) {
+      ++count;
+      std::array<double, 4> g;
+      const PruneReason r = cache_.placementVerdict(u, lv.strut, i, opt_, g);
+      if (r == PruneReason::None) {
+        consider(i, g);
+      } else {
+        ++result_.candidates;
+        emit(depth, lv.strut, placed(places, i, u), NAN, NAN, r);
       }
+      return false;
+    });
     const long rest = (long)places.size() - count;
     result_.candidates += rest;
     cut(CutReason::Bound, PruneReason::Bound, rest);
@@ -691,21 +711,15 @@ private:
 
   // Whether, after candidate c of the level before the last (which does not complete the fill),
   // one more panel can complete it: some panel of P must close the r <= 2 inner nodes c leaves,
-  // on the strut from c's last new corner into the first of them (prepareLast). Exact: when no
-  // such panel exists, no fill through c completes within maxDepth.
+  // on the strut from c's last new corner into the first of them (forEachCompleting). Exact:
+  // when no such panel exists, no fill through c completes within maxDepth.
   bool lastPanelCanFollow(const Candidate& c, int k) const {
     const int first = k + c.closure;  // the first chain node c leaves uncovered
     if (!chain_[first].inner) return true;  // c completes the fill
-    int left = 0;
-    while (chain_[first + left].inner) ++left;
-    if (left > 2) return true;  // the depth rule (a bound of +inf) ends the level
-    const GVec3& anchor = chain_[first].p;
-    const auto s = Lattice::instance().strutFor(c.positions[c.lastNew()] - anchor);
+    if (innerFrom(first) > 2) return true;  // the depth rule (a bound of +inf) ends the level
+    const auto s = Lattice::instance().strutFor(c.positions[c.lastNew()] - chain_[first].p);
     ZOME_ASSERT(s.has_value(), "a candidate's edge is not a strut");
-    const std::vector<Placement>& places = PanelTable::instance().placements(*s);
-    for (int i : PanelTable::instance().placementsEndingAt(*s, chain_[first + 1].p - anchor))
-      if (left == 1 || (places[i].corners == 4 && anchor + places[i].offset[2] == chain_[first + 2].p)) return true;
-    return false;
+    return forEachCompleting(*s, first, [](int) { return true; });
   }
 
   // The candidates of the level at `depth` on the active strut into chain node k, with the

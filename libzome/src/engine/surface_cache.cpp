@@ -368,13 +368,9 @@ PruneReason SurfaceCache::anchorVerdict(const GVec3& anchor, const Placement& pl
 }
 
 PruneReason SurfaceCache::placementVerdict(const GVec3& anchor, int strut, int placement, const GrowOptions& opt,
-                                           std::array<double, 4>* fields) {
+                                           std::array<double, 4>& fields) {
   const Placement& pl = PanelTable::instance().placements(Strut::fromId(strut))[placement];
-  std::array<double, 4> g;
-  const PruneReason r =
-      anchorVerdict(anchor, pl, at(anchor).normal, std::cos(opt.maxTiltDeg * kDegToRad), opt, g);
-  if (fields) *fields = g;
-  return r;
+  return anchorVerdict(anchor, pl, at(anchor).normal, std::cos(opt.maxTiltDeg * kDegToRad), opt, fields);
 }
 
 const SurfaceCache::Admissible& SurfaceCache::admissible(const GVec3& anchor, int strut, const GrowOptions& opt) {
