@@ -168,7 +168,7 @@ TEST(ResumeCli, AStopInTheThirdGrowthIsResumedThere) {
   // stops the third one only: its checkpoint is FILE.growth2. The first face count among a few
   // where the third growth is the longest (the build's floating point decides which).
   const std::string kNefertiti = "nefertiti_disk.off";
-  for (const int n : {60, 70, 80, 90, 100, 110, 120, 130, 140, 150, 160, 170, 180}) {
+  for (const int n : {55, 60, 65, 70, 80, 90, 100, 110, 120, 130, 140, 150, 160, 170, 180, 230}) {
     const std::string faces = "--faces " + std::to_string(n) + " --tries 1 --faces-tolerance 0.01";
     const Outcome full = uninterrupted(kNefertiti, faces, "third");
     if (!full.report.contains("facesCorrection")) continue;  // the first growth landed within 1 %

@@ -77,6 +77,12 @@ struct GrowOptions {
   /// only if it is within this distance of S (in b0), i.e. the model may overhang the rim by this
   /// much. 0 forbids any node past the rim. Default 0.35.
   double rimOverhang = 0.35;
+  /// The one-sheet rule: seen along the surface normal, a new panel may lap over or under a
+  /// neighbouring panel by at most this depth (in b0) before it counts as a second sheet. The
+  /// paper has no such rule (its fills may grow "underneath" neighbours); a small lap lets two
+  /// fronts that meet close the gap between them. Default 0.2 (0.02 until 2026-12-24; with 0.2
+  /// the holes fell by 16 % over 84 one-try runs: docs/engine.md, "One sheet over S"). 0..1.
+  double overlapMargin = 0.2;
   /// Deadlock repairs allowed in one run, >= 0. Default 40.
   int maxRepairs = 40;
   /// Largest deletion radius multiplier (× the longest strut) at one place, >= 1. Default 3.

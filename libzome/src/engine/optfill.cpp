@@ -987,8 +987,9 @@ private:
   // grow "underneath" neighbouring parts of Z without intersecting them, §3.6). Neighbours farther
   // than the band the boundary rule allows (2 · maxNodeDistance) along n, or whose surface normal
   // faces away from n (the other side of a thin part of S), are a different part of S and are
-  // skipped. This is a test against the surface, in doubles, like the cost; a margin of b0/50
-  // lets panels that share an edge or a node touch. Returns the first panel overlapped (index
+  // skipped. This is a test against the surface, in doubles, like the cost. A lap no deeper than
+  // overlapMargin · b0 is not a second sheet: panels that share an edge or a node touch, and two
+  // fronts that meet may close the gap between them. Returns the first panel overlapped (index
   // into nbPanels, or nbPanels.size() + index into fill_), -1 for none.
   int overlappedPanel(const Candidate& c, const Eigen::Vector3d& n) const {
     const Eigen::Vector3d e1 = n.unitOrthogonal(), e2 = n.cross(e1);
@@ -1002,7 +1003,7 @@ private:
     }
     const double reach = 2 * opt_.maxNodeDistance * cx_.b0Lattice;
     const Eigen::AlignedBox3d near(box.min().array() - reach, box.max().array() + reach);
-    const double margin = 0.02 * cx_.b0Lattice;
+    const double margin = opt_.overlapMargin * cx_.b0Lattice;
     const Eigen::Vector3d centre = box.center();
     auto test = [&](const std::array<Eigen::Vector3d, 4>& p, int np) {
       Footprint b;

@@ -97,6 +97,10 @@ const Row kRows[] = {
      "boundary rule: largest distance of a point of a panel's 4-per-edge grid to the surface", nullptr, true},
     {ZOME_GROW(rimOverhang), K::Double, 0, kInf, false, nullptr, "b0",
      "boundary rule: how far the model may overhang the rim of the surface", nullptr, true},
+    {ZOME_GROW(overlapMargin), K::Double, 0, 1, false, nullptr, "b0",
+     "one-sheet rule: how deep a new panel may lap over or under a neighbouring panel (seen along the surface "
+     "normal)",
+     nullptr, true},
     {ZOME_GROW(maxRepairs), K::Int, 0, kInf, false, nullptr, "repairs", "deadlock repairs allowed in one run", nullptr,
      true},
     {ZOME_GROW(maxRepairLevel), K::Int, 1, kInf, false, nullptr, "x longest strut",
