@@ -38,6 +38,17 @@ double seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// The segments of the front of g, each once, in front order, with the front node that gave it.
+std::vector<std::pair<int, std::vector<int>>> distinctSegments(Grower& g) {
+  std::vector<std::pair<int, std::vector<int>>> out;
+  std::set<std::vector<int>> seen;
+  for (int v : g.state().frontLoop()) {
+    std::vector<int> seg = g.segmentFor(v);
+    if (seen.insert(seg).second) out.emplace_back(v, std::move(seg));
+  }
+  return out;
+}
+
 // Grows `steps` steps on a real surface at a coarse scale, then compares optFill with the
 // exhaustive enumeration on every front segment of at most `maxInner` inner nodes.
 void compareWithExhaustive(const std::string& name, double faces, int steps, int maxInner, int maxDepth,
@@ -61,10 +72,8 @@ void compareWithExhaustive(const std::string& name, double faces, int steps, int
   int compared = 0, found = 0;
   long bbCandidates = 0, allCandidates = 0;
   double bbSeconds = 0, allSeconds = 0;
-  std::set<std::vector<int>> seen;
-  for (int v : g.state().frontLoop()) {
-    const std::vector<int> seg = g.segmentFor(v);
-    if ((int)seg.size() - 2 > maxInner || !seen.insert(seg).second || compared >= wantCompared) continue;
+  for (const auto& [v, seg] : distinctSegments(g)) {
+    if ((int)seg.size() - 2 > maxInner || compared >= wantCompared) continue;
     auto t0 = std::chrono::steady_clock::now();
     const FillResult bb = optFill(g.state(), seg, cache, o);
     bbSeconds += seconds(t0);
@@ -129,10 +138,7 @@ TEST(OptFillBudget, TheFirstFillBudgetStopsOnlyASearchThatHasFoundNothing) {
   full.firstFillBudget = full.fillBudget;
   tight.firstFillBudget = 20;  // below the table's minimum, so that a coarse growth has such fills
   int same = 0, stopped = 0, lost = 0;
-  std::set<std::vector<int>> seen;
-  for (int v : g.state().frontLoop()) {
-    const std::vector<int> seg = g.segmentFor(v);
-    if (!seen.insert(seg).second) continue;
+  for (const auto& [v, seg] : distinctSegments(g)) {
     const FillResult a = optFill(g.state(), seg, cache, full);
     const FillResult b = optFill(g.state(), seg, cache, tight);
     if (!b.budgetExhausted) {
@@ -254,10 +260,7 @@ TEST(OptFillDecisions, ThePointyPenaltyChangesTheWinnerOnACurvedPatch) {
   GrowOptions o = c.o;
   o.maxDepth = 3;
   int changed = 0, segments = 0;
-  std::set<std::vector<int>> seen;
-  for (int v : c.g.state().frontLoop()) {
-    const std::vector<int> seg = c.g.segmentFor(v);
-    if (!seen.insert(seg).second) continue;
+  for (const auto& [v, seg] : distinctSegments(c.g)) {
     Completions all;
     const FillResult ex = optFillExhaustive(c.g.state(), seg, c.cache, o, &all);
     if (!ex.found || ex.budgetExhausted) continue;
@@ -296,10 +299,7 @@ TEST(OptFillDecisions, TheLeastPointyPenaltySkipsCandidatesAndKeepsTheOptimum) {
   GrowOptions o = c.o;
   o.maxDepth = 3;  // the exhaustive search of depth 4 exceeds its budget on most segments here
   int segments = 0, skipped = 0;
-  std::set<std::vector<int>> seen;
-  for (int v : c.g.state().frontLoop()) {
-    const std::vector<int> seg = c.g.segmentFor(v);
-    if (!seen.insert(seg).second) continue;
+  for (const auto& [v, seg] : distinctSegments(c.g)) {
     const FillResult ex = optFillExhaustive(c.g.state(), seg, c.cache, o);
     if (ex.budgetExhausted) continue;
     Recorder rec;
@@ -365,10 +365,7 @@ TEST(OptFillDecisions, TheLastPanelRulesPruneOnlyCandidatesNoCompleteFillPassesT
   o.maxDepth = 3;  // the exhaustive search of depth 4 exceeds its budget on most segments here
   int segments = 0;
   long beforeLast = 0, listedAtLast = 0, lastLevels = 0, boundCut = 0;
-  std::set<std::vector<int>> seen;
-  for (int v : c.g.state().frontLoop()) {
-    const std::vector<int> seg = c.g.segmentFor(v);
-    if (!seen.insert(seg).second) continue;
+  for (const auto& [v, seg] : distinctSegments(c.g)) {
     Recorder all;
     const FillResult ex = optFillExhaustive(c.g.state(), seg, c.cache, o, &all);
     if (ex.budgetExhausted) continue;

@@ -648,7 +648,7 @@ private:
     }
   }
 
-  // Placement i of a level anchored at `anchor`, as a candidate (for the traces).
+  // Placement i of a level anchored at `anchor`, as a candidate (its closure not yet known).
   static Candidate placed(const std::vector<Placement>& places, int i, const GVec3& anchor) {
     Candidate c;
     c.placement = i;
@@ -741,12 +741,8 @@ private:
     requests.clear();
     const bool beforeLast = !cx_.exhaustive && depth >= 1 && depth + 2 == opt_.maxDepth;
     auto consider = [&](int i, const std::array<double, 4>& g) {
-      const Placement& pl = places[i];
-      Candidate c;
-      c.placement = i;
-      c.corners = pl.corners;
+      Candidate c = placed(places, i, u.p);
       const int m = c.corners;
-      for (int j = 0; j < m; ++j) c.positions[j] = u.p + pl.offset[j];
       int b = 0;
       while (b + 1 <= m - 2 && k + b + 1 < (int)chain_.size() && chain_[k + b].inner &&
              c.positions[m - 1 - b] == chain_[k + b + 1].p)
