@@ -27,6 +27,7 @@ GrowOptions narrow() {
   o.maxBranching = 1;
   o.alpha = 0.5;  // the fixtures below were chosen under this energy (the default was 0.5 until 2026-12-24)
   o.overlapMargin = 0.02;  // and this one-sheet rule (the default was 0.02 until 2026-12-24)
+  o.maxTiltInteriorDeg = o.maxTiltDeg;  // and one tilt bound everywhere (75 inside until 2026-12-24)
   return o;
 }
 

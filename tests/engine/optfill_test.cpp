@@ -52,7 +52,7 @@ std::vector<std::pair<int, std::vector<int>>> distinctSegments(Grower& g) {
 // Grows `steps` steps on a real surface at a coarse scale, then compares optFill with the
 // exhaustive enumeration on every front segment of at most `maxInner` inner nodes.
 void compareWithExhaustive(const std::string& name, double faces, int steps, int maxInner, int maxDepth,
-                           int wantCompared) {
+                           int wantCompared, bool oneTiltBound = false) {
   const TriMesh input = readSurface(meshPath(name));
   RationalizeOptions ro;
   ro.faces = faces;
@@ -63,6 +63,9 @@ void compareWithExhaustive(const std::string& name, double faces, int steps, int
   o.start = session.startPoint();
   o.maxDepth = maxDepth;
   o.alpha = 0.5;  // the energy these fronts were chosen under, in both builds (the default until 2026-12-24)
+  // One tilt bound everywhere (75° inside too until 2026-12-24) where 85° inside admits so many
+  // panels per level that the exhaustive search of the front's segments passes its cap.
+  if (oneTiltBound) o.maxTiltInteriorDeg = o.maxTiltDeg;
   Grower g(session.surface(), o);
   for (int i = 0; i < steps; ++i) ASSERT_TRUE(g.step());
   CostOptions co;
@@ -105,7 +108,7 @@ void compareWithExhaustive(const std::string& name, double faces, int steps, int
 }
 
 TEST(OptFillExact, BranchAndBoundFindsTheExhaustiveOptimumOnNefertiti) {
-  compareWithExhaustive("nefertiti_disk.off", 60, 12, 2, 5, 3);
+  compareWithExhaustive("nefertiti_disk.off", 60, 12, 2, 5, 3, /*oneTiltBound=*/true);
 }
 
 TEST(OptFillExact, BranchAndBoundFindsTheExhaustiveOptimumOnSuzanne) {
@@ -136,7 +139,8 @@ TEST(OptFillBudget, TheFirstFillBudgetStopsOnlyASearchThatHasFoundNothing) {
   SurfaceCache cache(session.surface(), g.transform(), o.b0World, co);
   GrowOptions full = o, tight = o;
   full.firstFillBudget = full.fillBudget;
-  tight.firstFillBudget = 20;  // below the table's minimum, so that a coarse growth has such fills
+  const long limit = 10;  // below the table's minimum, so that a coarse growth has such fills
+  tight.firstFillBudget = limit;
   int same = 0, stopped = 0, lost = 0;
   for (const auto& [v, seg] : distinctSegments(g)) {
     const FillResult a = optFill(g.state(), seg, cache, full);
@@ -150,8 +154,8 @@ TEST(OptFillBudget, TheFirstFillBudgetStopsOnlyASearchThatHasFoundNothing) {
       EXPECT_EQ(panelSet(b), panelSet(a)) << "segment at node " << v;
     } else {
       ++stopped;
-      EXPECT_GT(b.examined, 20) << "segment at node " << v;
-      EXPECT_LE(b.examined, 4 * 21) << "segment at node " << v;
+      EXPECT_GT(b.examined, limit) << "segment at node " << v;
+      EXPECT_LE(b.examined, 4 * (limit + 1)) << "segment at node " << v;
       EXPECT_LE(b.examined, a.examined) << "segment at node " << v;
       if (a.found && !b.found) ++lost;  // its first fill lies beyond the limit
     }

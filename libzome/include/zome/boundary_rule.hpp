@@ -31,6 +31,13 @@ constexpr int kPanelGridSamples = 4;
 /// of S. (Its finer grid: SurfaceCache::gridAdmissible.)
 bool panelAdmissible(const PanelFit& fit, const GrowOptions& options);
 
+/// The tilt bound (degrees) for panels placed at an active node with projection `anchor`:
+/// maxTiltInteriorDeg where the model may not end (farther than kInteriorRimDistance · b0 from
+/// ∂S along S), maxTiltDeg within that band, or where the surface cannot tell its rim distance.
+/// The band is the one where a failed fill is the model's end (Grower::atModelEnd): there a
+/// steep panel buys little, and beside the rim it is where coverage is lost.
+double tiltBoundDeg(const SurfacePoint& anchor, const GrowOptions& options);
+
 /// A world distance beyond every limit above (nodes, rim overhang, panel samples, panel grid),
 /// with a margin: a point farther from S is refused by each of them whatever its projection, so
 /// the engine projects with SurfaceQuery::projectWithin(x, projectionLimit(options)).

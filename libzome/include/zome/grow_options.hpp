@@ -59,6 +59,12 @@ struct GrowOptions {
   /// active node is not tried. (0, 180]. Default 75 (50 halves the cost evaluations but loses
   /// coverage on steep parts, e.g. 77 % instead of 100 % on three_peaks_disk at 60 faces).
   double maxTiltDeg = 75.0;
+  /// The tilt bound where the model may not end: at an active node farther than
+  /// kInteriorRimDistance (2 b0) from the rim along S, where a failed fill is a deadlock, not the
+  /// model's end (docs/engine.md, "The tilt bound inside"). (0, 180]. Default 85: against 75
+  /// everywhere, holes -18 % over 84 one-try runs and -24 % over 56 two-try runs; 85 everywhere
+  /// lost more coverage.
+  double maxTiltInteriorDeg = 85.0;
   /// Boundary rule: a new node is admissible only if its distance to S is at most this (in b0).
   /// Default 0.6 (0.75 leaves the model rougher, 0.5 and less leave more holes on rough S).
   double maxNodeDistance = 0.6;

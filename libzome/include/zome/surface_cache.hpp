@@ -162,7 +162,7 @@ private:
   StableHashMap<Key, PanelFit, KeyHash> costs_;
   StableHashMap<Key, Admissible, KeyHash> admissible_;
   StableHashMap<Key, double, KeyHash> edgeBounds_;
-  std::vector<std::array<double, 5>> filters_;  // filter parameters of each admissible_ slice
+  std::vector<std::array<double, 6>> filters_;  // filter parameters of each admissible_ slice
   long projections_ = 0, costEvaluations_ = 0;
   bool halfSpace_ = false;
   // Guards the maps and counters while concurrent_ (both kinds of map keep references to their

@@ -1,6 +1,7 @@
 #include "zome/boundary_rule.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "zome/grow_options.hpp"
 
@@ -14,6 +15,11 @@ PruneReason nodeVerdict(const SurfacePoint& sp, const GrowOptions& o, bool rimAl
 
 bool panelAdmissible(const PanelFit& fit, const GrowOptions& o) {
   return fit.maxDistance <= o.maxPanelDistance * o.b0World;
+}
+
+double tiltBoundDeg(const SurfacePoint& anchor, const GrowOptions& o) {
+  const bool inside = std::isfinite(anchor.rimDistance) && anchor.rimDistance > kInteriorRimDistance * o.b0World;
+  return inside ? o.maxTiltInteriorDeg : o.maxTiltDeg;
 }
 
 double projectionLimit(const GrowOptions& o) {

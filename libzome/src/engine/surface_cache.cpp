@@ -322,10 +322,10 @@ void SurfaceCache::prefetchCosts(const std::vector<CostRequest>& requests) {
 
 int SurfaceCache::filterSlice(const GrowOptions& opt) {
   // The verdicts depend on the filter parameters too (callers may pass other options): one cache
-  // slice per distinct (maxTiltDeg, maxNodeDistance, rimOverhang, maxPanelDistance,
-  // maxPanelGridDistance).
-  const std::array<double, 5> filter{opt.maxTiltDeg, opt.maxNodeDistance, opt.rimOverhang, opt.maxPanelDistance,
-                                     opt.maxPanelGridDistance};
+  // slice per distinct (maxTiltDeg, maxTiltInteriorDeg, maxNodeDistance, rimOverhang,
+  // maxPanelDistance, maxPanelGridDistance).
+  const std::array<double, 6> filter{opt.maxTiltDeg,       opt.maxTiltInteriorDeg, opt.maxNodeDistance,
+                                     opt.rimOverhang,      opt.maxPanelDistance,   opt.maxPanelGridDistance};
   {
     const auto lock = readLock(mutex_, concurrent_);
     const auto it = std::find(filters_.begin(), filters_.end(), filter);
@@ -370,7 +370,8 @@ PruneReason SurfaceCache::anchorVerdict(const GVec3& anchor, const Placement& pl
 PruneReason SurfaceCache::placementVerdict(const GVec3& anchor, int strut, int placement, const GrowOptions& opt,
                                            std::array<double, 4>& fields) {
   const Placement& pl = PanelTable::instance().placements(Strut::fromId(strut))[placement];
-  return anchorVerdict(anchor, pl, at(anchor).normal, std::cos(opt.maxTiltDeg * kDegToRad), opt, fields);
+  const SurfacePoint& sp = at(anchor);
+  return anchorVerdict(anchor, pl, sp.normal, std::cos(tiltBoundDeg(sp, opt) * kDegToRad), opt, fields);
 }
 
 const SurfaceCache::Admissible& SurfaceCache::admissible(const GVec3& anchor, int strut, const GrowOptions& opt) {
@@ -381,8 +382,9 @@ const SurfaceCache::Admissible& SurfaceCache::admissible(const GVec3& anchor, in
   }
   const std::vector<Placement>& places = PanelTable::instance().placements(Strut::fromId(strut));
   prefetchPlacementCorners(anchor, places, /*withAnchor=*/true);
-  const Eigen::Vector3d nu = at(anchor).normal;
-  const double cosTilt = std::cos(opt.maxTiltDeg * kDegToRad);
+  const SurfacePoint& sp = at(anchor);
+  const Eigen::Vector3d nu = sp.normal;
+  const double cosTilt = std::cos(tiltBoundDeg(sp, opt) * kDegToRad);
   Admissible a;
   for (int i = 0; i < (int)places.size(); ++i) {
     std::array<double, 4> g;
