@@ -30,7 +30,7 @@ SurfacePoint withRimDistance(double d) {
 
 }  // namespace
 
-TEST(TiltBound, TheInteriorBoundHoldsOnlyFartherThanTheModelEndBand) {
+TEST(TiltBound, TheInteriorBoundHoldsOnlyOutsideTheRimBand) {
   GrowOptions o;
   o.b0World = 2.0;  // the band is 4 world units wide
   o.maxTiltDeg = 70;
@@ -43,6 +43,12 @@ TEST(TiltBound, TheInteriorBoundHoldsOnlyFartherThanTheModelEndBand) {
   // Grower::atModelEnd takes it), so the rim's bound.
   EXPECT_EQ(tiltBoundDeg(withRimDistance(std::numeric_limits<double>::infinity()), o), 70);
   EXPECT_EQ(tiltBoundDeg(withRimDistance(std::numeric_limits<double>::quiet_NaN()), o), 70);
+  // On ∂S (beside or past the rim) whatever distance the surface reports.
+  SurfacePoint onRim = withRimDistance(100.0);
+  onRim.onBoundary = true;
+  EXPECT_TRUE(inRimBand(onRim, o));
+  EXPECT_EQ(tiltBoundDeg(onRim, o), 70);
+  EXPECT_FALSE(inRimBand(withRimDistance(100.0), o));
   // The defaults: steeper panels inside than at the rim.
   EXPECT_GT(GrowOptions{}.maxTiltInteriorDeg, GrowOptions{}.maxTiltDeg);
 }

@@ -31,11 +31,15 @@ constexpr int kPanelGridSamples = 4;
 /// of S. (Its finer grid: SurfaceCache::gridAdmissible.)
 bool panelAdmissible(const PanelFit& fit, const GrowOptions& options);
 
+/// Is π = `sp` in the band where the model may end: on ∂S or within kInteriorRimDistance · b0 of
+/// it along S, or on a surface that cannot tell its rim distance (then every place may be)? A
+/// failed fill there is the model's end, elsewhere a deadlock (Grower::atModelEnd, which adds
+/// the mirror plane of symmetry mode).
+bool inRimBand(const SurfacePoint& sp, const GrowOptions& options);
+
 /// The tilt bound (degrees) for panels placed at an active node with projection `anchor`:
-/// maxTiltInteriorDeg where the model may not end (farther than kInteriorRimDistance · b0 from
-/// ∂S along S), maxTiltDeg within that band, or where the surface cannot tell its rim distance.
-/// The band is the one where a failed fill is the model's end (Grower::atModelEnd): there a
-/// steep panel buys little, and beside the rim it is where coverage is lost.
+/// maxTiltDeg in the rim band, maxTiltInteriorDeg farther inside, where a fill must not fail
+/// (85° everywhere lost more coverage than 85° inside only: docs/engine.md, "The tilt bound inside").
 double tiltBoundDeg(const SurfacePoint& anchor, const GrowOptions& options);
 
 /// A world distance beyond every limit above (nodes, rim overhang, panel samples, panel grid),

@@ -17,9 +17,12 @@ bool panelAdmissible(const PanelFit& fit, const GrowOptions& o) {
   return fit.maxDistance <= o.maxPanelDistance * o.b0World;
 }
 
+bool inRimBand(const SurfacePoint& sp, const GrowOptions& o) {
+  return sp.onBoundary || !std::isfinite(sp.rimDistance) || sp.rimDistance <= kInteriorRimDistance * o.b0World;
+}
+
 double tiltBoundDeg(const SurfacePoint& anchor, const GrowOptions& o) {
-  const bool inside = std::isfinite(anchor.rimDistance) && anchor.rimDistance > kInteriorRimDistance * o.b0World;
-  return inside ? o.maxTiltInteriorDeg : o.maxTiltDeg;
+  return inRimBand(anchor, o) ? o.maxTiltDeg : o.maxTiltInteriorDeg;
 }
 
 double projectionLimit(const GrowOptions& o) {

@@ -390,9 +390,7 @@ bool Grower::atModelEnd(const std::vector<int>& inner) {
   // everywhere: hundreds of placements point every way) makes it the end: it is a deadlock.
   const double reach = kInteriorRimDistance * options_.b0World;
   for (int v : inner) {
-    const SurfacePoint& sp = cache_->at(Z_.position(v));
-    if (sp.onBoundary || sp.rimDistance <= reach) return true;
-    if (!std::isfinite(sp.rimDistance)) return true;  // a surface that cannot tell: every failure may be its end
+    if (inRimBand(cache_->at(Z_.position(v)), options_)) return true;
     if (options_.symmetric && std::abs(Z_.position(v).x.toDouble()) * transform_.scale <= reach) return true;
   }
   return false;
