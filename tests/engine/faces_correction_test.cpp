@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -220,6 +222,49 @@ TEST(FacesCorrection, NothingIsGrownAgainWithinTheTolerance) {
   EXPECT_FALSE(wide.report.contains("facesCorrection"));
   EXPECT_FALSE(wide.model.extra.contains("facesCorrection"));
   EXPECT_TRUE(sameModel(off, wide));
+}
+
+// Of the tries of one growth, one whose count is on target is kept over a better-scored one that
+// misses, unless its score is more than kOnTargetScoreSlack lower: the run then needs no second
+// growth. Checked on the report's tries at two small counts (in the release build: the
+// hemisphere at 100 faces, 99 faces at score 0.9811 against 111 at 0.9816, kept; the cow head
+// at 60, 54 at 0.804 against 49 at 0.853, not kept). The rule is asserted wherever the figures
+// fall, and a try on target must have been kept over a better score at least once.
+TEST(FacesCorrection, ATryOnTargetIsKeptOverAHardlyBetterTryThatMisses) {
+  const std::pair<const char*, double> cases[] = {{"hemisphere_disk.obj", 100}, {"cow_head_disk.obj", 60}};
+  int decided = 0;
+  for (const auto& [name, faces] : cases) {
+    const TriMesh disk = readDisk(name);
+    RationalizeOptions o;
+    o.faces = faces;
+    o.tries = 2;
+    o.facesTolerance = 0.1;
+    const RationalizeResult r = rationalize(disk, o);
+    // The report's tries are the first growth's when it was kept, which is what is checked here.
+    if (r.facesCorrection.has_value() && r.facesCorrection->kept != 0) continue;
+    const nlohmann::json& tries = r.report["tries"];
+    ASSERT_EQ(tries.size(), 2u) << name;
+    std::vector<TryRank> ranks;
+    for (const auto& t : tries) {
+      const long n = t["faces"].get<long>();
+      EXPECT_EQ(t["onTarget"].get<bool>(), std::abs(n - faces) <= 0.1 * faces) << name;
+      ranks.push_back({true, t["onTarget"].get<bool>(), t["score"].get<double>()});
+    }
+    EXPECT_EQ(r.chosenTry, bestTry(ranks)) << name;
+    const TryRank& kept = ranks[r.chosenTry];
+    const TryRank& other = ranks[1 - r.chosenTry];
+    if (kept.onTarget && !other.onTarget && other.score > kept.score) {
+      ++decided;
+      EXPECT_GE(kept.score, other.score - kOnTargetScoreSlack) << name;
+      // The count was on target: no second growth.
+      EXPECT_FALSE(r.facesCorrection.has_value()) << name;
+      EXPECT_EQ(facesOf(r), tries[r.chosenTry]["faces"].get<long>()) << name;
+      // Without the tolerance the score alone chooses: the other try.
+      o.facesTolerance = 0;
+      EXPECT_EQ(rationalize(disk, o).chosenTry, 1 - r.chosenTry) << name;
+    }
+  }
+  EXPECT_GE(decided, 1) << "no case kept a try on target over a better score";
 }
 
 TEST(FacesCorrection, OnlyAFinishedGrowthChosenByFacesIsGrownAgain) {

@@ -85,6 +85,24 @@ TEST(TryScore, HolesCostLessThanCoverageButBreakATie) {
   EXPECT_DOUBLE_EQ(tryScore(a), a.coverage - 0.25 * a.meanDistance);
 }
 
+TEST(TryRank, ATryOnTargetIsKeptUnlessItCoversVisiblyLess) {
+  const double slack = kOnTargetScoreSlack;
+  // On target and at most the slack below the best: kept over the better-scored try that misses.
+  EXPECT_EQ(bestTry({{true, false, 0.95}, {true, true, 0.95 - slack / 2}}), 1);
+  EXPECT_EQ(bestTry({{true, true, 0.95 - slack}, {true, false, 0.95}}), 0);
+  // Farther below (more than the slack: half a percent of coverage): the score decides.
+  EXPECT_EQ(bestTry({{true, false, 0.95}, {true, true, 0.95 - 2 * slack}}), 0);
+  // Of several on target within the slack, the best-scored; the earlier on a tie.
+  EXPECT_EQ(bestTry({{true, true, 0.944}, {true, false, 0.95}, {true, true, 0.946}}), 2);
+  EXPECT_EQ(bestTry({{true, true, 0.946}, {true, true, 0.946}}), 0);
+  // Without a try on target: the best score, whatever the order.
+  EXPECT_EQ(bestTry({{true, false, 0.90}, {true, false, 0.91}}), 1);
+  // A try that failed is never chosen, even on target; none grown: -1.
+  EXPECT_EQ(bestTry({{false, true, 0.99}, {true, false, 0.5}}), 1);
+  EXPECT_EQ(bestTry({{false, false, 0.0}}), -1);
+  EXPECT_EQ(bestTry({}), -1);
+}
+
 INSTANTIATE_TEST_SUITE_P(SharedMeshes, DiskSurfaces,
                          ::testing::Values("bunny_head_disk.obj", "cow_head_disk.obj", "hemisphere_disk.obj",
                                            "lion_head_disk.off", "nefertiti_disk.off", "suzanne_face_disk.obj",

@@ -9,9 +9,10 @@
 /// count does: the model is grown again at a corrected b0, at most kMaxFacesGrowths growths in
 /// all, until a count is within the tolerance, and the model whose count is closest to N is kept
 /// (the earlier on a tie; never one that did not finish). The later growths are one try under the
-/// orientation that won the first (its count is what was measured). Each model is the one
-/// `--scale b0` grows at its b0 (with `--tries 1 --orientation K` for the later ones); all are
-/// deterministic, so the choice does not depend on `--threads`.
+/// orientation that won the first (its count is what was measured); of the first growth's tries,
+/// one on target is preferred (bestTry, rationalize.hpp). Each model is the one `--scale b0
+/// --tries 1 --orientation K` grows, K its orientation; all are deterministic, so the choice
+/// does not depend on `--threads`.
 #include <optional>
 #include <string>
 #include <vector>
@@ -71,6 +72,11 @@ struct FacesCorrection {
   /// were before the third growth; "growths" lists them all, "kept" names one ("first", …).
   nlohmann::json toJson(bool withTime) const;
 };
+
+/// True when a model of `faces` panels is on target: the scale is chosen by `faces` (N), the
+/// tolerance is on, and |faces − N| <= facesTolerance · N. A growth with such a model is not
+/// grown again, and of the tries of one growth those on target are preferred (session.hpp).
+bool facesWithinTolerance(const RationalizeOptions& options, long faces);
 
 /// The record of a run's first growth (`first`, a run with `options`).
 FacesCorrection startFacesCorrection(const RationalizeOptions& options, const RationalizeResult& first);

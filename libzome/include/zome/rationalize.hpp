@@ -6,6 +6,7 @@
 #include <atomic>
 #include <functional>
 #include <optional>
+#include <vector>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -131,5 +132,23 @@ Eigen::Matrix3d tryRotation(int k);
 /// How a try is ranked: coverage − 0.25 · mean distance (in b0) − 0.05 · the share of its nodes
 /// finished in the interior (holes: GrowStats::finishedInterior over the model's nodes).
 double tryScore(const ErrorMetrics& metrics, double interiorShare = 0);
+
+/// What the tries of one growth are chosen by.
+struct TryRank {
+  bool grown = true;      ///< false: the try failed (no panel fits at its start); never chosen
+  bool onTarget = false;  ///< its count is within the faces tolerance (facesWithinTolerance)
+  double score = 0;       ///< tryScore
+};
+/// Of a try on target, how much lower its score may be than the best try's (half a percent of
+/// coverage, or 0.02 b0 of mean distance) and still be kept over it. Measured over the 56
+/// two-try runs of the benchmark: the 10 tries on target kept over a better score were within
+/// 0.004 of it; the next (lion head at 1500 faces) was 0.008 below, with 0.6 % less coverage.
+constexpr double kOnTargetScoreSlack = 0.005;
+/// The try to keep, or -1 when none grew: the best-scored of the tries on target whose score is
+/// within kOnTargetScoreSlack of the best score, else the best-scored try (the earlier on a tie).
+/// A try that misses the count is grown again at another b0, and the count, chaotic in b0, may
+/// miss again; a try that covers visibly less is not worth the count. Without `faces` (or with
+/// tolerance 0) no try is on target and the score alone decides.
+int bestTry(const std::vector<TryRank>& tries);
 
 }  // namespace zome

@@ -111,6 +111,12 @@ nlohmann::json FacesCorrection::toJson(bool withTime) const {
   return j;
 }
 
+bool facesWithinTolerance(const RationalizeOptions& o, long faces) {
+  if (!o.scaleFromFaces() || !(o.facesTolerance > 0)) return false;
+  const double n = o.targetFaces();
+  return std::abs(faces - n) <= o.facesTolerance * n;
+}
+
 FacesCorrection startFacesCorrection(const RationalizeOptions& options, const RationalizeResult& first) {
   FacesCorrection c;
   c.targetFaces = options.targetFaces();
@@ -125,7 +131,7 @@ std::optional<double> nextFacesB0(const RationalizeOptions& o, const FacesCorrec
   if ((int)sofar.growths.size() >= kMaxFacesGrowths || !sofar.last().finished) return std::nullopt;
   const double n = o.targetFaces();
   const FacesGrowth& best = sofar.growths[sofar.kept];
-  if (best.faces <= 0 || std::abs(best.faces - n) <= o.facesTolerance * n) return std::nullopt;
+  if (best.faces <= 0 || facesWithinTolerance(o, best.faces)) return std::nullopt;
   // faces ∝ b0^−slope near this scale: the law's exponent, or the line through the last two counts.
   double slope = o.facesExponent;
   if (sofar.growths.size() >= 2) {

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "zome/error.hpp"
@@ -54,6 +55,22 @@ double tryScore(const ErrorMetrics& m, double interiorShare) {
   // (holes cost less than coverage: most are small; but of two tries that cover as well, the one
   // without them wins: docs/engine.md, "One try or two").
   return m.coverage - 0.25 * m.meanDistance - 0.05 * interiorShare;
+}
+
+int bestTry(const std::vector<TryRank>& tries) {
+  auto best = [&](bool onTargetOnly, double atLeast) {
+    int k = -1;
+    for (int i = 0; i < (int)tries.size(); ++i) {
+      const TryRank& t = tries[i];
+      if (!t.grown || (onTargetOnly && !t.onTarget) || !(t.score >= atLeast)) continue;
+      if (k < 0 || t.score > tries[k].score) k = i;
+    }
+    return k;
+  };
+  const int top = best(false, -std::numeric_limits<double>::infinity());
+  if (top < 0) return -1;
+  const int onTarget = best(true, tries[top].score - kOnTargetScoreSlack);
+  return onTarget >= 0 ? onTarget : top;
 }
 
 RationalizeResult rationalize(const TriMesh& input, const RationalizeOptions& options, Observer* observer) {

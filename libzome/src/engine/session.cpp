@@ -696,9 +696,11 @@ const RationalizeResult& Growth::finish() {
   auto score = [&](const Impl::Try& t) {
     return tryScore(t.metrics, t.stats.finishedInterior / std::max(1.0, double(t.model.nodes.size())));
   };
-  int chosen = -1;
-  for (int k = 0; k < n; ++k)
-    if (!m.tries[k].error && (chosen < 0 || score(m.tries[k]) > score(m.tries[chosen]))) chosen = k;
+  auto onTarget = [&](const Impl::Try& t) { return facesWithinTolerance(m.options, (long)t.model.panels.size()); };
+  std::vector<TryRank> ranks;
+  for (const Impl::Try& t : m.tries)
+    ranks.push_back(t.error ? TryRank{false, false, 0.0} : TryRank{true, onTarget(t), score(t)});
+  const int chosen = bestTry(ranks);
   if (chosen < 0) {
     m.finished = true;
     std::rethrow_exception(m.tries[0].error);
@@ -736,7 +738,8 @@ const RationalizeResult& Growth::finish() {
                            {"coverage", m.tries[k].metrics.coverage},
                            {"meanDistance", m.tries[k].metrics.meanDistance},
                            {"holes", m.tries[k].stats.finishedInterior},
-                           {"score", score(m.tries[k])}});
+                           {"score", score(m.tries[k])},
+                           {"onTarget", onTarget(m.tries[k])}});
     }
 
   const ModelStatistics st = computeStatistics(result.model);
