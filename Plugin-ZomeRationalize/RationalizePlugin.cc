@@ -1067,7 +1067,13 @@ bool RationalizePlugin::saveTabImage(QString tab, QString path, int width, int h
   // Batch mode: the tabs are in no window; a widget is laid out only once shown.
   const bool wasShown = tabs_->isVisible();
   if (!tabs_->window() || tabs_->window() == tabs_) {
-    tabs_->resize(width, height);
+    // Never below the tab's minimum: a layout squeezed past it draws its rows over each other (a
+    // window would scroll instead). The picture is then taller or wider than asked, and says so.
+    const QSize least = tabs_->minimumSizeHint();
+    if (width < least.width() || height < least.height())
+      emit log(LOGWARN, QString("saveTabImage: %1 x %2 is below the tab's minimum; the picture is %3 x %4")
+                            .arg(width).arg(height).arg(std::max(width, least.width())).arg(std::max(height, least.height())));
+    tabs_->resize(std::max(width, least.width()), std::max(height, least.height()));
     if (!wasShown) tabs_->show();
   }
   QCoreApplication::processEvents();

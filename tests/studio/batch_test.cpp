@@ -1,6 +1,8 @@
 // The host in batch mode (zome-studio -b), headless: every core/viewcontrol/zomeexport slot via
 // .ofs scripts, script errors as file:line with a non-zero exit, bad files as error lines, and
 // the plugin's vZome file and parts list byte-identical to `zome export`'s.
+#include <QImage>
+
 #include <gtest/gtest.h>
 
 #include "studio_fixtures.hpp"
@@ -124,6 +126,24 @@ TEST(Batch, CommandLine) {
   const RunResult missing = scratch.studio({"-b", "missing.ofs"});
   EXPECT_EQ(missing.exitCode, 1);
   EXPECT_TRUE(missing.err.contains("missing.ofs: cannot read script")) << str(missing.err);
+}
+
+// A tab picture asked smaller than the tab's minimum would draw its rows over each other: it comes
+// out at the minimum, with a warning that says so; a large enough size is kept as asked.
+TEST(Batch, ATabImageIsNeverSqueezedBelowTheTabsMinimum) {
+  Scratch scratch;
+  writeText(scratch.path("tab.ofs"),
+            "zomerationalize.saveTabImage('Grow', 'small.png', 300, 200);\n"
+            "zomerationalize.saveTabImage('Grow', 'large.png', 900, 2400);\n");
+  const RunResult r = scratch.studio({"-b", "-c", "tab.ofs"});
+  EXPECT_EQ(r.exitCode, 0) << str(r.err);
+  const QImage small(scratch.path("small.png")), large(scratch.path("large.png"));
+  ASSERT_FALSE(small.isNull());
+  ASSERT_FALSE(large.isNull());
+  EXPECT_GT(small.height(), 200);
+  EXPECT_GE(small.width(), 300);
+  EXPECT_EQ(large.size(), QSize(900, 2400));
+  EXPECT_TRUE((r.out + r.err).contains("below the tab's minimum")) << str(r.out) << str(r.err);
 }
 
 TEST(Batch, HelpListsDescribedSlots) {
