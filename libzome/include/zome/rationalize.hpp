@@ -62,7 +62,7 @@ struct RationalizeOptions {
   /// Time limit (seconds, <= 0: none), step limit, cancel flag.
   RunLimits limits;
   /// Independent growths under different global node orientations (tryRotation), run in
-  /// parallel; the best by tryScore() is returned. 1..16. Default 2 (what `zome rationalize`
+  /// parallel; the best by bestTry() is returned. 1..16. Default 2 (what `zome rationalize`
   /// does: a second orientation often recovers what the first lost, on the second core). With
   /// more than one, the observer sees try 0 only (live views grow one try).
   int tries = 2;

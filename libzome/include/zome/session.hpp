@@ -140,8 +140,9 @@ public:
   /// Grows the observed try until done or a limit (or cancel()) stops it; stats().stopReason says which.
   void run(const RunLimits& limits = {});
   /// Grows the observed try to its end under the options' limits (unless a run already stopped
-  /// on a time limit or a cancel), waits for the other tries, keeps the best by tryScore and
-  /// builds the report. Idempotent. @throws the first error if every try failed.
+  /// on a time limit or a cancel), waits for the other tries, keeps the best (bestTry: the
+  /// score, with a count on target first) and builds the report. Idempotent. @throws the first
+  /// error if every try failed.
   const RationalizeResult& finish();
   bool done() const;            ///< the observed try has nothing left to grow (or failed)
   bool finished() const;        ///< finish() has run
