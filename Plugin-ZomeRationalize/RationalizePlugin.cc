@@ -1069,11 +1069,11 @@ bool RationalizePlugin::saveTabImage(QString tab, QString path, int width, int h
   if (!tabs_->window() || tabs_->window() == tabs_) {
     // Never below the tab's minimum: a layout squeezed past it draws its rows over each other (a
     // window would scroll instead). The picture is then taller or wider than asked, and says so.
-    const QSize least = tabs_->minimumSizeHint();
-    if (width < least.width() || height < least.height())
+    const QSize asked(width, height), size = asked.expandedTo(tabs_->minimumSizeHint());
+    if (size != asked)
       emit log(LOGWARN, QString("saveTabImage: %1 x %2 is below the tab's minimum; the picture is %3 x %4")
-                            .arg(width).arg(height).arg(std::max(width, least.width())).arg(std::max(height, least.height())));
-    tabs_->resize(std::max(width, least.width()), std::max(height, least.height()));
+                            .arg(width).arg(height).arg(size.width()).arg(size.height()));
+    tabs_->resize(size);
     if (!wasShown) tabs_->show();
   }
   QCoreApplication::processEvents();

@@ -693,13 +693,12 @@ const RationalizeResult& Growth::finish() {
   const int n = (int)m.tries.size();
   // A try that failed (e.g. no panel fits at the start in its orientation) is skipped; only when
   // every try failed is the first error reported.
-  auto score = [&](const Impl::Try& t) {
-    return tryScore(t.metrics, t.stats.finishedInterior / std::max(1.0, double(t.model.nodes.size())));
-  };
-  auto onTarget = [&](const Impl::Try& t) { return facesWithinTolerance(m.options, (long)t.model.panels.size()); };
   std::vector<TryRank> ranks;
   for (const Impl::Try& t : m.tries)
-    ranks.push_back(t.error ? TryRank{false, false, 0.0} : TryRank{true, onTarget(t), score(t)});
+    ranks.push_back(t.error ? TryRank{false, false, 0.0}
+                            : TryRank{true, facesWithinTolerance(m.options, (long)t.model.panels.size()),
+                                      tryScore(t.metrics, t.stats.finishedInterior /
+                                                              std::max(1.0, double(t.model.nodes.size())))});
   const int chosen = bestTry(ranks);
   if (chosen < 0) {
     m.finished = true;
@@ -738,8 +737,8 @@ const RationalizeResult& Growth::finish() {
                            {"coverage", m.tries[k].metrics.coverage},
                            {"meanDistance", m.tries[k].metrics.meanDistance},
                            {"holes", m.tries[k].stats.finishedInterior},
-                           {"score", score(m.tries[k])},
-                           {"onTarget", onTarget(m.tries[k])}});
+                           {"score", ranks[k].score},
+                           {"onTarget", ranks[k].onTarget}});
     }
 
   const ModelStatistics st = computeStatistics(result.model);
