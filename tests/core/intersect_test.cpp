@@ -96,7 +96,11 @@ TEST(NodeIntersectionTable, FullBuildTimeAndThreadSafety) {
   b.join();
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(T.rowsBuilt(), kNumDirections * (kNumDirections + 1) / 2);
-  std::cout << "node intersection table: 62^4 entries built in " << s << " s\n";
+  std::cout << "node intersection table: 62^4 entries built in " << s << " s (" << T.representativeRows()
+            << " rows computed, the others permuted)\n";
+  // The 24 signed-permutation symmetries of the lattice (Th) leave about 1953 / 24 orbits of rows.
+  EXPECT_GT(T.representativeRows(), kNumDirections * (kNumDirections + 1) / 2 / 48);
+  EXPECT_LT(T.representativeRows(), kNumDirections * (kNumDirections + 1) / 2 / 12);
   // Built from the same decision as angleSpansOverlap (checked here on two rows after the
   // concurrent build); the brute-force test below checks it independently.
   const Lattice& L = Lattice::instance();
@@ -107,6 +111,28 @@ TEST(NodeIntersectionTable, FullBuildTimeAndThreadSafety) {
           ASSERT_EQ(T.intersects(3, d1, d2, d3), angleSpansOverlap(L.direction(3).vector0, L.direction(d1).vector0,
                                                                    L.direction(d2).vector0, L.direction(d3).vector0));
       }
+}
+
+TEST(NodeIntersectionTable, PermutedRowsAgreeWithTheExactTestEntryByEntry) {
+  // Whole rows, most of them permutations of their orbit's representative, against the exact
+  // test on the directions' vectors.
+  const Lattice& L = Lattice::instance();
+  const NodeIntersectionTable& T = NodeIntersectionTable::instance();
+  std::mt19937 rng(77);
+  std::uniform_int_distribution<int> dir(0, kNumDirections - 1);
+  int rows = 0;
+  while (rows < 12) {
+    const int d0 = dir(rng), d1 = dir(rng);
+    const GVec3 &u1 = L.direction(d0).vector0, &u2 = L.direction(d1).vector0;
+    if (parallel(u1, u2)) continue;
+    for (int d2 = 0; d2 < kNumDirections; ++d2)
+      for (int d3 = 0; d3 < kNumDirections; ++d3) {
+        const GVec3 &v1 = L.direction(d2).vector0, &v2 = L.direction(d3).vector0;
+        const bool expected = parallel(v1, v2) || angleSpansOverlap(u1, u2, v1, v2);
+        ASSERT_EQ(T.intersects(d0, d1, d2, d3), expected) << d0 << " " << d1 << " " << d2 << " " << d3;
+      }
+    ++rows;
+  }
 }
 
 TEST(NodeIntersectionTable, AgreesWithSegmentTriangleBruteForce) {

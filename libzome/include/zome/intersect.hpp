@@ -37,9 +37,11 @@ bool panelsIntersect(const std::vector<GVec3>& a, const std::vector<GVec3>& b);
 /// The node-based test for two panels p, p' that meet at a node v, precomputed over slot
 /// direction indices: (d0, d1) are the directions of p's two edges at v, pointing away from v, and
 /// (d2, d3) those of p'. intersects() is true iff the closed angle spans overlap beyond v
-/// (angleSpansOverlap on the directions' vectors). The table is exact: it is computed with Golden
-/// arithmetic, one 62×62 row per unordered pair {d0, d1}, built on first use of that row
-/// (thread-safe, about 0.1 ms per row), 1 bit per entry (62⁴ bits ≈ 1.8 MB allocated).
+/// (angleSpansOverlap on the directions' vectors). The table is exact: one 62×62 row per unordered
+/// pair {d0, d1}, built on first use of that row (thread-safe), 1 bit per entry (62⁴ bits ≈ 1.8 MB
+/// allocated). Only one row per orbit of the lattice's signed-permutation symmetries is computed
+/// with Golden arithmetic (about 0.1 ms); every other row is that row with its directions
+/// permuted, since the test is invariant under orthogonal maps.
 /// A pair of parallel directions (d0 ∥ d1, or d2 ∥ d3) is not the corner of a convex panel and
 /// reads as intersecting. Note d0 == d2 reads as intersecting too: two panels that share a node and
 /// one edge direction at it overlap along that edge unless they share the whole edge (two shared
@@ -57,6 +59,8 @@ public:
   /// Number of distinct rows built so far: (d0, d1) and (d1, d0) share one row, so a full build
   /// has 62·63/2 = 1953.
   int rowsBuilt() const { return rowsBuilt_.load(); }
+  /// Number of rows computed with the exact test (one per orbit); the others are permutations.
+  int representativeRows() const { return representatives_; }
 
   NodeIntersectionTable(const NodeIntersectionTable&) = delete;
   NodeIntersectionTable& operator=(const NodeIntersectionTable&) = delete;
@@ -70,6 +74,11 @@ private:
   mutable std::unique_ptr<Row[]> rows_;
   mutable std::unique_ptr<std::once_flag[]> once_;
   mutable std::atomic<int> rowsBuilt_{0};
+  // Per row: the symmetry that maps it to its orbit's representative row, or -1 for a
+  // representative; the symmetries as permutations of the direction indices.
+  std::vector<int> source_;
+  std::vector<std::array<unsigned char, kNumDirections>> maps_;
+  int representatives_ = 0;
 };
 
 /// True iff node p lies strictly inside strut ab (b2 = b0 + b1 makes a node in the middle of a

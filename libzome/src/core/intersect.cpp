@@ -1,6 +1,7 @@
 #include "zome/intersect.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <string>
 
 #include "zome/error.hpp"
@@ -54,10 +55,58 @@ bool cornerPairOverlaps(const Corner& a, const Corner& b) {
   return plus || minus;
 }
 
+// The lattice's symmetries that are signed permutations of the coordinates (in vZome's
+// orientation the pyritohedral group: cyclic permutations times sign changes, 24 maps), each as a
+// permutation of the 62 direction indices. The table's test is invariant under every orthogonal
+// map, so entry (d0, d1, d2, d3) equals entry (g d0, g d1, g d2, g d3): a row is a permutation
+// of its orbit's representative row. A map is kept only if it sends every direction to a
+// direction, so the group is found, not assumed.
+using DirectionMap = std::array<int, kNumDirections>;
+
+std::vector<DirectionMap> signedPermutationSymmetries() {
+  const Lattice& L = Lattice::instance();
+  const int perms[6][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {0, 2, 1}, {2, 1, 0}, {1, 0, 2}};
+  std::vector<DirectionMap> out;
+  for (const auto& perm : perms)
+    for (int signs = 0; signs < 8; ++signs) {
+      DirectionMap g{};
+      bool closed = true;
+      for (int d = 0; d < kNumDirections && closed; ++d) {
+        const GVec3& v = L.direction(d).vector0;
+        GVec3 w;
+        for (int k = 0; k < 3; ++k) w[k] = (signs >> k & 1) ? -v[perm[k]] : v[perm[k]];
+        const std::optional<int> image = L.directionOf(w);
+        closed = image.has_value();
+        if (closed) g[d] = *image;
+      }
+      if (closed) out.push_back(g);
+    }
+  return out;
+}
+
+int rowIndex(int d0, int d1) { return std::min(d0, d1) * kNumDirections + std::max(d0, d1); }
+
 }  // namespace
 
 NodeIntersectionTable::NodeIntersectionTable()
-    : rows_(new Row[kRow]), once_(new std::once_flag[kRow]) {}
+    : rows_(new Row[kRow]), once_(new std::once_flag[kRow]), source_(kRow, -1) {
+  // Each row's representative: the least row index in its orbit, and a map into it.
+  const std::vector<DirectionMap> group = signedPermutationSymmetries();
+  maps_.resize(group.size());
+  for (size_t k = 0; k < group.size(); ++k)
+    for (int d = 0; d < kNumDirections; ++d) maps_[k][d] = (unsigned char)group[k][d];
+  for (int d0 = 0; d0 < kNumDirections; ++d0)
+    for (int d1 = d0; d1 < kNumDirections; ++d1) {
+      const int r = rowIndex(d0, d1);
+      int best = r, via = -1;
+      for (size_t k = 0; k < group.size(); ++k) {
+        const int image = rowIndex(group[k][d0], group[k][d1]);
+        if (image < best) best = image, via = (int)k;
+      }
+      source_[r] = via;
+      representatives_ += via < 0;
+    }
+}
 
 const NodeIntersectionTable& NodeIntersectionTable::instance() {
   static const NodeIntersectionTable table;
@@ -70,15 +119,23 @@ const NodeIntersectionTable::Row& NodeIntersectionTable::row(int d0, int d1) con
   if (d1 < d0) std::swap(d0, d1);
   const int r = d0 * kNumDirections + d1;
   std::call_once(once_[r], [&] {
-    const std::vector<Corner>& all = corners();
-    const Corner& a = all[r];
     Row& bits = rows_[r];
-    for (int d2 = 0; d2 < kNumDirections; ++d2)
-      for (int d3 = d2; d3 < kNumDirections; ++d3) {
-        const bool hit = cornerPairOverlaps(a, all[d2 * kNumDirections + d3]);
-        bits[d2 * kNumDirections + d3] = hit;
-        bits[d3 * kNumDirections + d2] = hit;
-      }
+    if (source_[r] >= 0) {
+      // Entry (d2, d3) of this row is entry (g d2, g d3) of the row of (g d0, g d1).
+      const std::array<unsigned char, kNumDirections>& g = maps_[source_[r]];
+      const Row& from = row(g[d0], g[d1]);
+      for (int d2 = 0; d2 < kNumDirections; ++d2)
+        for (int d3 = 0; d3 < kNumDirections; ++d3) bits[d2 * kNumDirections + d3] = from[g[d2] * kNumDirections + g[d3]];
+    } else {
+      const std::vector<Corner>& all = corners();
+      const Corner& a = all[r];
+      for (int d2 = 0; d2 < kNumDirections; ++d2)
+        for (int d3 = d2; d3 < kNumDirections; ++d3) {
+          const bool hit = cornerPairOverlaps(a, all[d2 * kNumDirections + d3]);
+          bits[d2 * kNumDirections + d3] = hit;
+          bits[d3 * kNumDirections + d2] = hit;
+        }
+    }
     rowsBuilt_.fetch_add(1);
   });
   return rows_[r];
