@@ -8,6 +8,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <exception>
+#include <future>
 #include <limits>
 #include <mutex>
 #include <thread>
@@ -18,10 +19,12 @@
 #include "zome/faces_correction.hpp"
 #include "zome/grower.hpp"
 #include "zome/inspect.hpp"
+#include "zome/intersect.hpp"
 #include "zome/io/atomic_file.hpp"
 #include "zome/io/physical.hpp"
 #include "zome/metrics.hpp"
 #include "zome/open_holes.hpp"
+#include "zome/panels.hpp"
 #include "zome/parameters.hpp"
 #include "zome/prepare_input.hpp"
 #include "zome/statistics.hpp"
@@ -167,6 +170,16 @@ struct Session::Impl {
 Session::Session(const TriMesh& input, const RationalizeOptions& options) : impl_(std::make_unique<Impl>()) {
   const auto t0 = std::chrono::steady_clock::now();
   options.validate();
+  // The process-wide tables (panels, node intersections) do not depend on the input. With a
+  // second core allowed they are built while the surface is prepared (remeshing is serial)
+  // instead of inside the first fills; an early throw still waits for them (the future's
+  // destructor), so no thread outlives the call.
+  std::future<void> tables;
+  if (options.grow.threads != 1 && std::thread::hardware_concurrency() > 1)
+    tables = std::async(std::launch::async, [] {
+      PanelTable::instance();
+      NodeIntersectionTable::instance().buildAll();
+    });
   Impl& m = *impl_;
   m.input = input;
   m.options = options;
@@ -206,6 +219,7 @@ Session::Session(const TriMesh& input, const RationalizeOptions& options) : impl
     m.seedPoint = *options.seedPoint;
   }
   m.applySeed();
+  if (tables.valid()) tables.get();
   m.prepareSeconds = seconds(t0);
 }
 

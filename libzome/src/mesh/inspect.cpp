@@ -4,9 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <set>
 #include <sstream>
-#include <unordered_map>
 
 #include "union_find.hpp"
 #include "zome/mesh_io.hpp"
@@ -18,11 +16,6 @@ uint64_t edgeKey(int a, int b) {
   const uint32_t lo = (uint32_t)std::min(a, b), hi = (uint32_t)std::max(a, b);
   return (uint64_t)lo << 32 | hi;
 }
-
-struct EdgeInfo {
-  std::vector<std::pair<int, int>> uses;  // (face, corner k such that the edge is face[k] → face[k+1])
-  int forward = 0;                        // uses that go from the smaller to the larger vertex
-};
 
 std::string plural(size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); }
 
@@ -52,17 +45,24 @@ MeshReport inspectPolygons(const PolygonSoup& soup) {
   const double diagonal = r.bounds.isEmpty() ? 0.0 : r.bounds.diagonal().norm();
   const double areaTolerance = 1e-12 * diagonal * diagonal;
 
-  // Faces: degenerate (repeated corner, zero area) and duplicates.
+  // Faces: degenerate (repeated corner, zero area) and duplicates. Flat arrays sorted once
+  // instead of a set of vectors and a map of edges: a scan of 16 000 faces is inspected several
+  // times on the way to a model (the CLI's repairs, the session), and node-based containers
+  // spent most of that time allocating.
   std::vector<char> good(soup.faces.size(), 1);
   std::vector<char> used(soup.points.size(), 0);
-  std::set<std::vector<int>> seen;
+  std::vector<size_t> keyBase(soup.faces.size() + 1, 0);  // face f's sorted corners: keys[keyBase[f]..]
+  std::vector<int> keys;
+  keys.reserve(3 * soup.faces.size());
   for (size_t f = 0; f < soup.faces.size(); ++f) {
     const std::vector<int>& face = soup.faces[f];
     if (face.size() > 3) ++r.nonTriangleFaces;
     for (int v : face) used[(size_t)v] = 1;
-    std::vector<int> sorted(face);
-    std::sort(sorted.begin(), sorted.end());
-    const bool repeated = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+    keys.insert(keys.end(), face.begin(), face.end());
+    keyBase[f + 1] = keys.size();
+    const auto sorted = keys.begin() + (std::ptrdiff_t)keyBase[f];
+    std::sort(sorted, keys.end());
+    const bool repeated = std::adjacent_find(sorted, keys.end()) != keys.end();
     Eigen::Vector3d newell = Eigen::Vector3d::Zero();
     bool finite = true;
     for (size_t k = 0; k < face.size(); ++k) {
@@ -78,12 +78,38 @@ MeshReport inspectPolygons(const PolygonSoup& soup) {
       if (r.degenerateFaces == 0) r.firstDegenerateFace = (long)f;
       ++r.degenerateFaces;
       good[f] = 0;
-      continue;
     }
-    if (!seen.insert(sorted).second) {
-      if (r.duplicateFaces == 0) r.firstDuplicateFace = (long)f;
-      ++r.duplicateFaces;
-    }
+  }
+  {
+    // A good face is a duplicate when an earlier good face has the same corner set: sort the good
+    // faces by corner set, then by index; in each run of equal sets all but the first are
+    // duplicates, and the first duplicate in file order is the least second member of a run.
+    std::vector<int> order;
+    order.reserve(soup.faces.size());
+    for (size_t f = 0; f < soup.faces.size(); ++f)
+      if (good[f]) order.push_back((int)f);
+    auto key = [&](int f) {
+      return std::make_pair(keys.begin() + (std::ptrdiff_t)keyBase[(size_t)f],
+                            keys.begin() + (std::ptrdiff_t)keyBase[(size_t)f + 1]);
+    };
+    auto sameSet = [&](int a, int b) {
+      const auto [a0, a1] = key(a);
+      const auto [b0, b1] = key(b);
+      return std::equal(a0, a1, b0, b1);
+    };
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+      const auto [a0, a1] = key(a);
+      const auto [b0, b1] = key(b);
+      if (a1 - a0 != b1 - b0) return a1 - a0 < b1 - b0;
+      const auto [ma, mb] = std::mismatch(a0, a1, b0);
+      return ma != a1 ? *ma < *mb : a < b;
+    });
+    for (size_t i = 1; i < order.size(); ++i)
+      if (sameSet(order[i - 1], order[i])) {
+        const bool second = i < 2 || !sameSet(order[i - 2], order[i - 1]);
+        if (second && (r.duplicateFaces == 0 || order[i] < r.firstDuplicateFace)) r.firstDuplicateFace = order[i];
+        ++r.duplicateFaces;
+      }
   }
   for (size_t i = 0; i < used.size(); ++i)
     if (!used[i]) {
@@ -91,9 +117,17 @@ MeshReport inspectPolygons(const PolygonSoup& soup) {
       ++r.isolatedVertices;
     }
 
-  // Edges of the non-degenerate faces.
-  std::unordered_map<uint64_t, EdgeInfo> edges;
-  edges.reserve(soup.faces.size() * 2);
+  // Edges of the non-degenerate faces: every use (key, face, corner k such that the edge is
+  // face[k] → face[k+1]), sorted by key, then in file order.
+  struct EdgeUse {
+    uint64_t key;
+    int face, k;
+    bool operator<(const EdgeUse& o) const {
+      return key != o.key ? key < o.key : (face != o.face ? face < o.face : k < o.k);
+    }
+  };
+  std::vector<EdgeUse> uses;
+  uses.reserve(keys.size());
   size_t goodFaces = 0;
   std::vector<char> usedByGood(soup.points.size(), 0);
   for (size_t f = 0; f < soup.faces.size(); ++f) {
@@ -103,12 +137,10 @@ MeshReport inspectPolygons(const PolygonSoup& soup) {
     for (size_t k = 0; k < face.size(); ++k) {
       const int a = face[k], b = face[(k + 1) % face.size()];
       usedByGood[(size_t)a] = 1;
-      EdgeInfo& e = edges[edgeKey(a, b)];
-      e.uses.emplace_back((int)f, (int)k);
-      if (a < b) ++e.forward;
+      uses.push_back({edgeKey(a, b), (int)f, (int)k});
     }
   }
-  r.edges = edges.size();
+  std::sort(uses.begin(), uses.end());
 
   // Per-edge classification; corners (face, vertex) are joined across manifold edges to find fans.
   std::vector<size_t> cornerBase(soup.faces.size() + 1, 0);
@@ -124,7 +156,11 @@ MeshReport inspectPolygons(const PolygonSoup& soup) {
   auto earlier = [](const std::array<long, 2>& cand, const std::array<long, 2>& best) {
     return best[0] < 0 || cand < best;
   };
-  for (const auto& [key, e] : edges) {
+  for (size_t first = 0, last = 0; first < uses.size(); first = last) {
+    const uint64_t key = uses[first].key;
+    for (last = first; last < uses.size() && uses[last].key == key; ++last) {}
+    ++r.edges;
+    const size_t count = last - first;
     const int lo = (int)(key >> 32), hi = (int)(key & 0xffffffffu);
     const std::array<long, 2> name{lo, hi};
     const Eigen::Vector3d& pa = soup.points[(size_t)lo];
@@ -136,18 +172,21 @@ MeshReport inspectPolygons(const PolygonSoup& soup) {
       lengthSum += len;
       ++lengthCount;
     }
-    if (e.uses.size() == 1) {
+    if (count == 1) {
       ++r.boundaryEdges;
       boundary.unite((size_t)lo, (size_t)hi);
       onBoundary[(size_t)lo] = onBoundary[(size_t)hi] = 1;
-    } else if (e.uses.size() == 2) {
-      if (e.forward != 1) {
+    } else if (count == 2) {
+      // Uses that go from the smaller to the larger vertex: one of two on a consistent edge.
+      int forward = 0;
+      for (size_t u = first; u < last; ++u) forward += soup.faces[(size_t)uses[u].face][(size_t)uses[u].k] == lo;
+      if (forward != 1) {
         ++r.inconsistentOrientation;
         if (earlier(name, firstInconsistent)) firstInconsistent = name;
       }
       // Join the two faces' corners at each end of the edge.
-      const auto [f0, k0] = e.uses[0];
-      const auto [f1, k1] = e.uses[1];
+      const int f0 = uses[first].face, k0 = uses[first].k;
+      const int f1 = uses[first + 1].face, k1 = uses[first + 1].k;
       const size_t n0 = soup.faces[(size_t)f0].size(), n1 = soup.faces[(size_t)f1].size();
       auto corner = [&](int f, int k, size_t n, int vertex) {
         const int kk = soup.faces[(size_t)f][(size_t)k] == vertex ? k : (int)((k + 1) % n);
