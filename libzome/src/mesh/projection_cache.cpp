@@ -46,6 +46,36 @@ struct Traits : CGAL::AABB_traits<K, Primitive> {
     }
   };
   Compare_distance compare_distance_object() const { return Compare_distance(); }
+
+  // CGAL's closest point of a primitive projects the query onto the triangle first and compares
+  // after. Most triangles a traversal reaches lie wholly farther than the best point so far (a
+  // leaf box holds two), so their own box is tested first: where even the box lies farther than
+  // the bound (by the same relative margin), CGAL's rule would return the bound, and so does this,
+  // without the projection. Nearer triangles go through CGAL's own functor: the same points.
+  class Closest_point {
+    const Traits& traits_;
+
+  public:
+    explicit Closest_point(const Traits& traits) : traits_(traits) {}
+    Point operator()(const Point& p, const Primitive& pr, const Point& bound) const {
+      const Triangle& t = pr.datum();
+      const double px = p.x(), py = p.y(), pz = p.z();
+      const double bx = bound.x() - px, by = bound.y() - py, bz = bound.z() - pz;
+      const double radius2 = bx * bx + by * by + bz * bz;
+      double d2 = 0;
+      auto axis = [&](double v, double a, double b, double c) {
+        const double lo = std::min({a, b, c}), hi = std::max({a, b, c});
+        const double d = v < lo ? lo - v : (v > hi ? v - hi : 0.0);
+        d2 += d * d;
+      };
+      axis(px, t[0].x(), t[1].x(), t[2].x());
+      axis(py, t[0].y(), t[1].y(), t[2].y());
+      axis(pz, t[0].z(), t[1].z(), t[2].z());
+      if (d2 > radius2 * (1 + 1e-9)) return bound;
+      return CGAL::AABB_traits<K, Primitive>::Closest_point(traits_)(p, pr, bound);
+    }
+  };
+  Closest_point closest_point_object() const { return Closest_point(*this); }
 };
 using Tree = CGAL::AABB_tree<Traits>;
 
