@@ -320,7 +320,8 @@ public:
     const bool parallel = !wantCandidates_ && threads > 1;
     while (ci < lv.kept.size() && !stop_) {
       wave.clear();
-      while (ci < lv.kept.size() && (int)wave.size() < waveSize(waves)) {
+      // Not past a spent budget: the candidates after it are cut below, not examined.
+      while (ci < lv.kept.size() && (int)wave.size() < waveSize(waves) && !stop_) {
         const Candidate& c = lv.kept[ci];
         if (branches_ >= opt_.maxBranching && !cx_.exhaustive) {
           result_.branchingCut = true;
