@@ -226,12 +226,14 @@ TEST(FacesCorrection, NothingIsGrownAgainWithinTheTolerance) {
 
 // Of the tries of one growth, one whose count is on target is kept over a better-scored one that
 // misses, unless its score is more than kOnTargetScoreSlack lower: the run then needs no second
-// growth. Checked on the report's tries at two small counts (in the release build: the
-// hemisphere at 100 faces, 99 faces at score 0.9811 against 111 at 0.9816, kept; the cow head
-// at 60, 54 at 0.804 against 49 at 0.853, not kept). The rule is asserted wherever the figures
-// fall, and a try on target must have been kept over a better score at least once.
+// growth. Checked on the report's tries at small counts (since the working surface of b0/3,
+// in both builds: Nefertiti at 60 faces, 61 faces at score 0.9709 against 50 at 0.9756, kept;
+// the hemisphere at 100, both tries on target; the cow head at 60 needs a second growth). The
+// rule is asserted wherever the figures fall, and a try on target must have been kept over a
+// better score at least once.
 TEST(FacesCorrection, ATryOnTargetIsKeptOverAHardlyBetterTryThatMisses) {
-  const std::pair<const char*, double> cases[] = {{"hemisphere_disk.obj", 100}, {"cow_head_disk.obj", 60}};
+  const std::pair<const char*, double> cases[] = {
+      {"nefertiti_disk.off", 60}, {"hemisphere_disk.obj", 100}, {"cow_head_disk.obj", 60}};
   int decided = 0;
   for (const auto& [name, faces] : cases) {
     const TriMesh disk = readDisk(name);

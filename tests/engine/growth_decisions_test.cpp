@@ -192,7 +192,7 @@ TEST(GrowthDecisions, TheSeedVertexIsWhereTheFirstNodeLands) {
     const auto p = input.point(TriMesh::VertexHandle((int)seed));
     const Eigen::Vector3d s(p[0], p[1], p[2]);
     // The first node (the lattice origin, node 0) is the start, π(seed) on the working surface:
-    // exactly, and within the remeshing's tolerance (its edges are b0/4) of the seed vertex.
+    // exactly, and within the remeshing's tolerance (its edges are b0/3) of the seed vertex.
     const auto& st = r.report["start"];
     const Eigen::Vector3d start(st[0].get<double>(), st[1].get<double>(), st[2].get<double>());
     EXPECT_TRUE(r.model.nodes[0] == GVec3{});
@@ -253,7 +253,7 @@ struct SegmentLog : Observer {
 // sum below 360°, and it is maximal: each end is convex, finished, or would bring the sum to 360°.
 TEST(GrowthDecisions, SegmentRulesHoldOnEveryFrontOfARealGrowth) {
   SegmentLog log;
-  rationalize(readDisk("nefertiti_disk.off"), oneTry(150), &log);
+  rationalize(readDisk("nefertiti_disk.off"), oneTry(200), &log);
   ASSERT_GT(log.segments.size(), 50u);
   int convex = 0, beside = 0, concave = 0, multiInner = 0, boundedBy360 = 0;
   for (const SegmentLog::Chosen& c : log.segments) {

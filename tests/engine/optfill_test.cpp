@@ -98,8 +98,10 @@ void compareWithExhaustive(const std::string& name, double faces, int steps, int
     // The same panels summed in another order: equal up to rounding.
     EXPECT_NEAR(bb.cost, all.cost, 1e-12 * all.cost) << name << " segment at node " << v;
     EXPECT_EQ(panelSet(bb), panelSet(all)) << name << " segment at node " << v << ": another winner";
-    EXPECT_LT(bb.candidates, all.candidates);
+    // Never more than the exhaustive search (a small tree may leave the bound nothing to cut).
+    EXPECT_LE(bb.candidates, all.candidates) << name << " segment at node " << v;
   }
+  EXPECT_LT(bbCandidates, allCandidates) << name;
   EXPECT_GE(compared, wantCompared) << name;
   EXPECT_GE(found, wantCompared - 1) << name;
   std::cout << "[ info ] " << name << ", depth " << maxDepth << ": " << compared << " segments (" << found

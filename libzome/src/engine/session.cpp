@@ -35,6 +35,12 @@ namespace zome {
 
 namespace {
 
+// The working surface's edge length, in b0 (docs/engine.md, "Speed", "A coarser working
+// surface"): b0/3 instead of b0/4 grew the 42 one-try benchmark runs 20 % faster, with the goal
+// counts of 84 runs within what chance moves them; b0/2.5 gave 17 % more holes and fewer rows
+// without any.
+constexpr double kWorkingEdgePerB0 = 1.0 / 3;
+
 double seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
@@ -117,7 +123,7 @@ struct Session::Impl {
   // The working surface at b0 (its edge length follows b0).
   void prepareSurface() {
     SurfaceOptions so;
-    so.targetEdgeLength = b0 / 4;
+    so.targetEdgeLength = kWorkingEdgePerB0 * b0;
     so.allowRemesh = options.allowRemesh;
     // No projection cache by world point: the engine's SurfaceCache keeps every projection by its
     // exact lattice key, so that second cache hit 423 of 322 755 queries (bunny head, 500 faces)
