@@ -3,6 +3,7 @@
 #include "projection_cache.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -21,37 +22,44 @@ using Point = K::Point_3;
 using Triangle = K::Triangle_3;
 using TriangleIt = std::vector<Triangle>::const_iterator;
 using Primitive = CGAL::AABB_triangle_primitive<K, TriangleIt>;
-// CGAL's traits with the node test of the closest-point traversal in plain doubles ("may the
-// sphere about p through `bound` meet the box?": CGAL builds a Sphere_3 and runs a filtered
-// exact predicate per node visited). It errs towards yes by a relative margin far above the
-// rounding of a few products, so no node that holds a closer point is skipped: the closest point
-// is CGAL's but where two points lie at exactly the same distance (the benchmark's models are
-// byte-identical; about 3 % less CPU per growth).
+// May the box [lo, hi] hold a point no farther from p than `bound` is? In plain doubles, erring
+// towards yes by a relative margin far above the rounding of a few products, so that no box that
+// holds a nearer point is ever skipped.
+bool mayBeNearer(const Point& p, const Point& bound, const std::array<double, 3>& lo, const std::array<double, 3>& hi) {
+  const double px = p.x(), py = p.y(), pz = p.z();
+  const double bx = bound.x() - px, by = bound.y() - py, bz = bound.z() - pz;
+  const double radius2 = bx * bx + by * by + bz * bz;
+  const double q[3] = {px, py, pz};
+  double d2 = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double d = q[i] < lo[i] ? lo[i] - q[i] : (q[i] > hi[i] ? q[i] - hi[i] : 0.0);
+    d2 += d * d;
+  }
+  return d2 <= radius2 * (1 + 1e-9);
+}
+
+// CGAL's traits with two shortcuts of the closest-point traversal, both by mayBeNearer, so the
+// closest point is CGAL's but where two points lie at exactly the same distance (the benchmark's
+// models are byte-identical):
+// - the node test ("may the sphere about p through `bound` meet the box?") in plain doubles,
+//   where CGAL builds a Sphere_3 and runs a filtered exact predicate per node (about 3 % less CPU
+//   per growth);
+// - a triangle's own box before its projection: CGAL's closest point of a primitive projects the
+//   query onto the triangle first and compares after, though most triangles a traversal reaches
+//   lie wholly farther than the best point so far (a leaf box holds two). Where even the box lies
+//   farther, CGAL's rule would return the bound, and so does this; nearer triangles go through
+//   CGAL's own functor (about 4 % less CPU).
 struct Traits : CGAL::AABB_traits<K, Primitive> {
   class Compare_distance {
   public:
     CGAL::Comparison_result operator()(const Point& p, const CGAL::Bbox_3& box, const Point& bound) const {
-      const double px = p.x(), py = p.y(), pz = p.z();
-      const double bx = bound.x() - px, by = bound.y() - py, bz = bound.z() - pz;
-      const double radius2 = bx * bx + by * by + bz * bz;
-      double d2 = 0;
-      auto axis = [&](double v, double lo, double hi) {
-        const double d = v < lo ? lo - v : (v > hi ? v - hi : 0.0);
-        d2 += d * d;
-      };
-      axis(px, box.xmin(), box.xmax());
-      axis(py, box.ymin(), box.ymax());
-      axis(pz, box.zmin(), box.zmax());
-      return d2 <= radius2 * (1 + 1e-9) ? CGAL::SMALLER : CGAL::LARGER;
+      return mayBeNearer(p, bound, {box.xmin(), box.ymin(), box.zmin()}, {box.xmax(), box.ymax(), box.zmax()})
+                 ? CGAL::SMALLER
+                 : CGAL::LARGER;
     }
   };
   Compare_distance compare_distance_object() const { return Compare_distance(); }
 
-  // CGAL's closest point of a primitive projects the query onto the triangle first and compares
-  // after. Most triangles a traversal reaches lie wholly farther than the best point so far (a
-  // leaf box holds two), so their own box is tested first: where even the box lies farther than
-  // the bound (by the same relative margin), CGAL's rule would return the bound, and so does this,
-  // without the projection. Nearer triangles go through CGAL's own functor: the same points.
   class Closest_point {
     const Traits& traits_;
 
@@ -59,19 +67,12 @@ struct Traits : CGAL::AABB_traits<K, Primitive> {
     explicit Closest_point(const Traits& traits) : traits_(traits) {}
     Point operator()(const Point& p, const Primitive& pr, const Point& bound) const {
       const Triangle& t = pr.datum();
-      const double px = p.x(), py = p.y(), pz = p.z();
-      const double bx = bound.x() - px, by = bound.y() - py, bz = bound.z() - pz;
-      const double radius2 = bx * bx + by * by + bz * bz;
-      double d2 = 0;
-      auto axis = [&](double v, double a, double b, double c) {
-        const double lo = std::min({a, b, c}), hi = std::max({a, b, c});
-        const double d = v < lo ? lo - v : (v > hi ? v - hi : 0.0);
-        d2 += d * d;
-      };
-      axis(px, t[0].x(), t[1].x(), t[2].x());
-      axis(py, t[0].y(), t[1].y(), t[2].y());
-      axis(pz, t[0].z(), t[1].z(), t[2].z());
-      if (d2 > radius2 * (1 + 1e-9)) return bound;
+      std::array<double, 3> lo{}, hi{};
+      for (int i = 0; i < 3; ++i) {
+        lo[i] = std::min({t[0][i], t[1][i], t[2][i]});
+        hi[i] = std::max({t[0][i], t[1][i], t[2][i]});
+      }
+      if (!mayBeNearer(p, bound, lo, hi)) return bound;
       return CGAL::AABB_traits<K, Primitive>::Closest_point(traits_)(p, pr, bound);
     }
   };
