@@ -61,7 +61,7 @@ bool cornerPairOverlaps(const Corner& a, const Corner& b) {
 // map, so entry (d0, d1, d2, d3) equals entry (g d0, g d1, g d2, g d3): a row is a permutation
 // of its orbit's representative row. A map is kept only if it sends every direction to a
 // direction, so the group is found, not assumed.
-using DirectionMap = std::array<int, kNumDirections>;
+using DirectionMap = std::array<unsigned char, kNumDirections>;
 
 std::vector<DirectionMap> signedPermutationSymmetries() {
   const Lattice& L = Lattice::instance();
@@ -77,7 +77,7 @@ std::vector<DirectionMap> signedPermutationSymmetries() {
         for (int k = 0; k < 3; ++k) w[k] = (signs >> k & 1) ? -v[perm[k]] : v[perm[k]];
         const std::optional<int> image = L.directionOf(w);
         closed = image.has_value();
-        if (closed) g[d] = *image;
+        if (closed) g[d] = (unsigned char)*image;
       }
       if (closed) out.push_back(g);
     }
@@ -91,16 +91,13 @@ int rowIndex(int d0, int d1) { return std::min(d0, d1) * kNumDirections + std::m
 NodeIntersectionTable::NodeIntersectionTable()
     : rows_(new Row[kRow]), once_(new std::once_flag[kRow]), source_(kRow, -1) {
   // Each row's representative: the least row index in its orbit, and a map into it.
-  const std::vector<DirectionMap> group = signedPermutationSymmetries();
-  maps_.resize(group.size());
-  for (size_t k = 0; k < group.size(); ++k)
-    for (int d = 0; d < kNumDirections; ++d) maps_[k][d] = (unsigned char)group[k][d];
+  maps_ = signedPermutationSymmetries();
   for (int d0 = 0; d0 < kNumDirections; ++d0)
     for (int d1 = d0; d1 < kNumDirections; ++d1) {
       const int r = rowIndex(d0, d1);
       int best = r, via = -1;
-      for (size_t k = 0; k < group.size(); ++k) {
-        const int image = rowIndex(group[k][d0], group[k][d1]);
+      for (size_t k = 0; k < maps_.size(); ++k) {
+        const int image = rowIndex(maps_[k][d0], maps_[k][d1]);
         if (image < best) best = image, via = (int)k;
       }
       source_[r] = via;
@@ -116,13 +113,12 @@ const NodeIntersectionTable& NodeIntersectionTable::instance() {
 const NodeIntersectionTable::Row& NodeIntersectionTable::row(int d0, int d1) const {
   // The test does not depend on the order of a corner's two edges, so rows (d0, d1) and (d1, d0)
   // are one row, and within a row entries (d2, d3) and (d3, d2) are computed once.
-  if (d1 < d0) std::swap(d0, d1);
-  const int r = d0 * kNumDirections + d1;
+  const int r = rowIndex(d0, d1);
   std::call_once(once_[r], [&] {
     Row& bits = rows_[r];
     if (source_[r] >= 0) {
       // Entry (d2, d3) of this row is entry (g d2, g d3) of the row of (g d0, g d1).
-      const std::array<unsigned char, kNumDirections>& g = maps_[source_[r]];
+      const DirectionMap& g = maps_[source_[r]];
       const Row& from = row(g[d0], g[d1]);
       for (int d2 = 0; d2 < kNumDirections; ++d2)
         for (int d3 = 0; d3 < kNumDirections; ++d3) bits[d2 * kNumDirections + d3] = from[g[d2] * kNumDirections + g[d3]];

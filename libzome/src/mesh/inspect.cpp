@@ -83,7 +83,7 @@ MeshReport inspectPolygons(const PolygonSoup& soup) {
   {
     // A good face is a duplicate when an earlier good face has the same corner set: sort the good
     // faces by corner set, then by index; in each run of equal sets all but the first are
-    // duplicates, and the first duplicate in file order is the least second member of a run.
+    // duplicates.
     std::vector<int> order;
     order.reserve(soup.faces.size());
     for (size_t f = 0; f < soup.faces.size(); ++f)
@@ -106,8 +106,7 @@ MeshReport inspectPolygons(const PolygonSoup& soup) {
     });
     for (size_t i = 1; i < order.size(); ++i)
       if (sameSet(order[i - 1], order[i])) {
-        const bool second = i < 2 || !sameSet(order[i - 2], order[i - 1]);
-        if (second && (r.duplicateFaces == 0 || order[i] < r.firstDuplicateFace)) r.firstDuplicateFace = order[i];
+        if (r.duplicateFaces == 0 || order[i] < r.firstDuplicateFace) r.firstDuplicateFace = order[i];
         ++r.duplicateFaces;
       }
   }
