@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -146,20 +147,29 @@ TEST(ResumeCli, RepairsBeforeAndAfterTheStopAreReproduced) {
 }
 
 TEST(ResumeCli, AStopInTheSecondGrowthOfAFacesCorrectionIsResumedThere) {
-  // --faces 300 gives about 230 faces on the hemisphere (the law is low on it): grown again at a
-  // smaller b0, to more faces and steps. A step limit between the first growth's steps and the
-  // second's stops the second one: its checkpoint is FILE.growth1.
-  const std::string faces = "--faces 300 --tries 1";
-  const Outcome full = uninterrupted(kHemisphere, faces, "second");
-  ASSERT_TRUE(full.report.contains("facesCorrection")) << "--faces 300 is within 10 %: choose another N";
-  const Outcome once = uninterrupted(kHemisphere, faces + " --faces-tolerance 0", "second_once");
-  char b0[64];
-  std::snprintf(b0, sizeof b0, "%.17g", full.report["facesCorrection"]["b0"].get<double>());
-  const Outcome second = uninterrupted(kHemisphere, std::string("--tries 1 --scale ") + b0, "second_alone");
-  const long firstSteps = once.report["engine"]["steps"].get<long>();
-  const long secondSteps = second.report["engine"]["steps"].get<long>();
-  ASSERT_GT(secondSteps, firstSteps + 1) << "the second growth is not the longer one: choose another N";
-  expectSame(full, stoppedInGrowthAndResumed(kHemisphere, faces, "second", (firstSteps + secondSteps) / 2, 1));
+  // A tolerance of 2 %: most first growths miss it and are grown again at another b0. A step
+  // limit between the first growth's steps and the second's stops the second one: its checkpoint
+  // is FILE.growth1. The first case among a few whose run grows exactly twice, the second growth
+  // the longer (the build's floating point decides which; release: Nefertiti at 380 faces, 257
+  // and 291 steps).
+  const std::pair<const char*, int> cases[] = {{"nefertiti_disk.off", 380}, {"nefertiti_disk.off", 320},
+                                               {"hemisphere_disk.obj", 300}, {"nefertiti_disk.off", 180},
+                                               {"hemisphere_disk.obj", 400}, {"hemisphere_disk.obj", 180}};
+  for (const auto& [surface, n] : cases) {
+    const std::string faces = "--faces " + std::to_string(n) + " --tries 1 --faces-tolerance 0.02";
+    const Outcome full = uninterrupted(surface, faces, "second");
+    if (!full.report.contains("facesCorrection") || full.report["facesCorrection"]["growths"].size() != 2) continue;
+    const Outcome once = uninterrupted(surface, faces + " --faces-tolerance 0", "second_once");
+    char b0[64];
+    std::snprintf(b0, sizeof b0, "%.17g", full.report["facesCorrection"]["b0"].get<double>());
+    const Outcome second = uninterrupted(surface, std::string("--tries 1 --scale ") + b0, "second_alone");
+    const long firstSteps = once.report["engine"]["steps"].get<long>();
+    const long secondSteps = second.report["engine"]["steps"].get<long>();
+    if (secondSteps <= firstSteps + 1) continue;
+    expectSame(full, stoppedInGrowthAndResumed(surface, faces, "second", (firstSteps + secondSteps) / 2, 1));
+    return;
+  }
+  FAIL() << "no case grew exactly twice with the second growth the longer: choose others";
 }
 
 TEST(ResumeCli, AStopInTheThirdGrowthIsResumedThere) {

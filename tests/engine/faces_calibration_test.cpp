@@ -28,6 +28,7 @@ RationalizeOptions facesRun(double faces) {
   o.facesCalibration = kShare;
   o.facesTolerance = 0;  // the calibration alone, without the second growth of faces_correction.hpp
   o.grow.alpha = 0.5;     // the counts below were measured under this energy (the default until 2026-12-24)
+  o.facesSmoothness = 0;  // the law as fitted: Nefertiti's shortfall below is the calibration's to correct
   return o;
 }
 
@@ -35,9 +36,10 @@ double facesError(const RationalizeResult& r, double faces) { return (double)r.m
 
 // Nefertiti's face takes larger panels than the law's average surface at this scale: the law
 // alone gives 355 panels for 400 (−11.3 %) in the release build and 348 (−13 %) in the sanitizer
-// build (whose floating point differs), the calibration 404 (+1 %) and 448 (+12 %). (At 300 faces,
-// on the working surface of b0/4 until 2026-12-24: 268 and 300; since, 287 and 346, docs/engine.md,
-// "Panel count": the calibration scatters, so the test asks that it comes closer, not within 10 %.)
+// build (whose floating point differs), the calibration 413 (+3.3 %) in the release build. (Until
+// 2026-12-24 the calibration grew on a working surface of b0/4 while the run grew on b0/3: 404
+// here, and 346 for 300 faces where the law gave 287, an overshoot; docs/engine.md, "Panel count".
+// The calibration scatters, so the test asks that it comes closer, not within 10 %.)
 constexpr double kFaces = 400;
 
 }  // namespace
@@ -122,10 +124,38 @@ TEST(FacesCalibration, OnlyFacesIsCalibrated) {
   law.facesCalibration = 0;
   const Session l(disk, law);
   EXPECT_EQ(l.facesCalibration(), nullptr);
-  EXPECT_NEAR(l.b0World(), std::sqrt(l.area()) * std::pow(law.facesScale / 100, 1 / law.facesExponent), 1e-12);
+  EXPECT_NEAR(l.b0World(),
+              std::sqrt(l.area()) * std::pow(l.facesLawShare() * law.facesScale / 100, 1 / law.facesExponent), 1e-12);
   // The option is checked against its range.
   law.facesCalibration = 0.8;
   EXPECT_THROW(law.validate(), OptionsError);
+}
+
+// The law's shape term (RationalizeOptions::facesSmoothness): a smooth surface gets a smaller b0
+// for the same count, a bumpy one the law as fitted; the report says which.
+TEST(FacesLaw, ASmoothSurfaceGetsASmallerB0AndABumpyOneTheLawAsFitted) {
+  RationalizeOptions on;
+  on.faces = 500;
+  RationalizeOptions off = on;
+  off.facesSmoothness = 0;
+  const TriMesh hemisphere = readDisk("hemisphere_disk.obj");
+  const Session smooth(hemisphere, on), plain(hemisphere, off);
+  EXPECT_NEAR(smooth.surfaceCurvature(), std::sqrt(2 * M_PI), 0.05);  // a hemisphere: ∫|H| dA / √area = √(2π)
+  EXPECT_NEAR(smooth.facesLawShare(), 1 - on.facesSmoothness * std::log(8 / smooth.surfaceCurvature()), 1e-12);
+  EXPECT_LT(smooth.facesLawShare(), 0.85);
+  EXPECT_EQ(plain.facesLawShare(), 1.0);
+  EXPECT_NEAR(smooth.b0World() / plain.b0World(), std::pow(smooth.facesLawShare(), 1 / on.facesExponent), 1e-12);
+  // The lion's head bends and folds at every scale (M ≈ 16): the law as it was fitted.
+  const TriMesh lion = readDisk("lion_head_disk.off");
+  const Session bumpy(lion, on), bumpyPlain(lion, off);
+  EXPECT_GT(bumpy.surfaceCurvature(), 12.0);
+  EXPECT_EQ(bumpy.facesLawShare(), 1.0);
+  EXPECT_EQ(bumpy.b0World(), bumpyPlain.b0World());
+  // Another share is another scale: the session refuses to grow it.
+  EXPECT_FALSE(smooth.sameScale(off));
+  EXPECT_TRUE(smooth.sameScale(on));
+  off.facesSmoothness = 1.5;
+  EXPECT_THROW(off.validate(), OptionsError);
 }
 
 TEST(FacesCalibration, EngineParametersArePartOfTheScaleOfAFacesSession) {

@@ -14,6 +14,7 @@
 #include "zome/faces_correction.hpp"
 #include "zome/rationalize.hpp"
 #include "zome/session.hpp"
+#include "zome/surface.hpp"
 #include "test_meshes.hpp"
 
 using namespace zome;
@@ -29,6 +30,7 @@ RationalizeOptions facesRun(double tolerance) {
   o.tries = 1;
   o.facesTolerance = tolerance;
   o.grow.alpha = 0.5;  // the counts these tests need were found under this energy, in both builds (the default until 2026-12-24)
+  o.facesSmoothness = 0;  // and under the law without its shape term (until 2026-12-24)
   return o;
 }
 
@@ -241,6 +243,7 @@ TEST(FacesCorrection, ATryOnTargetIsKeptOverAHardlyBetterTryThatMisses) {
     o.faces = faces;
     o.tries = 2;
     o.facesTolerance = 0.1;
+    o.facesSmoothness = 0;  // the cases above were found under the law without its shape term
     const RationalizeResult r = rationalize(disk, o);
     // The report's tries are the first growth's when it was kept, which is what is checked here.
     if (r.facesCorrection.has_value() && r.facesCorrection->kept != 0) continue;
@@ -283,7 +286,9 @@ TEST(FacesCorrection, OnlyAFinishedGrowthChosenByFacesIsGrownAgain) {
   const std::unique_ptr<Session> again = session.facesCorrection(c, o);
   ASSERT_NE(again, nullptr);
   EXPECT_DOUBLE_EQ(again->b0World(), *nextFacesB0(o, c));
-  EXPECT_EQ(again->startPoint(), session.startPoint());  // the same seed
+  // The same seed: each session starts at the harmonic centre of its own working surface.
+  EXPECT_EQ(again->seedKind(), session.seedKind());
+  EXPECT_EQ(again->startPoint(), again->surface().project(again->harmonicCentre()).point);
   EXPECT_EQ(again->area(), session.area());
   // The run's options decide (a session keeps the tolerance it was prepared with).
   RationalizeOptions off = o;

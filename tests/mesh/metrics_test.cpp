@@ -175,5 +175,24 @@ TEST(ErrorMetrics, JsonHasEveryFigure) {
   EXPECT_GT(j["coverage"].get<double>(), 0.5);
 }
 
+// The panel count law's shape term (RationalizeOptions::facesSmoothness): ∫|H| dA from the
+// dihedral angles, against closed forms (the shared hemisphere's √(2π) is checked in FacesLaw).
+TEST(TotalMeanCurvature, IsZeroOnAPlaneAndTheTurningTimesTheLengthOnACylinder) {
+  EXPECT_NEAR(totalMeanCurvature(testing::gridDisk(8, 2.0)), 0.0, 1e-6);
+  // A strip of a cylinder (radius 2, axis y, x in [−1, 1], length 2) as a grid of 40 × 40 planar
+  // cells: the bending sits on the edges along y, and the sum is ½ · length · the turning between
+  // the normals of the first and the last column of cells. A cell's normal is its chord's, whose
+  // angle is the mean of its ends' asin(x / r): the first cell spans x = −1 … −(1 − 2/40).
+  const double r = 2.0;
+  const TriMesh strip = testing::gridDisk(40, 2.0, [r](double x, double) { return r - std::sqrt(r * r - x * x); });
+  EXPECT_NEAR(totalMeanCurvature(strip), 0.5 * 2.0 * (std::asin(1.0 / r) + std::asin((1.0 - 2.0 / 40) / r)),
+              1e-5);  // the planar cells' diagonals add acos(1 − ε) of rounding each
+  // Scale-free over √area: the same strip twice as large.
+  TriMesh large = strip;
+  for (auto v : large.vertices()) large.point(v) *= 2.0;
+  EXPECT_NEAR(totalMeanCurvature(large) / std::sqrt(meshArea(large)),
+              totalMeanCurvature(strip) / std::sqrt(meshArea(strip)), 1e-9);
+}
+
 }  // namespace
 }  // namespace zome

@@ -34,13 +34,19 @@ struct PreparedInput;
 /// The vertex of `mesh` nearest `p` (lowest index on ties), -1 for a non-finite point or an empty mesh.
 long nearestVertex(const TriMesh& mesh, const Eigen::Vector3d& p);
 
+/// The working surface's edge length, in b0, wherever a growth's surface is prepared (the
+/// session and the faces calibration). b0/3 instead of b0/4 grew the 42 one-try benchmark runs
+/// 20 % faster, with the goal counts of 84 runs within what chance moves them; b0/2.5 gave 17 %
+/// more holes and fewer rows without any (docs/engine.md, "Speed", "A coarser working surface").
+constexpr double kWorkingEdgePerB0 = 1.0 / 3;
+
 /// How the start of the growth is chosen.
 enum class SeedKind { Centre, Vertex, Point };
 
 class Session {
 public:
   /// Prepares `input` (copied) at the scale `options` asks for (faces | scale | heightMetres |
-  /// widthMetres, facesScale, facesExponent, facesCalibration, allowRemesh, and grow.maxPanels
+  /// widthMetres, facesScale, facesExponent, facesSmoothness, facesCalibration, allowRemesh, and grow.maxPanels
   /// for the size check; with faces also the engine parameters of the calibration growth),
   /// seeded as it says (seedVertex | seedPoint | the harmonic centre).
   /// An input that is not a disk (MeshReport::isDisk) is first repaired as `zome rationalize`
@@ -63,6 +69,11 @@ public:
   /// or facesCalibration 0.
   const FacesCalibration* facesCalibration() const;
   double area() const;              ///< area of the input, world units²
+  /// ∫|H| dA / √area of the surface grown on (totalMeanCurvature): 2.5 for a hemisphere.
+  double surfaceCurvature() const;
+  /// The panel count law's share of its count for that shape (RationalizeOptions::facesSmoothness),
+  /// which `faces` chose b0 with; 1 where the law applies as fitted.
+  double facesLawShare() const;
   double prepareSeconds() const;    ///< wall clock spent preparing the surface
   /// The options this session was prepared with (its scale fields are authoritative).
   const RationalizeOptions& options() const;

@@ -11,6 +11,7 @@
 #include "zome/grower.hpp"
 #include "zome/metrics.hpp"
 #include "zome/rationalize.hpp"
+#include "zome/session.hpp"
 #include "zome/surface.hpp"
 
 namespace zome {
@@ -43,7 +44,7 @@ FacesCalibration calibrateFaces(const TriMesh& mesh, double area, const Rational
   // The surface as the run at lawB0 would prepare it, seeded at its harmonic centre: the figures
   // then depend on the surface and the engine parameters only, not on the seed of the run.
   SurfaceOptions so;
-  so.targetEdgeLength = lawB0 / 4;
+  so.targetEdgeLength = kWorkingEdgePerB0 * lawB0;  // as Session prepares it
   so.allowRemesh = options.allowRemesh;
   so.cacheEntries = 0;  // as in Session: the engine's SurfaceCache is the cache
   Surface surface(mesh, so);

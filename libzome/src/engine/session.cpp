@@ -35,12 +35,6 @@ namespace zome {
 
 namespace {
 
-// The working surface's edge length, in b0 (docs/engine.md, "Speed", "A coarser working
-// surface"): b0/3 instead of b0/4 grew the 42 one-try benchmark runs 20 % faster, with the goal
-// counts of 84 runs within what chance moves them; b0/2.5 gave 17 % more holes and fewer rows
-// without any.
-constexpr double kWorkingEdgePerB0 = 1.0 / 3;
-
 double seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
@@ -53,10 +47,26 @@ Eigen::Vector3d vertexPoint(const TriMesh& m, long i) {
 // The model of a grower: in symmetry mode the grown half merged with its mirror image.
 ZomeModel modelOf(const Grower& g) { return g.options().symmetric ? mirrorHalfModel(g.model()) : g.model(); }
 
+// The law's share for the surface's shape (docs/engine.md, "Panel count", "Smooth surfaces"):
+// where S bends little, the fills cover it with larger quads, so the same b0 gives fewer panels.
+// Measured over 42 one-try runs: the hemisphere (M = ∫|H| dA / √area = 2.5) and Nefertiti (5.2)
+// grew 15 % and 12 % fewer panels than the law, the five surfaces with M of 9.6–16.4 within
+// +1 … +7 %. So below M = kSmoothCurvature the law expects 1 − facesSmoothness ·
+// ln(kSmoothCurvature / M) of its count (hemisphere: 0.83, Nefertiti: 0.94), and at or above it
+// the law as it was fitted.
+constexpr double kSmoothCurvature = 8;
+constexpr double kLeastLawShare = 0.5;
+
+double lawShare(const RationalizeOptions& o, double curvature) {
+  if (!(o.facesSmoothness > 0) || !(curvature > 0) || curvature >= kSmoothCurvature) return 1;
+  return std::max(kLeastLawShare, 1 - o.facesSmoothness * std::log(kSmoothCurvature / curvature));
+}
+
 // b0 from the scale request: an explicit scale, a real height/width (the input's world extent
-// along Y/X becomes that long when built), or the measured panel count law for `faces` (which
-// the Session then corrects by a calibration growth, faces_calibration.hpp).
-double resolveB0(const TriMesh& input, double area, const RationalizeOptions& o) {
+// along Y/X becomes that long when built), or the measured panel count law for `faces`, times
+// the share for the surface's shape (which the Session may then correct by a calibration
+// growth, faces_calibration.hpp).
+double resolveB0(const TriMesh& input, double area, double share, const RationalizeOptions& o) {
   if (o.scale > 0) return o.scale;
   if (o.heightMetres > 0 || o.widthMetres > 0) {
     const int axis = o.heightMetres > 0 ? 1 : 0;
@@ -75,13 +85,13 @@ double resolveB0(const TriMesh& input, double area, const RationalizeOptions& o)
     return io::b0WorldForPhysicalSize(extent, axis == 1 ? o.heightMetres : o.widthMetres);
   }
   const double faces = o.targetFaces();
-  // faces ≈ facesScale · (√area / b0)^facesExponent (measured on the shared disks, docs/engine.md).
-  return std::sqrt(area) * std::pow(o.facesScale / faces, 1.0 / o.facesExponent);
+  // faces ≈ share · facesScale · (√area / b0)^facesExponent (measured on the shared disks, docs/engine.md).
+  return std::sqrt(area) * std::pow(share * o.facesScale / faces, 1.0 / o.facesExponent);
 }
 
 // The panel count law's estimate at b0: what the panel limit is held against.
-double lawFaces(const RationalizeOptions& o, double area, double b0) {
-  return o.facesScale * std::pow(std::sqrt(area) / b0, o.facesExponent);
+double lawFaces(const RationalizeOptions& o, double area, double share, double b0) {
+  return share * o.facesScale * std::pow(std::sqrt(area) / b0, o.facesExponent);
 }
 
 // Is b0 chosen by the panel count law (and corrected by a calibration growth)?
@@ -108,6 +118,8 @@ struct Session::Impl {
   const TriMesh& mesh() const { return repair ? repair->prepared.mesh : input; }
   RationalizeOptions options;  // as prepared (scale fields authoritative); seed fields follow the seed
   double area = 0, b0 = 0, prepareSeconds = 0;
+  double curvature = 0;  // ∫|H| dA / √area of the surface grown on (the panel count law's shape term)
+  double lawShare = 1;   // the law's share of its count for that shape (1: the law as fitted)
   std::optional<FacesCalibration> facesCalibration;  // b0 chosen by `faces` with a calibration
   std::unique_ptr<Surface> surface;
   SeedKind seedKind = SeedKind::Centre;
@@ -197,10 +209,12 @@ Session::Session(const TriMesh& input, const RationalizeOptions& options) : impl
   const TriMesh& mesh = m.mesh();
   m.area = meshArea(mesh);
   if (!(m.area > 0) || !std::isfinite(m.area)) throw InputError("the surface has no area");
-  m.b0 = resolveB0(mesh, m.area, options);
+  m.curvature = totalMeanCurvature(mesh) / std::sqrt(m.area);
+  m.lawShare = lawShare(options, m.curvature);
+  m.b0 = resolveB0(mesh, m.area, m.lawShare, options);
   // A scale far too small for the surface would mean millions of panels and hours of growing:
   // refuse it up front, with the estimate, rather than grow until a limit stops it.
-  const double expectedFaces = lawFaces(options, m.area, m.b0);
+  const double expectedFaces = lawFaces(options, m.area, m.lawShare, m.b0);
   if (!(expectedFaces <= (double)options.grow.maxPanels)) {
     char msg[256];
     std::snprintf(msg, sizeof msg,
@@ -237,6 +251,8 @@ Session::Session(const Session& first, double b0) : impl_(std::make_unique<Impl>
   m.repair = f.repair;
   m.options = f.options;
   m.area = f.area;
+  m.curvature = f.curvature;
+  m.lawShare = f.lawShare;
   m.b0 = b0;
   m.facesCalibration = f.facesCalibration;  // how the first growth's b0 was chosen
   m.prepareSurface();
@@ -254,7 +270,7 @@ std::unique_ptr<Session> Session::facesCorrection(const FacesCorrection& sofar,
   if (!b0) return nullptr;
   // Not past the panel limit the first session was held to (a count far too low asks for a much
   // smaller b0: the first growth stopped at a feature, and the whole surface would be too many).
-  if (!(lawFaces(options, impl_->area, *b0) <= (double)options.grow.maxPanels)) return nullptr;
+  if (!(lawFaces(options, impl_->area, impl_->lawShare, *b0) <= (double)options.grow.maxPanels)) return nullptr;
   return std::unique_ptr<Session>(new Session(*this, *b0));
 }
 
@@ -268,6 +284,8 @@ const FacesCalibration* Session::facesCalibration() const {
   return impl_->facesCalibration ? &*impl_->facesCalibration : nullptr;
 }
 double Session::area() const { return impl_->area; }
+double Session::surfaceCurvature() const { return impl_->curvature; }
+double Session::facesLawShare() const { return impl_->lawShare; }
 double Session::prepareSeconds() const { return impl_->prepareSeconds; }
 const RationalizeOptions& Session::options() const { return impl_->options; }
 
@@ -275,6 +293,7 @@ bool Session::sameScale(const RationalizeOptions& o) const {
   const RationalizeOptions& s = impl_->options;
   return o.faces == s.faces && o.scale == s.scale && o.heightMetres == s.heightMetres &&
          o.widthMetres == s.widthMetres && o.facesScale == s.facesScale && o.facesExponent == s.facesExponent &&
+         o.facesSmoothness == s.facesSmoothness &&
          o.allowRemesh == s.allowRemesh && o.facesCalibration == s.facesCalibration &&
          // The calibration grew with the session's engine parameters: other ones may choose another b0.
          (!calibrated(s) || calibrationEngine(o.grow) == calibrationEngine(s.grow));
@@ -523,7 +542,8 @@ private:
 std::unique_ptr<Growth> Session::start(const RationalizeOptions& options, Observer* observer, bool liveSnapshot) {
   options.validate();
   if (!sameScale(options))
-    throw OptionsError("the scale options (faces, scale, height, width, facesScale, facesExponent, facesCalibration, "
+    throw OptionsError("the scale options (faces, scale, height, width, facesScale, facesExponent, facesSmoothness, "
+                       "facesCalibration, "
                        "allowRemesh, and with faces the engine parameters) differ from this session's: prepare a new "
                        "Session for another scale");
   if (!sameSymmetryRequest(options.symmetry, impl_->options.symmetry)) {
@@ -788,6 +808,8 @@ const RationalizeResult& Growth::finish() {
   rep["b0World"] = m.session.b0;
   if (m.session.facesCalibration) rep["facesCalibration"] = m.session.facesCalibration->toJson(true);
   rep["surfaceArea"] = m.session.area;
+  rep["surfaceCurvature"] = m.session.curvature;
+  if (m.options.scaleFromFaces()) rep["facesLawShare"] = m.session.lawShare;
   rep["remeshed"] = m.session.surface->wasRemeshed();
   const SurfacePreparation& prep = m.session.surface->preparation();
   rep["surfacePreparation"] = {{"reason", prep.reason},
