@@ -87,6 +87,8 @@ DebuggerWidget::DebuggerWidget(QWidget* parent) : QWidget(parent) {
   layout->addWidget(split);
 
   connect(tree_, &QTreeWidget::itemSelectionChanged, this, &DebuggerWidget::onTreeSelection);
+  // Each level indents its rows: the id column grows with the rows shown, so no id is elided.
+  connect(tree_, &QTreeWidget::itemExpanded, this, [this] { tree_->resizeColumnToContents(0); });
   connect(history_, &QListWidget::itemSelectionChanged, this, &DebuggerWidget::onHistorySelection);
   connect(rewind_, &QPushButton::clicked, this, [this] {
     if (QListWidgetItem* it = history_->currentItem()) emit rewindRequested(it->data(kIndexRole).toLongLong());
@@ -167,6 +169,7 @@ void DebuggerWidget::showFill(const json& fill) {
     roots << it;
   }
   tree_->addTopLevelItems(roots);
+  tree_->resizeColumnToContents(0);
 
   int n = 0;
   for (const json& c : fill.value("completed", json::array())) {

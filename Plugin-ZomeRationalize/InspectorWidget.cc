@@ -118,6 +118,7 @@ void InspectorWidget::updateTitles() {
                         .arg(repairs_->childCount())
                         .arg(refused_->childCount())
                         .arg(holes_->childCount()));
+  tree_->resizeColumnToContents(0);  // the group titles and "refused at step …" in full
 }
 
 void InspectorWidget::onSelection() {

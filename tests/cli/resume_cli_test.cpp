@@ -150,11 +150,12 @@ TEST(ResumeCli, AStopInTheSecondGrowthOfAFacesCorrectionIsResumedThere) {
   // A tolerance of 2 %: most first growths miss it and are grown again at another b0. A step
   // limit between the first growth's steps and the second's stops the second one: its checkpoint
   // is FILE.growth1. The first case among a few whose run grows exactly twice, the second growth
-  // the longer (the build's floating point decides which; release: Nefertiti at 380 faces, 257
-  // and 291 steps).
-  const std::pair<const char*, int> cases[] = {{"nefertiti_disk.off", 380}, {"nefertiti_disk.off", 320},
-                                               {"hemisphere_disk.obj", 300}, {"nefertiti_disk.off", 180},
-                                               {"hemisphere_disk.obj", 400}, {"hemisphere_disk.obj", 180}};
+  // the longer (the build's floating point decides which; release: Nefertiti at 350 faces, 217
+  // and 256 steps).
+  const std::pair<const char*, int> cases[] = {{"nefertiti_disk.off", 350}, {"nefertiti_disk.off", 380},
+                                               {"nefertiti_disk.off", 320}, {"hemisphere_disk.obj", 300},
+                                               {"hemisphere_disk.obj", 400}, {"nefertiti_disk.off", 180},
+                                               {"hemisphere_disk.obj", 180}, {"nefertiti_disk.off", 280}};
   for (const auto& [surface, n] : cases) {
     const std::string faces = "--faces " + std::to_string(n) + " --tries 1 --faces-tolerance 0.02";
     const Outcome full = uninterrupted(surface, faces, "second");

@@ -132,7 +132,7 @@ TEST(FacesCalibration, OnlyFacesIsCalibrated) {
 }
 
 // The law's shape term (RationalizeOptions::facesSmoothness): a smooth surface gets a smaller b0
-// for the same count, a bumpy one the law as fitted; the report says which.
+// for the same count where its panels bend little, a bumpy one the law as fitted.
 TEST(FacesLaw, ASmoothSurfaceGetsASmallerB0AndABumpyOneTheLawAsFitted) {
   RationalizeOptions on;
   on.faces = 500;
@@ -145,6 +145,18 @@ TEST(FacesLaw, ASmoothSurfaceGetsASmallerB0AndABumpyOneTheLawAsFitted) {
   EXPECT_LT(smooth.facesLawShare(), 0.85);
   EXPECT_EQ(plain.facesLawShare(), 1.0);
   EXPECT_NEAR(smooth.b0World() / plain.b0World(), std::pow(smooth.facesLawShare(), 1 / on.facesExponent), 1e-12);
+  // The report says how b0 was chosen (a run of one step is enough).
+  RationalizeOptions brief = on;
+  brief.tries = 1;
+  brief.limits.maxSteps = 1;
+  const RationalizeResult r = rationalize(hemisphere, brief);
+  EXPECT_EQ(r.report["surfaceCurvature"].get<double>(), smooth.surfaceCurvature());
+  EXPECT_EQ(r.report["facesLawShare"].get<double>(), smooth.facesLawShare());
+  EXPECT_EQ(r.b0World, smooth.b0World());
+  // At 150 faces a panel bends over a fifth of the hemisphere's radius or more: the law as fitted.
+  RationalizeOptions coarse = on;
+  coarse.faces = 150;
+  EXPECT_EQ(Session(hemisphere, coarse).facesLawShare(), 1.0);
   // The lion's head bends and folds at every scale (M ≈ 16): the law as it was fitted.
   const TriMesh lion = readDisk("lion_head_disk.off");
   const Session bumpy(lion, on), bumpyPlain(lion, off);

@@ -44,8 +44,9 @@ struct RationalizeOptions {
   double facesScale = 1.9;
   double facesExponent = 1.85;
   /// The law's shape term: on a smooth surface (M = ∫|H| dA / √area below 8; a hemisphere has
-  /// 2.5) the fills find larger quads, so the law expects 1 − facesSmoothness · ln(8 / M) of its
-  /// count (at least half). 0 = off. 0..1, default 0.15 (docs/engine.md, "Panel count").
+  /// 2.5) whose panels bend little (the mean |H| times the law's b0 below 0.2) the fills find
+  /// larger quads, so the law expects 1 − facesSmoothness · ln(8 / M) of its count (at least
+  /// half). 0 = off. 0..1, default 0.15 (docs/engine.md, "Panel count").
   double facesSmoothness = 0.15;
   /// `faces` only: share of the wanted panels grown first, at the law's b0 under two orientations
   /// in parallel, to correct b0 for this surface (faces_calibration.hpp; at least 40 panels).

@@ -135,8 +135,8 @@ const Row kRows[] = {
     {ZOME_RUN(facesExponent, facesExponent), K::Double, 1, 4, false, nullptr, "", "panel count law exponent", nullptr,
      true},
     {ZOME_RUN(facesSmoothness, facesSmoothness), K::Double, 0, 1, false, "off", "",
-     "panel count law on a smooth surface (M = total mean curvature / sqrt(area) < 8): count x (1 - facesSmoothness "
-     "* ln(8 / M))",
+     "panel count law on a smooth surface (M = total mean curvature / sqrt(area) < 8, mean curvature x b0 < 0.2): "
+     "count x (1 - facesSmoothness * ln(8 / M))",
      nullptr, true},
     {ZOME_RUN(facesCalibration, facesCalibration), K::Double, 0, 0.5, false, nullptr, "",
      "with --faces: share of the panels grown first to correct b0 for the surface (0 = the count law alone)",

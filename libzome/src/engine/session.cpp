@@ -53,12 +53,16 @@ ZomeModel modelOf(const Grower& g) { return g.options().symmetric ? mirrorHalfMo
 // grew 15 % and 12 % fewer panels than the law, the five surfaces with M of 9.6–16.4 within
 // +1 … +7 %. So below M = kSmoothCurvature the law expects 1 − facesSmoothness ·
 // ln(kSmoothCurvature / M) of its count (hemisphere: 0.83, Nefertiti: 0.94), and at or above it
-// the law as it was fitted.
+// the law as it was fitted. Only where a panel bends little over S, though: at 100–200 faces the
+// hemisphere's b0 is a fifth of its radius or more, and the law alone was within ±6 % there
+// (the term gave +18 … +35 %). `bending` is the mean |H| times the law's b0.
 constexpr double kSmoothCurvature = 8;
+constexpr double kFlatPanelBending = 0.2;
 constexpr double kLeastLawShare = 0.5;
 
-double lawShare(const RationalizeOptions& o, double curvature) {
-  if (!(o.facesSmoothness > 0) || !(curvature > 0) || curvature >= kSmoothCurvature) return 1;
+double lawShare(const RationalizeOptions& o, double curvature, double bending) {
+  if (!(o.facesSmoothness > 0) || !(curvature > 0) || curvature >= kSmoothCurvature || !(bending < kFlatPanelBending))
+    return 1;
   return std::max(kLeastLawShare, 1 - o.facesSmoothness * std::log(kSmoothCurvature / curvature));
 }
 
@@ -210,7 +214,8 @@ Session::Session(const TriMesh& input, const RationalizeOptions& options) : impl
   m.area = meshArea(mesh);
   if (!(m.area > 0) || !std::isfinite(m.area)) throw InputError("the surface has no area");
   m.curvature = totalMeanCurvature(mesh) / std::sqrt(m.area);
-  m.lawShare = lawShare(options, m.curvature);
+  const double lawB0 = resolveB0(mesh, m.area, 1, options);
+  m.lawShare = lawShare(options, m.curvature, m.curvature / std::sqrt(m.area) * lawB0);
   m.b0 = resolveB0(mesh, m.area, m.lawShare, options);
   // A scale far too small for the surface would mean millions of panels and hours of growing:
   // refuse it up front, with the estimate, rather than grow until a limit stops it.

@@ -324,9 +324,7 @@ TEST(StudioWindow, ClickPicksTheVertexUnderThePixelThenShortcutsGrowPauseStepRes
               "projected strut length %.0f px\n",
               b.silhouette, b.struts(), b.white, a.blue, a.yellow, a.red, a.white, strutPixels);
   EXPECT_LE(b.struts() + b.white, b.silhouette / 1000) << "the bare surface has no Zome colours";
-  // Balls and nearer struts hide some: 0.44 of the length showed on the 120-face hemisphere of
-  // 2026-12-24 (its b0 from the law's shape term), about half before.
-  EXPECT_GE(a.struts(), 0.35 * strutPixels) << "a good part of the struts' length shows, a pixel wide";
+  EXPECT_GE(a.struts(), 0.5 * strutPixels) << "at least half the struts' length shows, a pixel wide";
   EXPECT_GE(a.white, 10 * (int)result.nodes.size()) << "a ball is a few pixels across";
   EXPECT_GE(a.struts() + a.white, b.silhouette / 20) << "the model covers part of the surface";
 
@@ -529,9 +527,7 @@ TEST(StudioWindow, DebuggerRowsAreTheTraceAndAClickedCandidateIsGhostedInTheView
       const QRgb a = shown.pixel(x, y), b = without.pixel(x, y);
       changed += std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) + std::abs(qBlue(a) - qBlue(b)) > 60;
     }
-  // Nothing changes where the ghost is not drawn; a panel of the 60-face hemisphere covers a few
-  // hundred pixels of this view (259 for the candidate of 2026-12-24).
-  EXPECT_GT(changed, 100) << "the ghost shows in the frame";
+  EXPECT_GT(changed, 300) << "the ghost shows in the frame";
   // The script slot does what the clicks did, and refuses what is not there.
   const QString again = call<QString>("zomerationalize", "inspectCandidate", Q_ARG(int, k), Q_ARG(int, picked["id"].get<int>()));
   EXPECT_EQ(nlohmann::json::parse(again.toStdString()), picked);
