@@ -148,29 +148,25 @@ TEST(ResumeCli, RepairsBeforeAndAfterTheStopAreReproduced) {
 
 TEST(ResumeCli, AStopInTheSecondGrowthOfAFacesCorrectionIsResumedThere) {
   // A tolerance of 2 %: most first growths miss it and are grown again at another b0. A step
-  // limit between the first growth's steps and the second's stops the second one: its checkpoint
-  // is FILE.growth1. The first case among a few whose run grows exactly twice, the second growth
-  // the longer (the build's floating point decides which; release: Nefertiti at 350 faces, 217
-  // and 256 steps).
-  const std::pair<const char*, int> cases[] = {{"nefertiti_disk.off", 350}, {"nefertiti_disk.off", 380},
-                                               {"nefertiti_disk.off", 320}, {"hemisphere_disk.obj", 300},
-                                               {"hemisphere_disk.obj", 400}, {"nefertiti_disk.off", 180},
-                                               {"hemisphere_disk.obj", 180}, {"nefertiti_disk.off", 280}};
+  // limit (it holds per growth) between the first growth's steps and the second's stops the
+  // second one: its checkpoint is FILE.growth1. The first case among a few whose second growth
+  // takes more steps than the first (the report's growths give them; the build's floating point
+  // decides which case; release: Nefertiti at 220 faces, 144 and 182 steps).
+  const std::pair<const char*, int> cases[] = {{"nefertiti_disk.off", 220}, {"nefertiti_disk.off", 280},
+                                               {"nefertiti_disk.off", 320}, {"hemisphere_disk.obj", 320},
+                                               {"nefertiti_disk.off", 350}, {"hemisphere_disk.obj", 300}};
   for (const auto& [surface, n] : cases) {
     const std::string faces = "--faces " + std::to_string(n) + " --tries 1 --faces-tolerance 0.02";
     const Outcome full = uninterrupted(surface, faces, "second");
-    if (!full.report.contains("facesCorrection") || full.report["facesCorrection"]["growths"].size() != 2) continue;
-    const Outcome once = uninterrupted(surface, faces + " --faces-tolerance 0", "second_once");
-    char b0[64];
-    std::snprintf(b0, sizeof b0, "%.17g", full.report["facesCorrection"]["b0"].get<double>());
-    const Outcome second = uninterrupted(surface, std::string("--tries 1 --scale ") + b0, "second_alone");
-    const long firstSteps = once.report["engine"]["steps"].get<long>();
-    const long secondSteps = second.report["engine"]["steps"].get<long>();
+    if (!full.report.contains("facesCorrection")) continue;
+    const nlohmann::json& growths = full.report["facesCorrection"]["growths"];
+    ASSERT_GE(growths.size(), 2u);
+    const long firstSteps = growths[0]["steps"].get<long>(), secondSteps = growths[1]["steps"].get<long>();
     if (secondSteps <= firstSteps + 1) continue;
     expectSame(full, stoppedInGrowthAndResumed(surface, faces, "second", (firstSteps + secondSteps) / 2, 1));
     return;
   }
-  FAIL() << "no case grew exactly twice with the second growth the longer: choose others";
+  FAIL() << "no case grew a second growth longer than the first: choose others";
 }
 
 TEST(ResumeCli, AStopInTheThirdGrowthIsResumedThere) {

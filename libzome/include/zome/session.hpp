@@ -46,8 +46,9 @@ enum class SeedKind { Centre, Vertex, Point };
 class Session {
 public:
   /// Prepares `input` (copied) at the scale `options` asks for (faces | scale | heightMetres |
-  /// widthMetres, facesScale, facesExponent, facesSmoothness, facesCalibration, allowRemesh, and grow.maxPanels
-  /// for the size check; with faces also the engine parameters of the calibration growth),
+  /// widthMetres, facesScale, facesExponent, facesSmoothness, facesCalibration, allowRemesh, and
+  /// grow.maxPanels for the size check; with faces also the engine parameters of the calibration
+  /// growth),
   /// seeded as it says (seedVertex | seedPoint | the harmonic centre).
   /// An input that is not a disk (MeshReport::isDisk) is first repaired as `zome rationalize`
   /// repairs a file (prepareInput, zome/prepare_input.hpp, default repair options): holes filled,
