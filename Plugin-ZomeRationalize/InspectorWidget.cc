@@ -114,7 +114,7 @@ void InspectorWidget::updateTitles() {
   repairs_->setText(0, tr("Repairs (%1)").arg(repairs_->childCount()));
   refused_->setText(0, tr("Refused repairs (%1)").arg(refused_->childCount()));
   holes_->setText(0, tr("Holes: interior finishes (%1)").arg(holes_->childCount()));
-  summary_->setText(tr("%1 repairs, %2 refused, %3 holes")
+  summary_->setText(tr("repairs: %1, refused: %2, holes: %3")
                         .arg(repairs_->childCount())
                         .arg(refused_->childCount())
                         .arg(holes_->childCount()));
