@@ -54,10 +54,16 @@ void InspectorWidget::clear() {
 
 void InspectorWidget::setRecords(const std::vector<json>& records) {
   clear();
-  for (const json& r : records) addRecord(r);
+  for (const json& r : records) addRows(r);
+  updateTitles();  // once: it sizes the first column over every row
 }
 
 void InspectorWidget::addRecord(const json& r) {
+  addRows(r);
+  updateTitles();
+}
+
+void InspectorWidget::addRows(const json& r) {
   if (!r.is_object()) return;
   const std::string type = r.value("type", "");
   auto add = [&](QTreeWidgetItem* group, const char* kind, json entry) -> QTreeWidgetItem* {
@@ -107,7 +113,6 @@ void InspectorWidget::addRecord(const json& r) {
       it->setText(8, where(f.value("where", json())));
     }
   }
-  updateTitles();
 }
 
 void InspectorWidget::updateTitles() {

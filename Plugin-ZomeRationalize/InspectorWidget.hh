@@ -41,6 +41,7 @@ signals:
 
 private:
   void onSelection();
+  void addRows(const nlohmann::json& record);  // addRecord without the titles and the column width
   void updateTitles();
 
   QLabel* summary_;

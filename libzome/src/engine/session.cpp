@@ -548,9 +548,8 @@ std::unique_ptr<Growth> Session::start(const RationalizeOptions& options, Observ
   options.validate();
   if (!sameScale(options))
     throw OptionsError("the scale options (faces, scale, height, width, facesScale, facesExponent, facesSmoothness, "
-                       "facesCalibration, "
-                       "allowRemesh, and with faces the engine parameters) differ from this session's: prepare a new "
-                       "Session for another scale");
+                       "facesCalibration, allowRemesh, and with faces the engine parameters) differ from this "
+                       "session's: prepare a new Session for another scale");
   if (!sameSymmetryRequest(options.symmetry, impl_->options.symmetry)) {
     // Another symmetry request moves the start (onto the new plane): like a new seed.
     impl_->requireIdle();
