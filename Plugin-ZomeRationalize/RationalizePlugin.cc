@@ -797,6 +797,8 @@ void RationalizePlugin::showResult(int modelId) {
           .arg(r->growth->tries())
           .arg(res.stats.openHoles);  // the model's holes: front nodes away from the rim (GrowStats::openHoles)
   if (const auto& c = res.facesCorrection) figures += "; " + QString::fromStdString(c->summary());
+  if (res.stats.trianglesMerged > 0)
+    figures += QString("; %1 triangle pairs made quads").arg(res.stats.trianglesMerged);
   const zome::GrowStats::Improvement& im = res.stats.improvement;
   if (im.attempts > 0)
     figures += QString("; local improvement kept %1 of %2 attempts, holes %3 → %4, panel cost %5 → %6")

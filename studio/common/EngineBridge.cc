@@ -6,6 +6,7 @@ namespace studio {
 
 EngineBridge::EngineBridge(QObject* parent) : QObject(parent) {
   qRegisterMetaType<zome::StartEvent>();
+  qRegisterMetaType<zome::MergeEvent>();
   qRegisterMetaType<zome::SegmentEvent>();
   qRegisterMetaType<zome::CandidateEvent>();
   qRegisterMetaType<zome::FillEvent>();

@@ -26,6 +26,7 @@ Q_DECLARE_METATYPE(zome::CompletedFillEvent)
 Q_DECLARE_METATYPE(zome::SearchEvent)
 Q_DECLARE_METATYPE(zome::RepairRefusedEvent)
 Q_DECLARE_METATYPE(zome::SymmetryEvent)
+Q_DECLARE_METATYPE(zome::MergeEvent)
 
 namespace studio {
 
@@ -61,6 +62,7 @@ public:
   void fillCompleted(const zome::CompletedFillEvent& e) override { emit fillCompletedEvent(e); }
   void fillSearched(const zome::SearchEvent& e) override { emit fillSearchedEvent(e); }
   void repairRefused(const zome::RepairRefusedEvent& e) override { emit repairRefusedEvent(e); }
+  void trianglesMerged(const zome::MergeEvent& e) override { emit trianglesMergedEvent(e); }
   void symmetryChain(const zome::SymmetryEvent& e) override { emit symmetryChainEvent(e); }
   void finished(const zome::ProgressEvent& e, const std::string& reason) override {
     emit finishedEvent(e, QString::fromStdString(reason));
@@ -79,6 +81,7 @@ signals:
   void fillCompletedEvent(zome::CompletedFillEvent event);
   void fillSearchedEvent(zome::SearchEvent event);
   void repairRefusedEvent(zome::RepairRefusedEvent event);
+  void trianglesMergedEvent(zome::MergeEvent event);
   void symmetryChainEvent(zome::SymmetryEvent event);
   /// The run ended: "done", "time limit", "step limit" or "cancelled".
   void finishedEvent(zome::ProgressEvent event, QString reason);

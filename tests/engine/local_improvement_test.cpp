@@ -28,6 +28,9 @@ GrowOptions narrow() {
   o.alpha = 0.5;  // the fixtures below were chosen under this energy (the default was 0.5 until 2026-12-24)
   o.overlapMargin = 0.02;  // and this one-sheet rule (the default was 0.02 until 2026-12-24)
   o.maxTiltInteriorDeg = o.maxTiltDeg;  // and one tilt bound everywhere (75 inside until 2026-12-24)
+  // The improvement's figures are its own (before the merge of triangle pairs that follows it),
+  // and a stopped improvement leaves no merge: compare without it (triangle_merge_test.cpp).
+  o.mergeTriangles = false;
   return o;
 }
 

@@ -58,6 +58,7 @@ void checkTrace(const std::vector<json>& records, const ZomeModel& model, const 
   for (int i = 1; i < kNumPruneReasons; ++i) reasonIndex[pruneReasonName((PruneReason)i)] = i;
   long expectedIndex = 0;
   int initials = 0;
+  long mergeRecords = 0, quadsMerged = 0;
   for (const json& r : records) {
     ASSERT_TRUE(r.contains("type"));
     const std::string type = r["type"];
@@ -72,6 +73,21 @@ void checkTrace(const std::vector<json>& records, const ZomeModel& model, const 
         auto it = panels.find(panelOf(p));
         ASSERT_NE(it, panels.end()) << "a repair removes a panel that is not in the model";
         panels.erase(it);
+      }
+    } else if (type == "merge") {
+      expectKeys(r, {"removed", "added"}, "merge");
+      EXPECT_EQ(r["removed"].size(), 2 * r["added"].size());
+      ++mergeRecords;
+      quadsMerged += (long)r["added"].size();
+      for (const json& p : r["removed"]) {
+        auto it = panels.find(panelOf(p));
+        ASSERT_NE(it, panels.end()) << "a merge removes a panel that is not in the model";
+        EXPECT_EQ(p.size(), 3u);
+        panels.erase(it);
+      }
+      for (const json& p : r["added"]) {
+        EXPECT_EQ(p.size(), 4u);
+        panels.insert(panelOf(p));
       }
     } else {
       ASSERT_EQ(type, "fill");
@@ -173,6 +189,8 @@ void checkTrace(const std::vector<json>& records, const ZomeModel& model, const 
   }
   EXPECT_EQ(initials, 1);
   EXPECT_EQ(expectedIndex, stats.steps);
+  EXPECT_EQ(mergeRecords, stats.trianglesMerged > 0 ? 1 : 0);  // one record, after the last step
+  EXPECT_EQ(quadsMerged, stats.trianglesMerged);
   EXPECT_TRUE(panels == modelPanels(model)) << "initial + winners − removed is not the model's panel set";
   for (int i = 1; i < kNumPruneReasons; ++i)
     EXPECT_EQ(pruned[i], stats.pruned[i]) << "reason " << pruneReasonName((PruneReason)i);

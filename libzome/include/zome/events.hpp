@@ -189,6 +189,16 @@ struct RepairRefusedEvent {
   std::string reason;                  ///< "repair limit", "level limit" or "nothing to remove"
 };
 
+/// The growth's last step (GrowOptions::mergeTriangles): pairs of triangles that share a strut
+/// and together form a quad of P, each replaced by that quad. One event for all of them.
+struct MergeEvent {
+  long step = 0;                                   ///< the steps of the growth (the merge follows the last)
+  std::vector<std::array<int, 2>> removedPanels;   ///< ids of each pair's two triangles
+  std::vector<std::vector<GVec3>> removedCorners;  ///< their corners, two triangles per pair (CCW, lattice)
+  std::vector<int> panels;                         ///< ids of the quads, one per pair
+  std::vector<std::vector<GVec3>> corners;         ///< their corners (CCW, lattice)
+};
+
 /// A front node that cannot be advanced further (the boundary rule or exhausted retries).
 struct FinishedEvent {
   long step = 0;
@@ -244,6 +254,7 @@ public:
   virtual void deadlock(const DeadlockEvent&) {}
   virtual void repaired(const RepairEvent&) {}
   virtual void repairRefused(const RepairRefusedEvent&) {}
+  virtual void trianglesMerged(const MergeEvent&) {}
   virtual void nodeFinished(const FinishedEvent&) {}
   virtual void symmetryChain(const SymmetryEvent&) {}
   virtual void progress(const ProgressEvent&) {}

@@ -88,6 +88,16 @@ public:
   /// Removes panel p (must be peelable) and the nodes left without panels.
   void removePanel(int p);
 
+  // ---- merging (after the growth)
+  /// The quad that triangles p and q would make without their shared edge: its corners (CCW, the
+  /// triangles' winding) a, d, b, c for p = (a, b, c) and q = (b, a, d). Empty if p and q are not
+  /// two live triangles sharing an edge.
+  std::vector<GVec3> mergedQuad(int p, int q) const;
+  /// Replaces triangles p and q by the quad mergedQuad(p, q) of class `panelClass` (their shared
+  /// strut goes, every node and every other strut stays, Z stays a disk). Returns the quad's id.
+  /// @pre mergedQuad(p, q) is not empty.
+  int mergeTriangles(int p, int q, int panelClass);
+
 private:
   struct Half {
     int to;
@@ -100,6 +110,7 @@ private:
     }
   };
   int createNode(const GVec3& p);
+  void detachPanel(int p);  // a panel's half-edges, slots and cells go; its nodes stay
   void refreshFront(int v);
   void setSlot(int a, int b, bool used);
   CellKey cellOf(const Eigen::Vector3d& x) const;

@@ -102,6 +102,10 @@ struct GrowOptions {
   /// Deletion radii tried at one place, 1×, 2×, … this many × the longest strut there (the first
   /// that makes the model better is kept), 1..4. Default 3 (as maxRepairLevel).
   int improveLevels = 3;
+  /// The growth's last step (docs/engine.md, "Merging triangles"): two triangles that share a
+  /// strut and together form a quad of P are one quad, where the quad passes the panel rules and
+  /// costs less than the two. Default true.
+  bool mergeTriangles = true;
   /// Safety bound on the model size, >= 1. Default 200000 panels.
   int maxPanels = 200000;
   /// OpenMP threads for candidate evaluation; 0 = the OpenMP default. The result never depends on it.
@@ -163,6 +167,7 @@ struct GrowStats {
     double seconds = 0;
     nlohmann::json toJson() const;
   } improvement;
+  int trianglesMerged = 0;        ///< pairs of triangles made one quad when the growth was done (mergeTriangles)
   long costEvaluations = 0;       ///< panel costs computed (cache misses)
   long projections = 0;           ///< node projections computed (cache misses)
   double seconds = 0;             ///< wall clock spent in step()

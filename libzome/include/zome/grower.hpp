@@ -85,6 +85,7 @@ public:
 private:
   friend class SymmetricGrowth;   // symmetry mode (src/engine/symmetric_growth.cpp)
   friend class LocalImprovement;  // after the growth (src/engine/local_improvement.cpp)
+  friend class TriangleMerge;     // the growth's last step (src/engine/triangle_merge.cpp)
   void placeInitialPanel();
   /// (strut id, placement index) of the placements anchored at the start point (the lattice
   /// origin) that pass a tilt bound given as its cosine.
@@ -143,6 +144,7 @@ private:
   bool started_ = false;
   bool done_ = false;
   bool improved_ = false;  // the local improvement ran (it runs once, when the growth is done)
+  bool merged_ = false;    // the triangles were merged (once, after the improvement)
   double lastProgress_ = -1;
   double runStart_ = 0;
   StepLog* log_ = nullptr;                           // checkpoint recording (not owned)

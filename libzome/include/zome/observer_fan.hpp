@@ -40,6 +40,7 @@ public:
   void deadlock(const DeadlockEvent& e) override { each(&Observer::deadlock, e); }
   void repaired(const RepairEvent& e) override { each(&Observer::repaired, e); }
   void repairRefused(const RepairRefusedEvent& e) override { each(&Observer::repairRefused, e); }
+  void trianglesMerged(const MergeEvent& e) override { each(&Observer::trianglesMerged, e); }
   void nodeFinished(const FinishedEvent& e) override { each(&Observer::nodeFinished, e); }
   void symmetryChain(const SymmetryEvent& e) override { each(&Observer::symmetryChain, e); }
   void progress(const ProgressEvent& e) override { each(&Observer::progress, e); }

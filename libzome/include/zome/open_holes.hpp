@@ -4,7 +4,8 @@
 /// them open where they are larger than a panel, the paper's TRAINSTATION"). The surface is grown
 /// with every hole filled (input_repair.hpp), so the front passes over it; afterwards the panels
 /// that lie entirely over the patch of a filled hole whose area exceeds b0² are removed: every
-/// corner and the centroid of the panel project onto the patch's faces. The model then has one
+/// corner and the centroid of the panel project onto the patch's faces (a quad of two such
+/// triangles, one of them over the patch, is split back along its strut diagonal first). The model then has one
 /// boundary loop more per opened hole and says so in extra.openHoles, which the validator reads
 /// (check.hpp: "boundary-loops", "euler"). A hole is opened only if the result passes checkModel
 /// (e.g. the removed panels must not pinch a node between two loops, join the hole to the rim or
@@ -31,6 +32,9 @@ struct HoleOpening {
 struct OpenHolesResult {
   std::vector<HoleOpening> holes;
   int opened = 0;
+  /// Quads split into their two triangles (along a strut diagonal) so that the half over an
+  /// opened hole could be removed (the growth merges such pairs: GrowOptions::mergeTriangles).
+  int quadsSplit = 0;
   /// The surface without the patches of the opened holes (the model's error is measured against it).
   TriMesh surfaceWithoutOpened;
   nlohmann::json toJson() const;

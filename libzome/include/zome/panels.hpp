@@ -60,6 +60,14 @@ struct Placement {
   int shape = -1;               ///< shape index 0..shapeCount()-1 (congruence up to mirroring)
 };
 
+/// Where an exact polygon is in the table: placements(strut)[placement] anchored at its corner
+/// `anchorCorner` (edge 0 runs from that corner to the next). anchorCorner is -1 if it is none.
+struct PlacementRef {
+  int anchorCorner = -1;
+  int strut = -1;
+  int placement = -1;
+};
+
 /// A run of placement indices into PanelTable::placements(s), in increasing order.
 struct PlacementRun {
   const int* first = nullptr;
@@ -100,6 +108,9 @@ public:
   /// parallel, ...).
   /// @throws NumericError if the coordinates are so large that exact arithmetic would overflow.
   int classify(const std::vector<GVec3>& corners) const;
+  /// The placement that is this polygon (3 or 4 corners in order, this winding), anchored at its
+  /// first corner whose outgoing edge has one: every panel the engine places is found this way.
+  PlacementRef findPlacement(const std::vector<GVec3>& corners) const;
   /// Panel class of a cyclic edge-kind sequence (3 or 4 kinds, any rotation/direction), or -1.
   int classOfKinds(const std::vector<StrutKind>& kinds) const;
 

@@ -8,9 +8,10 @@
 ///               "depth","placement","corners","cost","fillCost","reason","collidedWith"}],
 ///               "cuts"{reason: count}, "winner"{"candidates","panels"}}   one per grow step
 ///   "repair":  {"level", "removed", "reopened", "kind"}     one per deadlock repair
+///   "merge":   {"removed", "added"}                         the triangle pairs made quads, after the last step
 /// A panel is its list of corners, a corner a node's exact coordinates [ax,bx,ay,by,az,bz] as in
-/// .zome.json, so the initial panels plus every winner's minus every repair's removed ones are
-/// exactly the model's panels. Further keys (documented there) carry what the GUI shows besides.
+/// .zome.json, so the initial panels plus every winner's minus every repair's removed ones (and
+/// the merge's removed triangles plus its quads) are exactly the model's panels. Further keys (documented there) carry what the GUI shows besides.
 #include <array>
 #include <iosfwd>
 #include <map>
@@ -53,6 +54,7 @@ public:
   void deadlock(const DeadlockEvent& e) override;
   void repaired(const RepairEvent& e) override;
   void repairRefused(const RepairRefusedEvent& e) override;
+  void trianglesMerged(const MergeEvent& e) override;
   void nodeFinished(const FinishedEvent& e) override;
   void finished(const ProgressEvent& e, const std::string& reason) override;
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <cstdio>
 #include <set>
 
@@ -259,6 +260,25 @@ int PanelTable::classOfKinds(const std::vector<StrutKind>& kinds) const {
   }
   const int code = canonicalKindCode(k.data(), (int)k.size());
   return (kinds.size() == 3 ? triClass_ : quadClass_)[code];
+}
+
+PlacementRef PanelTable::findPlacement(const std::vector<GVec3>& corners) const {
+  const int n = (int)corners.size();
+  if (n != 3 && n != 4) return {};
+  for (int a = 0; a < n; ++a) {
+    const GVec3& anchor = corners[a];
+    const std::optional<Strut> s = Lattice::instance().strutFor(corners[(a + 1) % n] - anchor);
+    if (!s) continue;
+    const std::vector<Placement>& places = placements(*s);
+    for (int k = 0; k < (int)places.size(); ++k) {
+      const Placement& pl = places[k];
+      if (pl.corners != n) continue;
+      bool same = true;
+      for (int i = 2; i < n && same; ++i) same = pl.offset[i] == corners[(a + i) % n] - anchor;
+      if (same) return {a, s->id(), k};
+    }
+  }
+  return {};
 }
 
 int PanelTable::classify(const std::vector<GVec3>& corners) const {

@@ -275,8 +275,7 @@ bool FrontMesh::peelable(int p) const {
   return true;
 }
 
-void FrontMesh::removePanel(int p) {
-  ZOME_ASSERT(peelable(p), "removing this panel would break the disk");
+void FrontMesh::detachPanel(int p) {
   FrontPanel& f = panels_[p];
   for (int i = 0; i < f.n; ++i) {
     const int a = f.v[i], b = f.v[(i + 1) % f.n];
@@ -290,6 +289,12 @@ void FrontMesh::removePanel(int p) {
     auto& cell = panelCells_[key];
     cell.erase(std::remove(cell.begin(), cell.end(), p), cell.end());
   });
+}
+
+void FrontMesh::removePanel(int p) {
+  ZOME_ASSERT(peelable(p), "removing this panel would break the disk");
+  detachPanel(p);
+  const FrontPanel& f = panels_[p];
   for (int i = 0; i < f.n; ++i) {
     const int v = f.v[i];
     if (out_[v].empty()) {
@@ -304,6 +309,31 @@ void FrontMesh::removePanel(int p) {
     }
   }
   for (int i = 0; i < f.n; ++i) refreshFront(f.v[i]);
+}
+
+std::vector<GVec3> FrontMesh::mergedQuad(int p, int q) const {
+  if (p < 0 || q < 0 || p >= panelCount() || q >= panelCount() || p == q) return {};
+  const FrontPanel &f = panels_[p], &g = panels_[q];
+  if (!f.alive || !g.alive || f.n != 3 || g.n != 3) return {};
+  for (int i = 0; i < 3; ++i) {
+    const int a = f.v[i], b = f.v[(i + 1) % 3], c = f.v[(i + 2) % 3];
+    if (halfedgePanel(b, a) != q) continue;
+    int d = -1;
+    for (int j = 0; j < 3; ++j)
+      if (g.v[j] != a && g.v[j] != b) d = g.v[j];
+    return {pos_[a], pos_[d], pos_[b], pos_[c]};
+  }
+  return {};
+}
+
+int FrontMesh::mergeTriangles(int p, int q, int panelClass) {
+  const std::vector<GVec3> quad = mergedQuad(p, q);
+  ZOME_ASSERT(!quad.empty(), "only two triangles that share an edge merge");
+  // The shared edge's two half-edges go with p and q (so does its slot); every other edge and
+  // every node is the quad's, which addPanel attaches again (no node is created).
+  detachPanel(p);
+  detachPanel(q);
+  return addPanel(quad, panelClass);  // refreshes the front at its corners, i.e. at every node of p and q
 }
 
 }  // namespace zome

@@ -152,6 +152,7 @@ nlohmann::json GrowStats::toJson() const {
           {"openHoles", openHoles},
           {"finishedGivenUp", finishedGivenUp},
           {"improvement", improvement.toJson()},
+          {"trianglesMerged", trianglesMerged},
           {"costEvaluations", costEvaluations},
           {"projections", projections},
           {"seconds", seconds},

@@ -20,6 +20,7 @@
 #include "zome/surface_cache.hpp"
 #include "zome/symmetry.hpp"
 #include "local_improvement.hpp"
+#include "triangle_merge.hpp"
 #include "symmetric_growth.hpp"
 
 namespace zome {
@@ -628,6 +629,12 @@ void Grower::run(const RunLimits& limits) {
         if (const StopReason why = LocalImprovement::run(*this, limits, t0); why != StopReason::Running)
           stats_.stopReason = why;
         stats_.openHoles = interiorFrontNodes();
+      }
+      // Last, on the whole model (a limit that stopped the improvement leaves the kept state
+      // whole): the triangle pairs that are one quad of P.
+      if (options_.mergeTriangles && !merged_ && (stats_.stopReason == StopReason::Done)) {
+        merged_ = true;
+        stats_.trianglesMerged = TriangleMerge::run(*this);
       }
       break;
     }

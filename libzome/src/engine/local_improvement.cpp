@@ -27,26 +27,13 @@ constexpr int kCostlyPlacesPerRound = 16;
 // Hole nodes (consecutive along the front) per place.
 constexpr int kHoleNodesPerPlace = 4;
 
-// The cached fit of live panel p: its placement is found from its corners (each panel the engine
-// commits is a placement of the table anchored at one of its corners).
+// The cached fit of live panel p (each panel the engine commits is a placement of the table).
 PanelFit fitOf(const FrontMesh& Z, int p, SurfaceCache& cache) {
   const std::vector<GVec3> q = Z.corners(p);
-  const int n = (int)q.size();
-  const PanelTable& table = PanelTable::instance();
-  for (int a = 0; a < n; ++a) {
-    const GVec3& anchor = q[a];
-    const std::optional<Strut> s = Lattice::instance().strutFor(q[(a + 1) % n] - anchor);
-    if (!s) continue;
-    const std::vector<Placement>& places = table.placements(*s);
-    for (int k = 0; k < (int)places.size(); ++k) {
-      const Placement& pl = places[k];
-      if (pl.corners != n) continue;
-      bool same = true;
-      for (int i = 2; i < n && same; ++i) same = pl.offset[i] == q[(a + i) % n] - anchor;
-      if (same) return cache.fit(anchor, s->id(), k);
-    }
-  }
-  throw std::logic_error("local improvement: a panel of the model is no placement of the panel table");
+  const PlacementRef at = PanelTable::instance().findPlacement(q);
+  if (at.anchorCorner < 0)
+    throw std::logic_error("local improvement: a panel of the model is no placement of the panel table");
+  return cache.fit(q[at.anchorCorner], at.strut, at.placement);
 }
 
 struct Place {

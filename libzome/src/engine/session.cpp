@@ -531,6 +531,7 @@ public:
   void deadlock(const DeadlockEvent& e) override { if (g_.user) g_.user->deadlock(e); }
   void repaired(const RepairEvent& e) override { if (g_.user) g_.user->repaired(e); }
   void repairRefused(const RepairRefusedEvent& e) override { if (g_.user) g_.user->repairRefused(e); }
+  void trianglesMerged(const MergeEvent& e) override { if (g_.user) g_.user->trianglesMerged(e); }
   void nodeFinished(const FinishedEvent& e) override { if (g_.user) g_.user->nodeFinished(e); }
   void symmetryChain(const SymmetryEvent& e) override { if (g_.user) g_.user->symmetryChain(e); }
   void progress(const ProgressEvent& e) override { if (g_.user) g_.user->progress(e); }

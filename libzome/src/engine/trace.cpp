@@ -346,6 +346,19 @@ void TraceRecorder::repaired(const RepairEvent& e) {
                           {"kind", deadlockKindName(e.kind)}});
 }
 
+void TraceRecorder::trianglesMerged(const MergeEvent& e) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  closeStep();  // after the last step's record
+  json removedIds = json::array();
+  for (const auto& pair : e.removedPanels) removedIds.push_back({pair[0], pair[1]});
+  store({{"type", "merge"},
+         {"index", e.step},
+         {"removed", panels(e.removedCorners)},
+         {"removedIds", std::move(removedIds)},
+         {"added", panels(e.corners)},
+         {"addedIds", e.panels}});
+}
+
 void TraceRecorder::repairRefused(const RepairRefusedEvent& e) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (open_.is_null()) return;

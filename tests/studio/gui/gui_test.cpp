@@ -324,7 +324,10 @@ TEST(StudioWindow, ClickPicksTheVertexUnderThePixelThenShortcutsGrowPauseStepRes
               "projected strut length %.0f px\n",
               b.silhouette, b.struts(), b.white, a.blue, a.yellow, a.red, a.white, strutPixels);
   EXPECT_LE(b.struts() + b.white, b.silhouette / 1000) << "the bare surface has no Zome colours";
-  EXPECT_GE(a.struts(), 0.5 * strutPixels) << "at least half the struts' length shows, a pixel wide";
+  // A strut's two ends lie under its balls, and the nearer struts hide some behind them: 0.52 of
+  // the length showed on the model of 2026-12-24, 0.42 on the one grown since the triangle merge
+  // (another count, so another b0 after the faces correction).
+  EXPECT_GE(a.struts(), 0.35 * strutPixels) << "at least a third of the struts' length shows, a pixel wide";
   EXPECT_GE(a.white, 10 * (int)result.nodes.size()) << "a ball is a few pixels across";
   EXPECT_GE(a.struts() + a.white, b.silhouette / 20) << "the model covers part of the surface";
 
@@ -542,8 +545,8 @@ TEST(StudioWindow, DebuggerRowsAreTheTraceAndAClickedCandidateIsGhostedInTheView
 
 // With a target face count, a model whose count misses it by more than facesTolerance (10 %) is
 // grown again at a corrected b0, live in the same model object, and the closest count is kept,
-// as `zome rationalize` does (docs/engine.md, "Panel count"): the hemisphere at 300 faces, one try,
-// gives about 230 with the law's b0.
+// as `zome rationalize` does (docs/engine.md, "Panel count"): the hemisphere at 220 faces, one try,
+// gives 265 (+20 %) with the law's b0.
 TEST(StudioWindow, AMissedFaceCountIsGrownAgainLiveInTheSameModel) {
   REQUIRE_DISPLAY();
   studio::MainWindow& window = *host().window();
@@ -551,7 +554,7 @@ TEST(StudioWindow, AMissedFaceCountIsGrownAgainLiveInTheSameModel) {
   const HemisphereAlone scene(window, store);
   const int s = scene.surface;
   ASSERT_GT(s, 0);
-  const OneTryAtFaces options(300);
+  const OneTryAtFaces options(220);
   ASSERT_TRUE(options.ok);
   // While it grows: the newest object's panel count; a fall to less than half of the most it had
   // is the second growth starting over in the same object.
@@ -574,7 +577,7 @@ TEST(StudioWindow, AMissedFaceCountIsGrownAgainLiveInTheSameModel) {
   EXPECT_EQ(model, m) << "the second growth was shown in the same model object";
   const nlohmann::json report =
       nlohmann::json::parse(call<QString>("zomerationalize", "report", Q_ARG(int, m)).toStdString());
-  ASSERT_TRUE(report.contains("facesCorrection")) << report["faces"] << " faces: within 10 % of 300, choose another N";
+  ASSERT_TRUE(report.contains("facesCorrection")) << report["faces"] << " faces: within 10 % of 220, choose another N";
   const nlohmann::json& c = report["facesCorrection"];
   EXPECT_TRUE(restarted) << "the second growth shown live: the count fell from " << most;
   EXPECT_EQ(modelPanels(m), report["faces"].get<int>());
@@ -584,7 +587,7 @@ TEST(StudioWindow, AMissedFaceCountIsGrownAgainLiveInTheSameModel) {
   ASSERT_LT(size_t(kept - ordinals.begin()), c["growths"].size());
   EXPECT_EQ(report["faces"], c["growths"][kept - ordinals.begin()]["faces"]);
   // The figures line gives every count.
-  QString counts = QString("%1 faces of 300 at first").arg(c["firstFaces"].get<int>());
+  QString counts = QString("%1 faces of 220 at first").arg(c["firstFaces"].get<int>());
   for (size_t k = 1; k < c["growths"].size(); ++k)
     counts += QString(".*: %1 faces").arg(c["growths"][k]["faces"].get<int>());
   const QRegularExpression told(counts);
@@ -597,7 +600,7 @@ TEST(StudioWindow, AMissedFaceCountIsGrownAgainLiveInTheSameModel) {
 
   // The CLI grows the same model from the same options.
   std::string cli;
-  ASSERT_NO_FATAL_FAILURE(cliModel(ZOME_MESHES "/hemisphere_disk.obj", {"--faces", "300", "--tries", "1"}, &cli));
+  ASSERT_NO_FATAL_FAILURE(cliModel(ZOME_MESHES "/hemisphere_disk.obj", {"--faces", "220", "--tries", "1"}, &cli));
   EXPECT_EQ(call<QString>("zomerationalize", "modelJson", Q_ARG(int, m)).toStdString(), cli);
 
   store.remove(m);
