@@ -88,6 +88,19 @@ TEST(RepairCli, AHoleLargerThanAPanelIsLeftOpenWhereTheModelStaysValid) {
   EXPECT_GE(rep["error"]["coverage"].get<double>(), 0.95);  // measured without the opened patch
   std::ifstream mf(model);
   EXPECT_EQ(nlohmann::json::parse(mf)["openHoles"], 1);
+  // The growth merged the triangle over the hole with a neighbour; the quad was split back so that
+  // the opening is the one grown without the merge: the same panel area is left.
+  EXPECT_GE(rep["holes"]["quads_split"].get<int>(), 1);
+  const std::string unmergedReport = tmp("annulus.unmerged.json");
+  const CliRun u = zome("rationalize " + annulus + " -o '" + tmp("annulus.unmerged.zome.json") +
+                        "' --scale 0.4 --tries 1 --set mergeTriangles=0 --report '" + unmergedReport + "'");
+  ASSERT_EQ(u.exitCode, 0) << u.out << u.err;
+  std::ifstream ui(unmergedReport);
+  const nlohmann::json unmerged = nlohmann::json::parse(ui);
+  EXPECT_EQ(unmerged["holes"]["opened"], 1);
+  EXPECT_EQ(unmerged["holes"]["quads_split"], 0);
+  EXPECT_NEAR(rep["error"]["modelArea"].get<double>(), unmerged["error"]["modelArea"].get<double>(), 1e-9);
+  EXPECT_LT(rep["faces"].get<int>(), unmerged["faces"].get<int>());
 
   // Coarser (b0 = 0.84): no panel lies entirely over the hole, so it stays covered, and says so.
   const CliRun coarse = zome("rationalize " + annulus + " -o '" + model + "' --faces 20 --tries 1 --report '" + report +
