@@ -27,14 +27,10 @@ double meshArea(const TriMesh& mesh) {
 double totalMeanCurvature(const TriMesh& mesh) {
   double sum = 0;
   for (auto e : mesh.edges()) {
-    if (mesh.is_boundary(e)) continue;
-    const auto h = mesh.halfedge_handle(e, 0);
-    const TriMesh::Point n0 = faceCross(mesh, mesh.face_handle(h));
-    const TriMesh::Point n1 = faceCross(mesh, mesh.face_handle(mesh.opposite_halfedge_handle(h)));
-    const double l0 = n0.norm(), l1 = n1.norm();
-    if (!(l0 > 0) || !(l1 > 0)) continue;
-    const double angle = std::acos(std::clamp((n0 | n1) / (l0 * l1), -1.0, 1.0));
-    const double length = (mesh.point(mesh.to_vertex_handle(h)) - mesh.point(mesh.from_vertex_handle(h))).norm();
+    // OpenMesh's signed angle between the two faces' normals (0 on the boundary and beside a
+    // degenerate face, whose normal has no length).
+    const double angle = std::abs(mesh.calc_dihedral_angle(e));
+    const double length = mesh.calc_edge_length(e);
     if (std::isfinite(angle) && std::isfinite(length)) sum += 0.5 * angle * length;
   }
   return sum;
