@@ -95,9 +95,31 @@ SymmetryPlane parsePlane(const std::string& text) {
   return p;
 }
 
-// --set NAME=VALUE,...: engine parameters by name (GrowOptions::set checks the names).
-void applySettings(const std::string& list, GrowOptions& grow) {
-  for (const auto& [name, value] : parseSettings(list)) grow.set(name, value);
+// The run-level parameters of the table that have no flag of their own: `--set` takes them too.
+std::string runSettableNames() {
+  std::string names;
+  for (const Parameter& p : parameters())
+    if (p.scope == ParameterScope::Run && !p.cliFlag) names += std::string(names.empty() ? "" : ", ") + p.name;
+  return names;
+}
+
+// --set NAME=VALUE,...: engine parameters by name, and the run-level ones without a flag (e.g. the
+// panel count law's facesScale); a run-level one with a flag is refused with the flag's name, so
+// that a value is given one way.
+void applySettings(const std::string& list, RationalizeOptions& opt) {
+  for (const auto& [name, value] : parseSettings(list)) {
+    const Parameter* p = findParameter(name);
+    if (!p || p->scope == ParameterScope::Grow) {
+      if (!p)
+        throw OptionsError("unknown parameter '" + name + "' (known: " + parameterNames(ParameterScope::Grow) + ", " +
+                           runSettableNames() + ")");
+      opt.grow.set(name, value);
+    } else if (p->cliFlag) {
+      throw OptionsError("--set " + name + ": give it as " + p->cliFlag);
+    } else {
+      setParameter(opt, name, value);
+    }
+  }
 }
 
 // --trace T.jsonl: one recorder per try, each streaming to its own part file; the chosen try's
@@ -184,7 +206,8 @@ std::vector<OptionSpec> optionSpecs() {
                    "winner) and per repair, of the try written (larger and slower; docs/engine.md)"});
   specs.push_back({"--set", "K=V,...",
                    "engine parameters by name, e.g. maxNodeDistance=0.5,maxBranching=6 (known: " +
-                       parameterNames(ParameterScope::Grow) + "; docs/engine.md)"});
+                       parameterNames(ParameterScope::Grow) + "), and the run's without a flag of their own (" +
+                       runSettableNames() + "; docs/engine.md)"});
   specs.push_back({"--checkpoint", "FILE",
                    "save the growth state to FILE (atomically) every --checkpoint-interval seconds and when the run "
                    "stops (Ctrl-C, --time-limit, --max-steps, done)"});
@@ -245,7 +268,7 @@ int runRationalize(int argc, char** argv) {
     opt.seedVertex = *i;
   }
   if (auto s = args.value("--seed")) opt.seedPoint = parsePoint("--seed", *s);
-  if (auto s = args.value("--set")) applySettings(*s, opt.grow);
+  if (auto s = args.value("--set")) applySettings(*s, opt);
   if (auto s = args.value("--symmetry")) {
     opt.symmetry.enabled = true;
     if (*s != "auto") opt.symmetry.plane = parsePlane(*s);

@@ -82,6 +82,8 @@ TEST(RationalizeCli, BadOptionsExitWithUsageError) {
         std::string("--seed 1,2"), std::string("--seed-vertex 1 --seed 0,0,0"), std::string("--time-limit -1"),
         std::string("--set nosuch=1"), std::string("--set maxBranching=2.5"), std::string("--set maxNodeDistance=-1"),
         std::string("--set maxDepth"), std::string("--set alpha=x"), std::string("--tries 0"), std::string("--tries 17"),
+        std::string("--set tries=1") /* a run parameter with a flag of its own: --tries */,
+        std::string("--set facesScale=0"), std::string("--set facesSmoothness=2"),
         std::string("--scale 0.0001") /* billions of panels: refused up front, not grown for hours */}) {
     const CliRun r = zome("rationalize " + in + out + " " + flags);
     EXPECT_EQ(r.exitCode, 2) << flags << ": " << r.out;
@@ -99,6 +101,21 @@ TEST(RationalizeCli, SetChangesEngineParametersByName) {
   const nlohmann::json rep = nlohmann::json::parse(in);
   EXPECT_EQ(rep["parameters"]["maxBranching"].get<int>(), 2);
   EXPECT_EQ(rep["parameters"]["maxNodeDistance"].get<double>(), 0.5);
+
+  // The run's parameters without a flag of their own: the panel count law's.
+  const CliRun law = zome("rationalize " + mesh("hemisphere_disk.obj") + " -o \"" + model +
+                          "\" --faces 300 --tries 1 --set facesSmoothness=0,facesScale=2.5,mergeTriangles=0 --report \"" +
+                          report + "\" --quiet");
+  ASSERT_EQ(law.exitCode, 0) << law.out;
+  std::ifstream lin(report);
+  const nlohmann::json lrep = nlohmann::json::parse(lin);
+  EXPECT_EQ(lrep["parameters"]["facesSmoothness"].get<double>(), 0.0);
+  EXPECT_EQ(lrep["parameters"]["facesScale"].get<double>(), 2.5);
+  EXPECT_EQ(lrep["parameters"]["mergeTriangles"], false);
+  EXPECT_EQ(lrep["facesLawShare"].get<double>(), 1.0);  // 0.825 on the hemisphere at 300 faces by default
+  const CliRun flagged = zome("rationalize " + mesh("hemisphere_disk.obj") + " -o \"" + model + "\" --set tries=1");
+  EXPECT_EQ(flagged.exitCode, 2);
+  EXPECT_NE(flagged.out.find("--set tries: give it as --tries"), std::string::npos) << flagged.out;
 }
 
 TEST(RationalizeCli, UnrepairableInputIsAnInputError) {
