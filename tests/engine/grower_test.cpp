@@ -322,6 +322,27 @@ TEST(Grower, DeterministicWhateverTheThreadCount) {
   EXPECT_EQ(models[0].extra.dump(), models[1].extra.dump());
 }
 
+// Several tries (Session): a try follows a shared thread count that rises when another try ends.
+// Changing it between steps changes nothing but the time.
+TEST(Grower, AThreadCountThatChangesDuringTheGrowthGivesTheSameModel) {
+  SphericalCap cap(5.0, 0.8);
+  GrowOptions o;
+  o.b0World = 1.0;
+  o.threads = 1;
+  Grower plain(cap, o);
+  plain.run();
+  std::atomic<int> threads{1};
+  Grower followed(cap, o);
+  followed.followThreads(&threads);
+  for (int i = 0; i < 20 && followed.step(); ++i) {
+  }
+  threads.store(2);  // the other try ended
+  followed.run();
+  EXPECT_TRUE(plain.model().nodes == followed.model().nodes);
+  EXPECT_TRUE(plain.model().panels == followed.model().panels);
+  EXPECT_EQ(plain.model().extra.dump(), followed.model().extra.dump());
+}
+
 TEST(Grower, CancellationLeavesAValidPartialModel) {
   PlaneDisk plane(6.0);
   Recorder rec;

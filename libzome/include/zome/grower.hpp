@@ -74,6 +74,10 @@ public:
   /// grower is where the run that wrote the log was. @throws InputError if a step does not match
   /// its record (another input, options or engine version).
   void replay(const std::vector<StepRecord>& steps);
+  /// Several tries in parallel (Session): each step reads its thread count from `source` instead
+  /// of GrowOptions::threads, so a try left alone takes the cores the finished ones freed. The
+  /// result never depends on it. The source must outlive the growth; nullptr = options().threads.
+  void followThreads(const std::atomic<int>* source) { threadSource_ = source; }
   /// The exact working state (for viewers and tests; read only).
   const FrontMesh& state() const { return Z_; }
   /// Front angle A(v) in degrees of front node v (see frontAngle).
@@ -148,6 +152,7 @@ private:
   double lastProgress_ = -1;
   double runStart_ = 0;
   StepLog* log_ = nullptr;                           // checkpoint recording (not owned)
+  const std::atomic<int>* threadSource_ = nullptr;   // followThreads() (not owned)
   const std::vector<StepRecord>* replay_ = nullptr;  // resume: the records being replayed
   size_t replayAt_ = 0;
 };

@@ -406,7 +406,7 @@ int Grower::interiorFrontNodes() {
 bool Grower::step() {
   if (done_) return false;
   const double t0 = now();
-  setThreads(options_.threads);
+  setThreads(threadSource_ ? threadSource_->load() : options_.threads);
   struct Timer {
     GrowStats& s;
     double t0;

@@ -410,6 +410,17 @@ struct Growth::Impl {
 
   Grower& observed() { return *tries[0].grower; }
 
+  // Several tries: each grows on one core while all grow; a try left alone takes the cores the
+  // finished ones freed (Grower::followThreads; the result does not depend on it).
+  std::atomic<int> threadsPerTry{1};
+  std::atomic<int> growingTries{0};
+  int cores = 1;
+  bool observedEnded = false;
+  void tryEnded() {
+    const int left = growingTries.fetch_sub(1) - 1;
+    threadsPerTry.store(std::max(1, cores / std::max(1, left)));
+  }
+
   // Checkpoints (checkpoint.hpp): the run's identity, and the time of the last save.
   Checkpoint identity;
   std::chrono::steady_clock::time_point lastCheckpoint;
@@ -487,17 +498,22 @@ struct Growth::Impl {
 
   void growInBackground(int k) {
     Try& t = tries[k];
+    bool ended = false;
     try {
       if (!t.grower) {  // (a resumed try was made and replayed by start())
         Observer* watcher = options.tryObserver ? options.tryObserver(k) : nullptr;  // e.g. a trace per try
         t.grower = std::make_unique<Grower>(*session.surface, t.options, watcher);
         t.grower->recordSteps(t.log.get());
       }
+      if (tries.size() > 1) t.grower->followThreads(&threadsPerTry);
       RunLimits l = options.limits;
       l.cancel = &cancel;
       t.grower->run(l);
+      tryEnded();
+      ended = true;
       measure(t);
     } catch (...) {
+      if (!ended) tryEnded();
       t.error = std::current_exception();
     }
     t.grower.reset();  // frees its caches early
@@ -588,6 +604,12 @@ std::unique_ptr<Growth> Session::start(const RationalizeOptions& options, Observ
   }
   g.relay = std::make_unique<Relay>(g);
   g.tries[0].grower = std::make_unique<Grower>(*impl_->surface, g.tries[0].options, g.relay.get());
+  if (n > 1) {
+    g.cores = g.g.threads > 0 ? g.g.threads : (int)std::max(1u, std::thread::hardware_concurrency());
+    g.growingTries.store(n);
+    g.threadsPerTry.store(std::max(1, g.cores / n));
+    g.tries[0].grower->followThreads(&g.threadsPerTry);
+  }
 
   // Checkpoints: every try records its steps; a resume replays each try's log (all of them here,
   // before any try grows on, so that a checkpoint of another run is refused up front).
@@ -681,6 +703,10 @@ bool Growth::step() {
     if (m.tries.size() == 1) throw;
     m.tries[0].error = std::current_exception();
     m.observedFailed = true;
+    if (!m.observedEnded) {
+      m.observedEnded = true;
+      m.tryEnded();
+    }
     return false;
   }
   m.refreshSnapshot(false, snapshotInterval);
@@ -709,9 +735,18 @@ void Growth::run(const RunLimits& limits) {
     if (m.tries.size() == 1) throw;
     m.tries[0].error = std::current_exception();
     m.observedFailed = true;
+    if (!m.observedEnded) {
+      m.observedEnded = true;
+      m.tryEnded();
+    }
     return;
   }
   m.externalCancel = nullptr;
+  // The observed try is over (done, or stopped for good): the others may take its core.
+  if (m.tries.size() > 1 && !m.observedEnded && m.observed().stats().stopReason != StopReason::Running) {
+    m.observedEnded = true;
+    m.tryEnded();
+  }
   m.refreshSnapshot(true, 0);
 }
 
