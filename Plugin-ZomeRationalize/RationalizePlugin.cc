@@ -797,8 +797,11 @@ void RationalizePlugin::showResult(int modelId) {
           .arg(r->growth->tries())
           .arg(res.stats.openHoles);  // the model's holes: front nodes away from the rim (GrowStats::openHoles)
   if (const auto& c = res.facesCorrection) figures += "; " + QString::fromStdString(c->summary());
-  if (res.stats.trianglesMerged > 0)
-    figures += QString("; %1 triangle pairs made quads").arg(res.stats.trianglesMerged);
+  // In symmetry mode the stats are the half's: its pairs are in the model twice, and the pairs
+  // across the plane once.
+  const int pairsMerged = res.stats.trianglesMerged * (rep.contains("symmetry") ? 2 : 1) +
+                          res.stats.trianglesMergedAcrossPlane;
+  if (pairsMerged > 0) figures += QString("; %1 triangle pairs made quads").arg(pairsMerged);
   const zome::GrowStats::Improvement& im = res.stats.improvement;
   if (im.attempts > 0)
     figures += QString("; local improvement kept %1 of %2 attempts, holes %3 → %4, panel cost %5 → %6")

@@ -187,6 +187,35 @@ TEST(SymmetryMirror, MergesAHalfModelAlongTheChainWithReversedPanels) {
   EXPECT_THROW(mirrorHalfModel(half), Error);
 }
 
+TEST(SymmetryMirror, ATriangleMergedAcrossThePlaneBecomesOneQuadWithItsImage) {
+  // A triangle on a strut in the plane, perpendicular to it (normal x = 0), whose union with its
+  // mirror image is a quad of P: (a, b, c) and (c', b, a) are the quad (a, c', b, c).
+  const Lattice& L = Lattice::instance();
+  const PanelTable& T = PanelTable::instance();
+  ZomeModel half;
+  for (const Direction& d : L.directions()) {
+    if (!onMirror(d.vector0) || !half.panels.empty()) continue;
+    for (const Placement& pl : T.placements(*L.strutFor(d.vector0))) {
+      if (pl.corners != 3 || mirrorSide(pl.offset[2]) <= 0) continue;
+      if (T.classify({pl.offset[0], mirrored(pl.offset[2]), pl.offset[1], pl.offset[2]}) < 0) continue;
+      half.nodes = {pl.offset[0], pl.offset[1], pl.offset[2]};
+      half.panels = {{0, 1, 2}};
+      break;
+    }
+  }
+  ASSERT_EQ(half.panels.size(), 1u);
+  const ZomeModel full = mirrorHalfModel(half, {0});
+  EXPECT_EQ(full.nodes.size(), 4u);
+  ASSERT_EQ(full.panels.size(), 1u);
+  EXPECT_EQ(full.panels[0], (std::vector<int>{0, 3, 1, 2}));
+  EXPECT_TRUE(nodeSetIsMirrorSymmetric(full));
+  EXPECT_TRUE(checkModel(full).ok()) << checkModel(full).toJson().dump();
+  // Only a triangle with an edge on the plane can be merged so.
+  ZomeModel off = half;
+  off.nodes = {half.nodes[2], half.nodes[2] + (half.nodes[1] - half.nodes[0]), half.nodes[2] + half.nodes[2]};
+  EXPECT_THROW(mirrorHalfModel(off, {0}), Error);
+}
+
 TEST(SymmetryOptionsTest, SameRequestComparesWhatMovesTheStart) {
   SymmetryOptions off, on;
   on.enabled = true;
@@ -249,6 +278,17 @@ TEST_P(SymmetricSurfaces, GrowAValidExactlyMirrorSymmetricModel) {
   EXPECT_TRUE(s["exactlySymmetric"].get<bool>());
   EXPECT_GE(r.metrics.coverage, 0.85) << GetParam();
   EXPECT_TRUE(r.model.extra.contains("symmetry"));
+  // The quads with corners on both sides of the plane are the triangles merged with their image.
+  int across = 0;
+  for (const auto& p : r.model.panels) {
+    bool left = false, right = false;
+    for (int v : p) {
+      left = left || mirrorSide(r.model.nodes[v]) < 0;
+      right = right || mirrorSide(r.model.nodes[v]) > 0;
+    }
+    across += left && right;
+  }
+  EXPECT_EQ(across, r.stats.trianglesMergedAcrossPlane) << GetParam();
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedMeshes, SymmetricSurfaces,

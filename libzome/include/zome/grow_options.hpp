@@ -167,7 +167,9 @@ struct GrowStats {
     double seconds = 0;
     nlohmann::json toJson() const;
   } improvement;
-  int trianglesMerged = 0;        ///< pairs of triangles made one quad when the growth was done (mergeTriangles)
+  int trianglesMerged = 0;        ///< pairs of triangles made one quad when the growth was done (mergeTriangles;
+                                  ///< in symmetry mode those of the half, so the model has twice as many)
+  int trianglesMergedAcrossPlane = 0;  ///< symmetry mode: triangles made one quad with their mirror image
   long costEvaluations = 0;       ///< panel costs computed (cache misses)
   long projections = 0;           ///< node projections computed (cache misses)
   double seconds = 0;             ///< wall clock spent in step()

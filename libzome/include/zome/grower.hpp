@@ -78,6 +78,9 @@ public:
   /// of GrowOptions::threads, so a try left alone takes the cores the finished ones freed. The
   /// result never depends on it. The source must outlive the growth; nullptr = options().threads.
   void followThreads(const std::atomic<int>* source) { threadSource_ = source; }
+  /// Symmetry mode: the triangles of model() (panel indices) that the growth's merge makes one
+  /// quad with their mirror image across the plane (mirrorHalfModel's `acrossPlane`).
+  std::vector<int> mergedAcrossPlane() const;
   /// The exact working state (for viewers and tests; read only).
   const FrontMesh& state() const { return Z_; }
   /// Front angle A(v) in degrees of front node v (see frontAngle).
@@ -149,6 +152,7 @@ private:
   bool done_ = false;
   bool improved_ = false;  // the local improvement ran (it runs once, when the growth is done)
   bool merged_ = false;    // the triangles were merged (once, after the improvement)
+  std::vector<int> acrossPlane_;  // symmetry mode: panel ids of Z merged with their mirror image
   double lastProgress_ = -1;
   double runStart_ = 0;
   StepLog* log_ = nullptr;                           // checkpoint recording (not owned)

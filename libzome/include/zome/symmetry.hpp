@@ -148,8 +148,11 @@ SymmetrySetup prepareSymmetry(const TriMesh& input, const SurfaceQuery& surface,
 /// Reflects the half model (nodes with x ≥ 0, the chain of symmetry nodes x = 0 on its boundary)
 /// across x = 0 and merges it with itself along the chain: nodes of the half keep their indices,
 /// mirrored nodes off the plane follow, mirrored panels are reversed (consistent orientation).
+/// `acrossPlane` lists triangles of the half (panel indices) with an edge on the plane that become
+/// one quad with their mirror image (the growth's merge, docs/engine.md "Merging triangles"): the
+/// quad takes the triangle's place and the image is left out.
 /// @throws Error if a node lies on the wrong side (x < 0).
-ZomeModel mirrorHalfModel(const ZomeModel& half);
+ZomeModel mirrorHalfModel(const ZomeModel& half, const std::vector<int>& acrossPlane = {});
 
 /// True iff the set of node positions is mapped onto itself by the exact mirror (x → −x).
 bool nodeSetIsMirrorSymmetric(const ZomeModel& model);

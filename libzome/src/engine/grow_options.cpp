@@ -153,6 +153,7 @@ nlohmann::json GrowStats::toJson() const {
           {"finishedGivenUp", finishedGivenUp},
           {"improvement", improvement.toJson()},
           {"trianglesMerged", trianglesMerged},
+          {"trianglesMergedAcrossPlane", trianglesMergedAcrossPlane},
           {"costEvaluations", costEvaluations},
           {"projections", projections},
           {"seconds", seconds},

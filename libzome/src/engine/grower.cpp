@@ -660,6 +660,19 @@ nlohmann::json RepairRecord::toJson() const {
           {"kind", deadlockKindName(kind)}};
 }
 
+std::vector<int> Grower::mergedAcrossPlane() const {
+  // model() lists the live panels in id order.
+  std::vector<int> index(Z_.panelCount(), -1);
+  int k = 0;
+  for (int p = 0; p < Z_.panelCount(); ++p)
+    if (Z_.panel(p).alive) index[p] = k++;
+  std::vector<int> out;
+  for (int p : acrossPlane_)
+    if (p < (int)index.size() && index[p] >= 0) out.push_back(index[p]);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 ZomeModel Grower::model() const {
   ZomeModel m;
   m.transform = transform_;

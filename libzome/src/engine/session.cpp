@@ -45,7 +45,9 @@ Eigen::Vector3d vertexPoint(const TriMesh& m, long i) {
 }
 
 // The model of a grower: in symmetry mode the grown half merged with its mirror image.
-ZomeModel modelOf(const Grower& g) { return g.options().symmetric ? mirrorHalfModel(g.model()) : g.model(); }
+ZomeModel modelOf(const Grower& g) {
+  return g.options().symmetric ? mirrorHalfModel(g.model(), g.mergedAcrossPlane()) : g.model();
+}
 
 // The law's share for the surface's shape (docs/engine.md, "Panel count", "Smooth surfaces"):
 // where S bends little, the fills cover it with larger quads, so the same b0 gives fewer panels.

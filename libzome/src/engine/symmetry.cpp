@@ -128,7 +128,7 @@ std::vector<double> sectionAlignedAngles(const PlaneSection& section, const Eige
   return out;
 }
 
-ZomeModel mirrorHalfModel(const ZomeModel& half) {
+ZomeModel mirrorHalfModel(const ZomeModel& half, const std::vector<int>& acrossPlane) {
   ZomeModel out;
   out.transform = half.transform;
   out.extra = half.extra;
@@ -145,7 +145,23 @@ ZomeModel mirrorHalfModel(const ZomeModel& half) {
     }
   }
   out.panels = half.panels;
-  for (const auto& p : half.panels) {
+  std::vector<char> merged(half.panels.size(), 0);
+  for (int p : acrossPlane) {
+    // Triangle (a, b, c) with a, b on the plane and its image (c', b, a): the quad (a, c', b, c).
+    const std::vector<int>& t = half.panels.at((size_t)p);
+    if (t.size() != 3) throw Error("internal error: only a triangle merges with its mirror image");
+    for (int i = 0; i < 3; ++i) {
+      const int a = t[i], b = t[(i + 1) % 3], c = t[(i + 2) % 3];
+      if (mirrorSide(half.nodes[a]) == 0 && mirrorSide(half.nodes[b]) == 0 && mirrorSide(half.nodes[c]) > 0) {
+        out.panels[(size_t)p] = {a, image[c], b, c};
+        merged[(size_t)p] = 1;
+      }
+    }
+    if (!merged[(size_t)p]) throw Error("internal error: a triangle merged across the plane has no edge on it");
+  }
+  for (size_t k = 0; k < half.panels.size(); ++k) {
+    if (merged[k]) continue;
+    const auto& p = half.panels[k];
     std::vector<int> q;
     for (auto it = p.rbegin(); it != p.rend(); ++it) q.push_back(image[*it]);  // reversed: a mirror flips orientation
     out.panels.push_back(q);

@@ -8,6 +8,7 @@
 #include "zome/events.hpp"
 #include "zome/panels.hpp"
 #include "zome/surface_cache.hpp"
+#include "zome/symmetry.hpp"
 
 namespace zome {
 
@@ -27,6 +28,37 @@ struct Candidate {
 };
 
 }  // namespace
+
+int TriangleMerge::mergeAcrossPlane(Grower& g) {
+  // Symmetry mode: a triangle (a, b, c) of the half with its edge a → b on the mirror plane, on
+  // the front (the half ends there), and its image (c', b, a) are the quad (a, c', b, c). The
+  // grower holds the half only, so the pair is recorded and mirrorHalfModel makes the quad.
+  FrontMesh& Z = g.Z_;
+  SurfaceCache& cache = *g.cache_;
+  const PanelTable& table = PanelTable::instance();
+  g.acrossPlane_.clear();
+  for (int p = 0; p < Z.panelCount(); ++p) {
+    const FrontPanel& f = Z.panel(p);
+    if (!f.alive || f.n != 3) continue;
+    for (int i = 0; i < 3; ++i) {
+      const int a = f.v[i], b = f.v[(i + 1) % 3], c = f.v[(i + 2) % 3];
+      const GVec3 &A = Z.position(a), &B = Z.position(b), &C = Z.position(c);
+      if (!onMirror(A) || !onMirror(B) || onMirror(C) || Z.halfedgePanel(b, a) >= 0) continue;
+      const std::vector<GVec3> quad{A, mirrored(C), B, C};
+      if (table.classify(quad) < 0) continue;
+      PanelFit fq, fp, fi;
+      PlacementRef at, unused;
+      if (!fitOfCorners(quad, cache, fq, at)) continue;
+      if (!panelAdmissible(fq, g.options_) ||
+          !cache.gridAdmissible(quad[at.anchorCorner], at.strut, at.placement, g.options_))
+        continue;
+      if (!fitOfCorners(Z.corners(p), cache, fp, unused) || !fitOfCorners({mirrored(C), B, A}, cache, fi, unused))
+        continue;
+      if (fp.cost + fi.cost - fq.cost >= 0) g.acrossPlane_.push_back(p);
+    }
+  }
+  return (int)g.acrossPlane_.size();
+}
 
 int TriangleMerge::run(Grower& g) {
   FrontMesh& Z = g.Z_;
@@ -70,6 +102,7 @@ int TriangleMerge::run(Grower& g) {
     e.corners.push_back(Z.corners(quad));
   }
   if (g.observer_ && !e.panels.empty()) g.observer_->trianglesMerged(e);
+  if (g.options_.symmetric) g.stats_.trianglesMergedAcrossPlane = mergeAcrossPlane(g);
   return (int)e.panels.size();
 }
 

@@ -15,6 +15,11 @@ public:
   /// the pairs are taken by the cost they save (most first; ties by the triangles' ids), each
   /// triangle at most once.
   static int run(Grower& g);
+
+private:
+  /// Symmetry mode: the triangles with an edge on the mirror plane whose quad with their mirror
+  /// image passes the same tests (Grower::mergedAcrossPlane); returns how many.
+  static int mergeAcrossPlane(Grower& g);
 };
 
 }  // namespace zome
