@@ -22,6 +22,8 @@
 
 namespace zome {
 
+struct PlacementRef;
+
 struct GrowOptions;
 struct Placement;
 
@@ -51,6 +53,9 @@ public:
   double cost(const GVec3& anchor, int strut, int placement) { return fit(anchor, strut, placement).cost; }
   /// Cost and largest sample distance of that placement (both from the same cached samples).
   PanelFit fit(const GVec3& anchor, int strut, int placement);
+  /// The same for a panel given by its corners (in order, this winding): false if it is no
+  /// placement of the table (PanelTable::findPlacement); `at` receives where it is.
+  bool fitOfPanel(const std::vector<GVec3>& corners, PanelFit& fit, PlacementRef* at = nullptr);
   struct CostRequest {
     GVec3 anchor;
     int strut = -1;

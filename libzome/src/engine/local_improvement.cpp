@@ -29,11 +29,10 @@ constexpr int kHoleNodesPerPlace = 4;
 
 // The cached fit of live panel p (each panel the engine commits is a placement of the table).
 PanelFit fitOf(const FrontMesh& Z, int p, SurfaceCache& cache) {
-  const std::vector<GVec3> q = Z.corners(p);
-  const PlacementRef at = PanelTable::instance().findPlacement(q);
-  if (at.anchorCorner < 0)
+  PanelFit fit;
+  if (!cache.fitOfPanel(Z.corners(p), fit))
     throw std::logic_error("local improvement: a panel of the model is no placement of the panel table");
-  return cache.fit(q[at.anchorCorner], at.strut, at.placement);
+  return fit;
 }
 
 struct Place {

@@ -276,6 +276,14 @@ PanelFit SurfaceCache::fitFromSamples(const GVec3& anchor, int strut, int placem
   return {energy.value(), energy.maxDistance()};
 }
 
+bool SurfaceCache::fitOfPanel(const std::vector<GVec3>& corners, PanelFit& fit, PlacementRef* at) {
+  const PlacementRef where = PanelTable::instance().findPlacement(corners);
+  if (where.anchorCorner < 0) return false;
+  fit = this->fit(corners[where.anchorCorner], where.strut, where.placement);
+  if (at) *at = where;
+  return true;
+}
+
 PanelFit SurfaceCache::fit(const GVec3& anchor, int strut, int placement) {
   const Key key{anchor, strut * 4096 + placement};
   {

@@ -1,6 +1,7 @@
 #include "triangle_merge.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <tuple>
 #include <vector>
 
@@ -14,12 +15,18 @@ namespace zome {
 
 namespace {
 
-// The cached fit of a panel given by its corners, or false if it is no placement of the table.
-bool fitOfCorners(const std::vector<GVec3>& corners, SurfaceCache& cache, PanelFit& fit, PlacementRef& at) {
-  at = PanelTable::instance().findPlacement(corners);
-  if (at.anchorCorner < 0) return false;
-  fit = cache.fit(corners[at.anchorCorner], at.strut, at.placement);
-  return true;
+// What merging triangles t1 and t2 into `quad` saves (their costs minus the quad's), if the quad
+// passes the rules of a placed panel: its cost samples and its 4-per-edge grid within the
+// distance bounds (its tilt is theirs and its footprint their union, so those tests passed).
+std::optional<double> mergeSaving(const std::vector<GVec3>& quad, const std::vector<GVec3>& t1,
+                                  const std::vector<GVec3>& t2, SurfaceCache& cache, const GrowOptions& options) {
+  PanelFit fq, f1, f2;
+  PlacementRef at;
+  if (!cache.fitOfPanel(quad, fq, &at) || !panelAdmissible(fq, options) ||
+      !cache.gridAdmissible(quad[at.anchorCorner], at.strut, at.placement, options))
+    return std::nullopt;
+  if (!cache.fitOfPanel(t1, f1) || !cache.fitOfPanel(t2, f2)) return std::nullopt;
+  return f1.cost + f2.cost - fq.cost;
 }
 
 struct Candidate {
@@ -46,15 +53,8 @@ int TriangleMerge::mergeAcrossPlane(Grower& g) {
       if (!onMirror(A) || !onMirror(B) || onMirror(C) || Z.halfedgePanel(b, a) >= 0) continue;
       const std::vector<GVec3> quad{A, mirrored(C), B, C};
       if (table.classify(quad) < 0) continue;
-      PanelFit fq, fp, fi;
-      PlacementRef at, unused;
-      if (!fitOfCorners(quad, cache, fq, at)) continue;
-      if (!panelAdmissible(fq, g.options_) ||
-          !cache.gridAdmissible(quad[at.anchorCorner], at.strut, at.placement, g.options_))
-        continue;
-      if (!fitOfCorners(Z.corners(p), cache, fp, unused) || !fitOfCorners({mirrored(C), B, A}, cache, fi, unused))
-        continue;
-      if (fp.cost + fi.cost - fq.cost >= 0) g.acrossPlane_.push_back(p);
+      const std::optional<double> saving = mergeSaving(quad, Z.corners(p), {mirrored(C), B, A}, cache, g.options_);
+      if (saving && *saving >= 0) g.acrossPlane_.push_back(p);
     }
   }
   return (int)g.acrossPlane_.size();
@@ -74,15 +74,8 @@ int TriangleMerge::run(Grower& g) {
       const std::vector<GVec3> quad = Z.mergedQuad(p, q);
       const int panelClass = table.classify(quad);
       if (panelClass < 0) continue;  // not coplanar, not strictly convex, or adjacent edges parallel
-      PanelFit fq, fp, ft;
-      PlacementRef at, unused;
-      if (!fitOfCorners(quad, cache, fq, at)) continue;
-      if (!panelAdmissible(fq, g.options_) ||
-          !cache.gridAdmissible(quad[at.anchorCorner], at.strut, at.placement, g.options_))
-        continue;
-      if (!fitOfCorners(Z.corners(p), cache, fp, unused) || !fitOfCorners(Z.corners(q), cache, ft, unused)) continue;
-      const double saving = fp.cost + ft.cost - fq.cost;
-      if (saving >= 0) candidates.push_back({saving, p, q, panelClass});
+      const std::optional<double> saving = mergeSaving(quad, Z.corners(p), Z.corners(q), cache, g.options_);
+      if (saving && *saving >= 0) candidates.push_back({*saving, p, q, panelClass});
     }
   }
   std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
