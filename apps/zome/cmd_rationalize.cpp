@@ -109,16 +109,11 @@ std::string runSettableNames() {
 void applySettings(const std::string& list, RationalizeOptions& opt) {
   for (const auto& [name, value] : parseSettings(list)) {
     const Parameter* p = findParameter(name);
-    if (!p || p->scope == ParameterScope::Grow) {
-      if (!p)
-        throw OptionsError("unknown parameter '" + name + "' (known: " + parameterNames(ParameterScope::Grow) + ", " +
-                           runSettableNames() + ")");
-      opt.grow.set(name, value);
-    } else if (p->cliFlag) {
-      throw OptionsError("--set " + name + ": give it as " + p->cliFlag);
-    } else {
-      setParameter(opt, name, value);
-    }
+    if (!p)
+      throw OptionsError("unknown parameter '" + name + "' (known: " + parameterNames(ParameterScope::Grow) + ", " +
+                         runSettableNames() + ")");
+    if (p->scope == ParameterScope::Run && p->cliFlag) throw OptionsError("--set " + name + ": give it as " + p->cliFlag);
+    setParameter(opt, name, value);  // an engine parameter goes to opt.grow
   }
 }
 

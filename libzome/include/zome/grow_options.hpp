@@ -104,7 +104,7 @@ struct GrowOptions {
   int improveLevels = 3;
   /// The growth's last step (docs/engine.md, "Merging triangles"): two triangles that share a
   /// strut and together form a quad of P are one quad, where the quad passes the panel rules and
-  /// costs less than the two. Default true.
+  /// costs no more than the two. Default true.
   bool mergeTriangles = true;
   /// Safety bound on the model size, >= 1. Default 200000 panels.
   int maxPanels = 200000;

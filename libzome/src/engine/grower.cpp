@@ -632,7 +632,7 @@ void Grower::run(const RunLimits& limits) {
       }
       // Last, on the whole model (a limit that stopped the improvement leaves the kept state
       // whole): the triangle pairs that are one quad of P.
-      if (options_.mergeTriangles && !merged_ && (stats_.stopReason == StopReason::Done)) {
+      if (options_.mergeTriangles && !merged_ && stats_.stopReason == StopReason::Done) {
         merged_ = true;
         stats_.trianglesMerged = TriangleMerge::run(*this);
       }

@@ -118,7 +118,7 @@ const Row kRows[] = {
      "local improvement: deletion radii tried at one place (1x, 2x, ... the longest strut there)", nullptr, true},
     {ZOME_GROW(mergeTriangles), K::Bool, 0, 1, false, nullptr, "",
      "when the growth is done, two triangles that share a strut and form a quad of the panel set become that quad "
-     "(where it passes the panel rules and costs less)",
+     "(where it passes the panel rules and costs no more)",
      nullptr, true},
     {ZOME_GROW(maxPanels), K::Int, 1, kInf, false, nullptr, "panels", "safety bound on the model size", nullptr, true},
     {ZOME_GROW(threads), K::Int, 1, 1024, false, "all cores", "",

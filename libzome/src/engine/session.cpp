@@ -422,6 +422,11 @@ struct Growth::Impl {
     const int left = growingTries.fetch_sub(1) - 1;
     threadsPerTry.store(std::max(1, cores / std::max(1, left)));
   }
+  void observedTryEnded() {  // once: a failed or finished observed try may be seen more than once
+    if (observedEnded) return;
+    observedEnded = true;
+    tryEnded();
+  }
 
   // Checkpoints (checkpoint.hpp): the run's identity, and the time of the last save.
   Checkpoint identity;
@@ -705,10 +710,7 @@ bool Growth::step() {
     if (m.tries.size() == 1) throw;
     m.tries[0].error = std::current_exception();
     m.observedFailed = true;
-    if (!m.observedEnded) {
-      m.observedEnded = true;
-      m.tryEnded();
-    }
+    m.observedTryEnded();
     return false;
   }
   m.refreshSnapshot(false, snapshotInterval);
@@ -737,18 +739,12 @@ void Growth::run(const RunLimits& limits) {
     if (m.tries.size() == 1) throw;
     m.tries[0].error = std::current_exception();
     m.observedFailed = true;
-    if (!m.observedEnded) {
-      m.observedEnded = true;
-      m.tryEnded();
-    }
+    m.observedTryEnded();
     return;
   }
   m.externalCancel = nullptr;
   // The observed try is over (done, or stopped for good): the others may take its core.
-  if (m.tries.size() > 1 && !m.observedEnded && m.observed().stats().stopReason != StopReason::Running) {
-    m.observedEnded = true;
-    m.tryEnded();
-  }
+  if (m.tries.size() > 1 && m.observed().stats().stopReason != StopReason::Running) m.observedTryEnded();
   m.refreshSnapshot(true, 0);
 }
 

@@ -16,7 +16,7 @@ namespace zome {
 namespace {
 
 // What merging triangles t1 and t2 into `quad` saves (their costs minus the quad's), if the quad
-// passes the rules of a placed panel: its cost samples and its 4-per-edge grid within the
+// is a placement of the table (so a panel of P) and passes the rules of a placed panel: its cost samples and its 4-per-edge grid within the
 // distance bounds (its tilt is theirs and its footprint their union, so those tests passed).
 std::optional<double> mergeSaving(const std::vector<GVec3>& quad, const std::vector<GVec3>& t1,
                                   const std::vector<GVec3>& t2, SurfaceCache& cache, const GrowOptions& options) {
@@ -42,7 +42,6 @@ int TriangleMerge::mergeAcrossPlane(Grower& g) {
   // grower holds the half only, so the pair is recorded and mirrorHalfModel makes the quad.
   FrontMesh& Z = g.Z_;
   SurfaceCache& cache = *g.cache_;
-  const PanelTable& table = PanelTable::instance();
   g.acrossPlane_.clear();
   for (int p = 0; p < Z.panelCount(); ++p) {
     const FrontPanel& f = Z.panel(p);
@@ -52,7 +51,6 @@ int TriangleMerge::mergeAcrossPlane(Grower& g) {
       const GVec3 &A = Z.position(a), &B = Z.position(b), &C = Z.position(c);
       if (!onMirror(A) || !onMirror(B) || onMirror(C) || Z.halfedgePanel(b, a) >= 0) continue;
       const std::vector<GVec3> quad{A, mirrored(C), B, C};
-      if (table.classify(quad) < 0) continue;
       const std::optional<double> saving = mergeSaving(quad, Z.corners(p), {mirrored(C), B, A}, cache, g.options_);
       if (saving && *saving >= 0) g.acrossPlane_.push_back(p);
     }

@@ -3,7 +3,7 @@
 // "Merging triangles"): two triangles of the model that share a strut and together form a panel
 // of P (coplanar, and the quad without that strut is strictly convex with struts for edges) are
 // replaced by that quad, where the quad passes the rules every placed panel passes (its cost
-// samples and its grid within the distance bounds) and costs less than the two. The fills cannot
+// samples and its grid within the distance bounds) and costs no more than the two. The fills cannot
 // make most of these quads themselves: the two triangles come from different fills.
 #include "zome/grower.hpp"
 
